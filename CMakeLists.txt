@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.20)
 project(decas VERSION 0.1.0 LANGUAGES CXX)
 
 # decas: cascaded de Casteljau DDA interpolation of Bezier curves, as a C++ model, Verilog RTL
-# and Verilator testbenches. See README.md.
+# and Verilator testbenches. See README.md ("Layout") for the layers and where each lives.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,25 +12,43 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(DECAS_WITH_VERILATOR "Build the Verilator testbenches and the verilator backend (needs verilator)" ON)
+option(BUILD_TESTING "Build the tests (needs GoogleTest); the command and libraries build without" ON)
+option(DECAS_WITH_VERILATOR "Build the simulation layer (verilated cores, verilator backend) and its testbenches (needs verilator)" ON)
 option(DECAS_WITH_SYSTEMC "Build the SystemC lockstep testbench (needs libsystemc-dev)" ON)
 option(DECAS_WITH_SYNTH "Add the Yosys synthesis tests (needs yosys)" ON)
 
+include(GNUInstallDirs)
+include(cmake/DecasDefs.cmake)
+
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(GTest REQUIRED)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  enable_testing()
+endif()
 find_package(benchmark QUIET)
+if(DECAS_WITH_VERILATOR)
+  # Debian's libsystemc has no CMake config; Verilator's package finds it through these.
+  if(NOT DEFINED ENV{SYSTEMC_INCLUDE} AND EXISTS /usr/include/systemc.h)
+    set(ENV{SYSTEMC_INCLUDE} /usr/include)
+  endif()
+  if(NOT DEFINED ENV{SYSTEMC_LIBDIR} AND EXISTS /usr/lib/x86_64-linux-gnu/libsystemc.so)
+    set(ENV{SYSTEMC_LIBDIR} /usr/lib/x86_64-linux-gnu)
+  endif()
+  find_package(verilator QUIET HINTS $ENV{VERILATOR_ROOT} ${VERILATOR_ROOT})
+endif()
 
-enable_testing()
-
-# Where the single list of shared constants lives (RTL and model read it).
-set(DECAS_DEFS_VH ${CMAKE_CURRENT_SOURCE_DIR}/rtl/decas_defs.vh)
 set(DECAS_EXAMPLES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/examples)
 
-add_subdirectory(model)
-add_subdirectory(import)
-add_subdirectory(rtl)
-add_subdirectory(verilator_tb)
-add_subdirectory(apps/decas)
-add_subdirectory(tests)
-add_subdirectory(bench)
+# Layers, bottom up (each folder one library; README.md "Layout").
+add_subdirectory(model)      # decas_kernel, decas_geometry, decas_formats, decas_analysis
+add_subdirectory(import)     # decas_import: G-code, SVG, text -> paths
+add_subdirectory(sim)        # decas_sim: verilated cores as a product (verilator backend)
+add_subdirectory(apps/decas) # the command
+add_subdirectory(rtl)        # RTL lint, formal, synthesis tests (the RTL itself is not built here)
+if(BUILD_TESTING)
+  add_subdirectory(tests)    # every test: model, import, command, lockstep benches
+  add_subdirectory(bench)
+endif()
+
+include(cmake/DecasInstall.cmake)

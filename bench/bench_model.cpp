@@ -4,8 +4,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "decas/cascade.hpp"
-#include "decas/random_segments.hpp"
+#include "decas/kernel/cascade.hpp"
+#include "decas/kernel/plan.hpp"
+#include "decas/test/random_segments.hpp"
 
 namespace {
 

@@ -1,20 +1,20 @@
-# Model and command tests (GoogleTest). Importer tests live in import/tests, RTL lint and
-# synthesis in rtl/, lockstep testbenches in verilator_tb/.
+# Every test of the project, one folder per area (README.md "Tests"):
+#   support/   decas_test_support: random segments, the mode figures (tests and bench/ link it)
+#   model/     the kernel, formats and analysis libraries
+#   import/    the importers, and the command on the import examples
+#   cli/       the decas command end to end, and the layering checks
+#   lockstep/  the Verilator and SystemC lockstep benches, the soak, the verilator backend
+# RTL lint, formal and synthesis tests are declared in rtl/CMakeLists.txt beside the RTL.
 include(GoogleTest)
 
-add_executable(decas_model_tests
-  test_analysis.cpp
-  test_core_config.cpp
-  test_exact_mode.cpp
-  test_formats.cpp
-  test_paper_mode.cpp
-)
-target_link_libraries(decas_model_tests PRIVATE decas_model GTest::gtest_main)
-gtest_discover_tests(decas_model_tests DISCOVERY_MODE PRE_TEST)
+add_library(decas_test_support STATIC support/src/figures.cpp)
+target_include_directories(decas_test_support PUBLIC support/include)
+target_link_libraries(decas_test_support PUBLIC decas_kernel PRIVATE decas_analysis)
+target_compile_options(decas_test_support PRIVATE -Wall -Wextra -Wpedantic)
 
-add_executable(decas_cli_tests test_cli.cpp)
-target_link_libraries(decas_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(decas_cli_tests PRIVATE
-  DECAS_BINARY="$<TARGET_FILE:decas>" DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
-add_dependencies(decas_cli_tests decas)
-gtest_discover_tests(decas_cli_tests DISCOVERY_MODE PRE_TEST)
+add_subdirectory(model)
+add_subdirectory(import)
+add_subdirectory(cli)
+if(TARGET decas_sim)
+  add_subdirectory(lockstep)
+endif()

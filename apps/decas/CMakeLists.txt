@@ -1,10 +1,12 @@
-# The decas command.
+# The decas command: the top layer. It links the libraries and, when Verilator is there, the
+# simulation layer; never test code (tests/cli checks the symbols of the binary).
 add_executable(decas main.cpp toolpath_input.cpp)
-target_link_libraries(decas PRIVATE decas_model decas_import CLI11::CLI11)
+target_link_libraries(decas PRIVATE decas_kernel decas_formats decas_analysis decas_import CLI11::CLI11)
 target_compile_options(decas PRIVATE -Wall -Wextra)
-if(TARGET decas_verilator_backend)
-  target_link_libraries(decas PRIVATE decas_verilator_backend)
+if(TARGET decas_sim)
+  target_link_libraries(decas PRIVATE decas_sim)
   target_compile_definitions(decas PRIVATE DECAS_HAVE_VERILATOR_BACKEND)
 endif()
 # Put the binary at the top of the build tree: README commands use build/decas.
 set_target_properties(decas PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+install(TARGETS decas RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,7 @@
 // decas -- command line front end: run a toolpath through the cascade, check a step file.
 //
-// Exit status: 0 success, 2 bad input or usage, 1 internal failure.
+// Exit status (docs/errors.md): 0 success, 2 bad input or usage, 1 an output could not be
+// written or an internal failure.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -9,22 +10,23 @@
 
 #include <CLI/CLI.hpp>
 
-#include "decas/analysis.hpp"
-#include "decas/errors.hpp"
-#include "decas/io.hpp"
-#include "decas/plot.hpp"
-#include "decas/run.hpp"
-#include "decas/steps.hpp"
+#include "decas/analysis/analyse.hpp"
+#include "decas/analysis/plot.hpp"
+#include "decas/formats/io.hpp"
+#include "decas/formats/report.hpp"
+#include "decas/formats/steps.hpp"
+#include "decas/kernel/errors.hpp"
+#include "decas/kernel/run.hpp"
+#include "exit_status.hpp"
 #include "toolpath_input.hpp"
 #ifdef DECAS_HAVE_VERILATOR_BACKEND
-#include "verilator_backend.hpp"
+#include "decas/sim/verilator_backend.hpp"
 #endif
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitInternal = 1;
-constexpr int kExitInput = 2;
+using decas::app::kExitInput;
+using decas::app::kExitOk;
 
 struct RunArgs {
     std::string input;
@@ -156,19 +158,8 @@ int main(int argc, char** argv) {
     check->add_option("--report", check_args.report, "JSON report to write");
     decas::app::add_import_options(*check, check_args.import);
 
-    auto guarded = [&exit_status](auto&& body) {
-        try {
-            exit_status = body();
-        } catch (const decas::InputError& error) {
-            std::fprintf(stderr, "decas: error: %s\n", error.what());
-            exit_status = kExitInput;
-        } catch (const std::exception& error) {
-            std::fprintf(stderr, "decas: internal error: %s\n", error.what());
-            exit_status = kExitInternal;
-        }
-    };
-    run->callback([&] { guarded([&] { return do_run(run_args); }); });
-    check->callback([&] { guarded([&] { return do_check(check_args); }); });
+    run->callback([&] { exit_status = decas::app::run_guarded([&] { return do_run(run_args); }); });
+    check->callback([&] { exit_status = decas::app::run_guarded([&] { return do_check(check_args); }); });
     decas::app::register_import_commands(app, exit_status);
 
     try {

@@ -9,18 +9,13 @@
 #include <exception>
 #include <memory>
 
-#include "decas/errors.hpp"
+#include "decas/formats/io.hpp"
+#include "decas/formats/path_json.hpp"
 #include "decas/import/import.hpp"
-#include "decas/io.hpp"
+#include "decas/kernel/errors.hpp"
+#include "exit_status.hpp"
 
 namespace decas::app {
-namespace {
-
-constexpr int kExitOk = 0;
-constexpr int kExitInternal = 1;
-constexpr int kExitInput = 2;
-
-}  // namespace
 
 Progress terminal_progress(const std::string& what) {
     if (!isatty(2)) return {};
@@ -54,19 +49,6 @@ import::ImportOptions to_import_options(const ImportOptions& options, const std:
     out.text_lift = options.lift;
     out.progress = terminal_progress("decas: reading " + filename);
     return out;
-}
-
-template <typename Body>
-void guarded(int& exit_status, Body&& body) {
-    try {
-        exit_status = body();
-    } catch (const InputError& error) {
-        std::fprintf(stderr, "decas: error: %s\n", error.what());
-        exit_status = kExitInput;
-    } catch (const std::exception& error) {
-        std::fprintf(stderr, "decas: internal error: %s\n", error.what());
-        exit_status = kExitInternal;
-    }
 }
 
 struct ConvertArgs {
@@ -112,7 +94,7 @@ void register_import_commands(CLI::App& app, int& exit_status) {
     convert->add_option("-o,--output", convert_args->output, "decas-path/1 file to write")->required();
     add_import_options(*convert, convert_args->import);
     convert->callback([convert_args, &exit_status] {
-        guarded(exit_status, [&] {
+        exit_status = run_guarded([&] {
             const LoadedToolpath loaded = load_toolpath(convert_args->input, convert_args->import);
             write_file_atomic(convert_args->output, path_to_json(loaded.path));
             return kExitOk;
@@ -129,7 +111,7 @@ void register_import_commands(CLI::App& app, int& exit_status) {
     text->add_option("--y", text_args->y, "y of the first baseline origin, BLU (default 0)");
     text->add_option("-o,--output", text_args->output, "decas-path/1 file to write")->required();
     text->callback([text_args, &exit_status] {
-        guarded(exit_status, [&] {
+        exit_status = run_guarded([&] {
             import::TextOptions options;
             options.text = text_args->text;
             options.font = text_args->font;

@@ -8,8 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "decas/analysis.hpp"
-#include "decas/path.hpp"
+#include "decas/formats/notes.hpp"
+#include "decas/kernel/run.hpp"
+#include "decas/kernel/path.hpp"
 
 namespace decas::app {
 

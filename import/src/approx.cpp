@@ -4,53 +4,38 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "decas/errors.hpp"
+#include "decas/kernel/errors.hpp"
 #include "decas/import/geometry.hpp"
 
 namespace decas::import {
 namespace {
-
-double dist2(const DPoint& a, const DPoint& b) {
-    double s = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
-    return s;
-}
 
 // Distance from p to the curve restricted to [a, b]: coarse scan, then golden-section search
 // around the best sample.
 double distance_to_piece(const SmoothCurve& c, const DPoint& p, double a, double b) {
     constexpr int kScan = 12;
     int best = 0;
-    double best_d = dist2(c.at(a), p);
+    double best_d = squared_distance(c.at(a), p);
     for (int i = 1; i <= kScan; ++i) {
-        const double d = dist2(c.at(a + (b - a) * i / kScan), p);
+        const double d = squared_distance(c.at(a + (b - a) * i / kScan), p);
         if (d < best_d) best_d = d, best = i;
     }
     double lo = a + (b - a) * std::max(0, best - 1) / kScan;
     double hi = a + (b - a) * std::min(kScan, best + 1) / kScan;
     const double g = (std::sqrt(5.0) - 1) / 2;
     double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-    double f1 = dist2(c.at(x1), p), f2 = dist2(c.at(x2), p);
+    double f1 = squared_distance(c.at(x1), p), f2 = squared_distance(c.at(x2), p);
     for (int it = 0; it < 48 && hi - lo > 1e-12 * (1 + std::fabs(hi)); ++it) {
         if (f1 < f2) {
-            hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = dist2(c.at(x1), p);
+            hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = squared_distance(c.at(x1), p);
         } else {
-            lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = dist2(c.at(x2), p);
+            lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = squared_distance(c.at(x2), p);
         }
     }
     return std::sqrt(std::min({best_d, f1, f2}));
 }
 
 }  // namespace
-
-DPoint bezier_point(const std::vector<DPoint>& points, double t) {
-    std::vector<DPoint> work = points;
-    for (std::size_t level = 1; level < work.size(); ++level)
-        for (std::size_t i = 0; i + level < work.size(); ++i)
-            for (std::size_t a = 0; a < work[i].size(); ++a)
-                work[i][a] = (1 - t) * work[i][a] + t * work[i + 1][a];
-    return work.front();
-}
 
 CubicApproximation approximate_by_cubics(const SmoothCurve& curve, double tolerance) {
     // Target a little below the tolerance: the error is measured at samples.

@@ -1,8 +1,8 @@
 // builder.cpp -- from double-precision Bezier segments to a continuous integer decas-path/1.
 #include <cmath>
 
-#include "decas/defs.hpp"
-#include "decas/errors.hpp"
+#include "decas/kernel/defs.hpp"
+#include "decas/kernel/errors.hpp"
 #include "decas/import/geometry.hpp"
 
 namespace decas::import {

@@ -5,8 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "decas/errors.hpp"
-#include "decas/io.hpp"
+#include "decas/formats/path_json.hpp"
+#include "decas/kernel/errors.hpp"
+#include "decas/formats/io.hpp"
 #include "decas/import/import.hpp"
 
 namespace decas::import {

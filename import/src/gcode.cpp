@@ -6,7 +6,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "decas/errors.hpp"
+#include "decas/kernel/errors.hpp"
 #include "decas/import/geometry.hpp"
 
 namespace decas::import {

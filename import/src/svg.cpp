@@ -11,7 +11,7 @@
 
 #include <pugixml.hpp>
 
-#include "decas/errors.hpp"
+#include "decas/kernel/errors.hpp"
 #include "decas/import/geometry.hpp"
 
 namespace decas::import {

@@ -7,7 +7,7 @@
 #include FT_FREETYPE_H
 #include FT_OUTLINE_H
 
-#include "decas/errors.hpp"
+#include "decas/kernel/errors.hpp"
 #include "decas/import/geometry.hpp"
 
 namespace decas::import {

@@ -8,11 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "decas/geometry/bezier.hpp"
 #include "decas/import/import.hpp"
 
 namespace decas::import {
 
-using DPoint = std::vector<double>;  // BLU, one per axis, not yet rounded
+// Coordinates in BLU, one per axis, not yet rounded, and their Bezier evaluation: the
+// geometry layer's, named here too so that importer code reads alike.
+using decas::DPoint;
+using decas::bezier_point;
 
 // Collects segments in BLU (double), rounds control points to the nearest integer, keeps the
 // path continuous (each segment starts at the previous segment's rounded end) and drops pieces
@@ -65,9 +69,6 @@ struct CubicApproximation {
 // Splits c into pieces (doubling) until every cubic is within `tolerance` of c (measured by
 // dense sampling and nearest-point search on the true curve, with a safety margin).
 CubicApproximation approximate_by_cubics(const SmoothCurve& curve, double tolerance);
-
-// Evaluates a (polynomial) Bezier in doubles.
-DPoint bezier_point(const std::vector<DPoint>& points, double t);
 
 // ---- NURBS ---------------------------------------------------------------------------------
 // LinuxCNC's knot vector for n+1 control points and order k: k zeros, 1, 2, ..., n-k+1, then

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "decas/analysis.hpp"
-#include "decas/path.hpp"
+#include "decas/formats/notes.hpp"
+#include "decas/kernel/path.hpp"
 
 namespace decas::import {
 

@@ -1,0 +1,27 @@
+// analyse.hpp -- measuring a step stream against its path: closure, contour and axis errors.
+//
+// Errors: throws InputError when the step file does not belong to the path (axis count, start,
+// segment indices). Nothing else, barring std::bad_alloc.
+#pragma once
+
+#include <vector>
+
+#include "decas/formats/notes.hpp"
+#include "decas/formats/report.hpp"
+#include "decas/formats/steps.hpp"
+#include "decas/kernel/path.hpp"
+#include "decas/kernel/run.hpp"
+
+namespace decas {
+
+struct AnalysisOptions {
+    const RunResult* run = nullptr;                // gives u per step: enables axis errors
+    const std::vector<SegmentNote>* notes = nullptr;
+    Progress progress;                             // step records measured / total
+};
+
+// Replays the steps from the path's start and measures them. The report's `command` and
+// `backend` are left empty for the caller to fill.
+Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& options);
+
+}  // namespace decas

@@ -1,0 +1,91 @@
+// analyse.cpp -- replays a step stream from the path's start and measures it against the
+// exact curves: closure per segment, contour error (distance to the curve), axis error.
+#include "decas/analysis/analyse.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "decas/analysis/curve_distance.hpp"
+#include "decas/geometry/bezier.hpp"
+#include "decas/kernel/errors.hpp"
+
+namespace decas {
+
+Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& options) {
+    const int axes = path.axis_count();
+    if (steps.axes != axes) {
+        throw InputError("step file has " + std::to_string(steps.axes) + " axes, the path has " + std::to_string(axes));
+    }
+    if (steps.start != path.start()) throw InputError("step file's start is not the path's first point");
+    const std::size_t segment_count = path.segments.size();
+    if (!steps.steps.empty() && steps.steps.back().segment >= static_cast<int>(segment_count)) {
+        throw InputError("step file names segment " + std::to_string(steps.steps.back().segment) + ", the path has " +
+                         std::to_string(segment_count));
+    }
+    const bool have_timing = steps.timings.size() == segment_count;
+    const RunResult* run = options.run;
+
+    Report report;
+    report.mode = steps.mode ? mode_name(*steps.mode) : "unknown";
+    report.axes = axes;
+    report.axis_names = path.axes;
+    report.steps.assign(axes, 0);
+    report.contour_trace.reserve(steps.steps.size());
+    if (run) report.max_axis_error = 0.0;
+
+    DPoint position(path.start().begin(), path.start().end());
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < segment_count; ++i) {
+        const Segment& segment = path.segments[i];
+        SegmentReport seg;
+        seg.degree = segment.degree();
+        seg.rapid = segment.rapid;
+        if (have_timing) {
+            seg.m = steps.timings[i].m;
+            seg.iterations = steps.timings[i].iterations;
+        }
+        if (options.notes && i < options.notes->size()) {
+            seg.approximation_error = (*options.notes)[i].approximation_error;
+            seg.source = (*options.notes)[i].source;
+        }
+        if (run) seg.axis_error = 0.0;
+        const CurveDistance curve(segment);
+        double u_hint = 0;
+        while (next < steps.steps.size() && steps.steps[next].segment == static_cast<int>(i)) {
+            const StepRecord& record = steps.steps[next++];
+            for (int a = 0; a < axes; ++a) {
+                position[a] += record.step[a];
+                report.steps[a] += record.step[a] != 0 ? 1 : 0;
+            }
+            ++seg.steps;
+            if (run) {
+                const SegmentTiming& t = run->segments[i];
+                u_hint = static_cast<double>(record.tick - t.first_tick + 1) / static_cast<double>(t.iterations);
+                const DPoint exact = bezier_point(segment, u_hint);
+                for (int a = 0; a < axes; ++a) seg.axis_error = std::max(*seg.axis_error, std::fabs(position[a] - exact[a]));
+            }
+            const double error = curve.distance(position, u_hint);
+            seg.contour_error = std::max(seg.contour_error, error);
+            report.contour_trace.push_back(static_cast<float>(error));
+            if (options.progress && next % 65536 == 0) options.progress(next, steps.steps.size());
+        }
+        for (int a = 0; a < axes; ++a) {
+            seg.closure = std::max(seg.closure, std::fabs(position[a] - static_cast<double>(segment.points.back()[a])));
+        }
+        report.closure_error = std::max(report.closure_error, seg.closure);
+        report.max_contour_error = std::max(report.max_contour_error, seg.contour_error);
+        if (run) report.max_axis_error = std::max(*report.max_axis_error, *seg.axis_error);
+        report.per_segment.push_back(seg);
+    }
+    if (options.progress) options.progress(steps.steps.size(), steps.steps.size());
+    if (run) {
+        report.iterations = run->total_iterations;
+    } else if (have_timing) {
+        report.iterations = steps.timings.back().first_tick + steps.timings.back().iterations;
+    } else {
+        report.iterations = steps.steps.empty() ? 0 : steps.steps.back().tick + 1;
+    }
+    return report;
+}
+
+}  // namespace decas

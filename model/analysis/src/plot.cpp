@@ -1,0 +1,169 @@
+// plot.cpp -- SVG plot of a run: exact curves, control polygons, the stepped lattice path,
+// and the contour error along the path. Strokes do not scale, so the picture stays readable
+// when zoomed in far enough to see single steps.
+#include "decas/analysis/plot.hpp"
+
+#include "decas/analysis/curve_distance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace decas {
+
+namespace {
+
+std::string fmt(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+}
+
+std::string xml_escape(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+struct Projector {
+    int ya;  // axis drawn vertically (1, or none for a 1-axis path)
+    double x(const std::vector<double>& p) const { return p[0]; }
+    double y(const std::vector<double>& p) const { return ya >= 0 ? -p[ya] : 0.0; }  // SVG y grows down
+};
+
+}  // namespace
+
+std::string render_plot_svg(const Path& path, const StepFile& steps, const Report& report, const std::string& title) {
+    const Projector proj{path.axis_count() > 1 ? 1 : -1};
+    std::string thinned_note;
+    // Bounding box of everything drawn in the path panel.
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    auto grow = [&](const std::vector<double>& p) {
+        x0 = std::min(x0, proj.x(p));
+        x1 = std::max(x1, proj.x(p));
+        y0 = std::min(y0, proj.y(p));
+        y1 = std::max(y1, proj.y(p));
+    };
+    for (const auto& segment : path.segments) {
+        for (const auto& p : segment.points) grow(std::vector<double>(p.begin(), p.end()));
+    }
+    const double margin = std::max({(x1 - x0) * 0.03, (y1 - y0) * 0.03, 2.0});
+    x0 -= margin; x1 += margin; y0 -= margin; y1 += margin;
+
+    const double width = 1000, path_height = 700, error_height = 220;
+    // Stroke widths are screen pixels: every path stroke has vector-effect="non-scaling-stroke"
+    // (SVG 2, honoured by browsers and Inkscape), so zooming in shows single steps with thin lines.
+    auto px = [](double pixels) { return fmt(pixels); };
+    std::string svg;
+    svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(width) + "\" height=\"" +
+           fmt(path_height + error_height + 80) + "\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"13\">\n";
+    svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+    svg += "<text x=\"10\" y=\"20\" font-size=\"15\" font-weight=\"bold\">" + xml_escape(title) + "</text>\n";
+    svg += "<text x=\"10\" y=\"38\">closure error " + fmt(report.closure_error) + " BLU, max contour error " +
+           fmt(report.max_contour_error) + " BLU" +
+           (report.max_axis_error ? ", max axis error " + fmt(*report.max_axis_error) + " BLU" : std::string()) +
+           "; axes " + xml_escape(path.axes[0]) + (path.axis_count() > 1 ? " (right), " + xml_escape(path.axes[1]) + " (up)" : std::string(" (right)")) +
+           "</text>\n";
+    // Legend.
+    svg += "<g transform=\"translate(10,56)\">"
+           "<line x1=\"0\" y1=\"0\" x2=\"24\" y2=\"0\" stroke=\"#1f5fbf\" stroke-width=\"2\"/><text x=\"30\" y=\"4\">exact curve</text>"
+           "<line x1=\"130\" y1=\"0\" x2=\"154\" y2=\"0\" stroke=\"#d62728\" stroke-width=\"1\"/><text x=\"160\" y=\"4\">stepped path</text>"
+           "<line x1=\"270\" y1=\"0\" x2=\"294\" y2=\"0\" stroke=\"#888\" stroke-dasharray=\"4 3\"/><text x=\"300\" y=\"4\">control polygon</text>"
+           "<line x1=\"420\" y1=\"0\" x2=\"444\" y2=\"0\" stroke=\"#ff9f1c\" stroke-width=\"2\" stroke-dasharray=\"6 3\"/><text x=\"450\" y=\"4\">rapid / pen-up</text>"
+           "</g>\n";
+
+    // Path panel: user units are BLU; non-scaling strokes keep lines thin at any zoom.
+    svg += "<svg x=\"0\" y=\"70\" width=\"" + fmt(width) + "\" height=\"" + fmt(path_height) + "\" viewBox=\"" + fmt(x0) + " " +
+           fmt(y0) + " " + fmt(x1 - x0) + " " + fmt(y1 - y0) + "\" preserveAspectRatio=\"xMidYMid meet\">\n";
+    svg += "<g fill=\"none\" vector-effect=\"non-scaling-stroke\">\n";
+    for (const auto& segment : path.segments) {
+        std::string polygon;
+        for (const auto& p : segment.points) {
+            const std::vector<double> v(p.begin(), p.end());
+            polygon += fmt(proj.x(v)) + "," + fmt(proj.y(v)) + " ";
+        }
+        svg += "<polyline points=\"" + polygon + "\" stroke=\"#888\" stroke-width=\"" + px(0.8) + "\" stroke-dasharray=\"" + px(4) + " " + px(3) + "\" vector-effect=\"non-scaling-stroke\"/>\n";
+    }
+    for (const auto& segment : path.segments) {
+        const CurveDistance curve(segment, 0.05);
+        std::string line;
+        for (const auto& v : curve.polyline()) line += fmt(proj.x(v)) + "," + fmt(proj.y(v)) + " ";
+        svg += std::string("<polyline points=\"") + line + "\" stroke=\"" + (segment.rapid ? "#ff9f1c" : "#1f5fbf") +
+               "\" stroke-width=\"" + px(2) + "\"" + (segment.rapid ? " stroke-dasharray=\"" + px(6) + " " + px(3) + "\"" : "") +
+               " vector-effect=\"non-scaling-stroke\"/>\n";
+    }
+    // Stepped path: lattice points after every step; runs of equal steps collapse to one vertex.
+    // Beyond kMaxVertices the path is thinned to every k-th vertex (and the plot says so), so
+    // that a browser can still open the file.
+    {
+        constexpr std::size_t kMaxVertices = 400000;
+        std::vector<std::vector<double>> vertices;
+        std::vector<double> position(steps.start.begin(), steps.start.end());
+        vertices.push_back(position);
+        StepVector previous{};
+        bool have_previous = false;
+        for (const StepRecord& record : steps.steps) {
+            if (have_previous && record.step != previous) vertices.push_back(position);
+            for (int a = 0; a < path.axis_count(); ++a) position[a] += record.step[a];
+            previous = record.step;
+            have_previous = true;
+        }
+        vertices.push_back(position);
+        const std::size_t stride = (vertices.size() + kMaxVertices - 1) / kMaxVertices;
+        std::string line;
+        for (std::size_t i = 0; i < vertices.size(); i += stride) line += fmt(proj.x(vertices[i])) + "," + fmt(proj.y(vertices[i])) + " ";
+        line += fmt(proj.x(vertices.back())) + "," + fmt(proj.y(vertices.back()));
+        svg += "<polyline points=\"" + line + "\" stroke=\"#d62728\" stroke-width=\"" + px(1) + "\" stroke-linejoin=\"miter\" vector-effect=\"non-scaling-stroke\"/>\n";
+        if (stride > 1) thinned_note = "stepped path thinned to every " + std::to_string(stride) + "th of " + std::to_string(vertices.size()) + " vertices";
+    }
+    svg += "</g>\n</svg>\n";
+    if (!thinned_note.empty()) svg += "<text x=\"10\" y=\"" + fmt(70 + path_height) + "\" fill=\"#d62728\">" + thinned_note + "</text>\n";
+
+    // Contour error along the path (one sample per step).
+    const double top = 70 + path_height + 20;
+    const double plot_left = 70, plot_width = width - 90;
+    const double bound = 0.5 * std::sqrt(static_cast<double>(path.axis_count()));
+    const double ymax = std::max({report.max_contour_error, bound}) * 1.1;
+    svg += "<g transform=\"translate(0," + fmt(top) + ")\">\n";
+    svg += "<text x=\"10\" y=\"0\">contour error (BLU) along the path, one sample per stepping iteration</text>\n";
+    svg += "<rect x=\"" + fmt(plot_left) + "\" y=\"10\" width=\"" + fmt(plot_width) + "\" height=\"" + fmt(error_height - 40) +
+           "\" fill=\"none\" stroke=\"#444\"/>\n";
+    const double h = error_height - 40;
+    auto ypix = [&](double e) { return 10 + h - h * e / ymax; };
+    svg += "<line x1=\"" + fmt(plot_left) + "\" x2=\"" + fmt(plot_left + plot_width) + "\" y1=\"" + fmt(ypix(bound)) + "\" y2=\"" +
+           fmt(ypix(bound)) + "\" stroke=\"#2ca02c\" stroke-dasharray=\"5 3\"/>\n";
+    svg += "<text x=\"" + fmt(plot_left + plot_width - 250) + "\" y=\"" + fmt(ypix(bound) - 4) +
+           "\" fill=\"#2ca02c\">lattice limit 0.5&#8730;" + std::to_string(path.axis_count()) + " = " + fmt(bound) + "</text>\n";
+    svg += "<text x=\"" + fmt(plot_left - 6) + "\" y=\"" + fmt(ypix(0) + 4) + "\" text-anchor=\"end\">0</text>\n";
+    svg += "<text x=\"" + fmt(plot_left - 6) + "\" y=\"" + fmt(ypix(ymax / 1.1) + 4) + "\" text-anchor=\"end\">" + fmt(ymax / 1.1) + "</text>\n";
+    const std::size_t n = report.contour_trace.size();
+    if (n > 0) {
+        // At most ~4000 columns; each column shows the largest error it covers.
+        const std::size_t columns = std::min<std::size_t>(n, 4000);
+        std::string line;
+        for (std::size_t c = 0; c < columns; ++c) {
+            const std::size_t begin = c * n / columns, end = std::max(begin + 1, (c + 1) * n / columns);
+            float worst = 0;
+            for (std::size_t i = begin; i < end; ++i) worst = std::max(worst, report.contour_trace[i]);
+            line += fmt(plot_left + plot_width * (static_cast<double>(c) + 0.5) / static_cast<double>(columns)) + "," +
+                    fmt(ypix(worst)) + " ";
+        }
+        svg += "<polyline points=\"" + line + "\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"1\"/>\n";
+    }
+    svg += "<text x=\"" + fmt(plot_left) + "\" y=\"" + fmt(h + 28) + "\">step 0</text>\n";
+    svg += "<text x=\"" + fmt(plot_left + plot_width) + "\" y=\"" + fmt(h + 28) + "\" text-anchor=\"end\">step " + std::to_string(n) + "</text>\n";
+    svg += "</g>\n</svg>\n";
+    return svg;
+}
+
+}  // namespace decas

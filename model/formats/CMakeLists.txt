@@ -1,0 +1,8 @@
+# decas_formats: the file formats and atomic file output.
+decas_library(formats SOURCES
+  src/io.cpp
+  src/path_json.cpp
+  src/report.cpp
+  src/steps.cpp
+  src/text_position.cpp
+  PUBLIC decas_kernel PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,46 @@
+// report.cpp -- the decas-report/1 JSON writer (report.hpp).
+#include "decas/formats/report.hpp"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+namespace decas {
+
+std::string report_to_json(const Report& report) {
+    using nlohmann::ordered_json;
+    ordered_json j;
+    j["format"] = "decas-report/1";
+    j["command"] = report.command;
+    j["mode"] = report.mode;
+    if (!report.backend.empty()) j["backend"] = report.backend;
+    j["axes"] = report.axis_names;
+    j["segments"] = report.per_segment.size();
+    j["iterations"] = report.iterations;
+    j["steps"] = report.steps;
+    j["closure_error"] = report.closure_error;
+    j["max_contour_error"] = report.max_contour_error;
+    j["max_axis_error"] = report.max_axis_error ? ordered_json(*report.max_axis_error) : ordered_json(nullptr);
+    j["lattice_bound"] = {{"axis", 0.5}, {"euclidean", 0.5 * std::sqrt(static_cast<double>(report.axes))}};
+    ordered_json segments = ordered_json::array();
+    for (std::size_t i = 0; i < report.per_segment.size(); ++i) {
+        const SegmentReport& s = report.per_segment[i];
+        ordered_json item;
+        item["segment"] = i;
+        item["degree"] = s.degree;
+        item["m"] = s.m ? ordered_json(*s.m) : ordered_json(nullptr);
+        item["iterations"] = s.iterations ? ordered_json(*s.iterations) : ordered_json(nullptr);
+        item["steps"] = s.steps;
+        item["closure"] = s.closure;
+        item["contour_error"] = s.contour_error;
+        item["axis_error"] = s.axis_error ? ordered_json(*s.axis_error) : ordered_json(nullptr);
+        item["rapid"] = s.rapid;
+        item["approximation_error"] = s.approximation_error ? ordered_json(*s.approximation_error) : ordered_json(nullptr);
+        if (!s.source.empty()) item["source"] = s.source;
+        segments.push_back(item);
+    }
+    j["per_segment"] = segments;
+    return j.dump(2) + "\n";
+}
+
+}  // namespace decas

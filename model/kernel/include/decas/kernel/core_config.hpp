@@ -1,0 +1,44 @@
+// core_config.hpp -- the parameters of an RTL core (decas_core), the register widths they imply,
+// and the segment image (load stream) the host sends to it. docs/algorithm.md, sections 4.5, 6.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "decas/kernel/defs.hpp"
+#include "decas/kernel/path.hpp"
+
+namespace decas {
+
+struct CoreConfig {
+    int degree = 3;   // DEGREE: highest segment degree; also the exact mode's scale degree N
+    int axes = 3;     // AXES
+    int m_max = 20;   // M_MAX: largest m of a segment
+    Mode mode = Mode::Exact;
+
+    int binary_point_max() const { return degree * m_max; }          // S = N * M_MAX
+    int x_width() const { return binary_point_max() + 1; }           // X register
+    int diff_width() const { return binary_point_max() + 2; }        // D_1 .. D_N registers
+    int paper_accumulator_width() const { return m_max; }
+    int paper_integrand_width() const { return m_max + 2; }
+    static int words_for(int bits) { return (bits + kLoadWordBits - 1) / kLoadWordBits; }
+    int integrators_per_axis() const { return degree * (degree + 1) / 2; }
+    // Words of one segment image, header included.
+    int words_per_segment() const;
+
+    // Throws std::invalid_argument when a parameter is outside what the RTL elaborates.
+    void validate() const;
+    // Whether a segment (degree, m) runs on this core.
+    bool holds(int segment_degree, int m) const { return segment_degree <= degree && m <= m_max; }
+};
+
+// The header word of a segment image.
+std::uint32_t image_header(int m, int degree, std::uint32_t tag);
+
+// The segment image of `segment` with the given m for `core` (tag: the segment's index; the
+// low 16 bits go in the header). Exact mode computes the set-up with scale degree core.degree.
+// Throws std::invalid_argument if the segment does not fit the core.
+std::vector<std::uint32_t> make_load_image(const Segment& segment, int m, std::uint32_t tag,
+                                           const CoreConfig& core);
+
+}  // namespace decas

@@ -1,0 +1,23 @@
+// defs.hpp -- shared constants (generated from rtl/decas_defs.vh) and the derived limits.
+#pragma once
+
+#include <cstdint>
+
+#include "decas/kernel/defs_generated.hpp"
+
+namespace decas {
+
+constexpr int kMaxAxes = DECAS_MAX_AXES;
+constexpr int kMaxDegree = DECAS_MAX_DEGREE;
+constexpr int kMinM = DECAS_MIN_M;
+constexpr int kModelMaxM = DECAS_MODEL_MAX_M;
+constexpr int kCoreMaxM = DECAS_CORE_MAX_M;
+constexpr std::int64_t kCoordLimit = std::int64_t{1} << DECAS_COORD_LIMIT_LOG2;
+constexpr int kLoadWordBits = DECAS_LOAD_WORD_BITS;
+
+enum class Mode { Exact = DECAS_MODE_EXACT, Paper = DECAS_MODE_PAPER };
+
+const char* mode_name(Mode mode);
+Mode parse_mode(const char* text);  // throws InputError
+
+}  // namespace decas

@@ -1,0 +1,45 @@
+// setup.hpp -- the load-time set-up of a segment (the host library's part, docs/algorithm.md
+// 4.3 and 4.6): the velocity rule, exact mode's initial forward differences, paper mode's
+// initial integrands.
+//
+// Errors: make_exact_setup and make_paper_setup throw std::invalid_argument when m or the scale
+// degree is outside its range (a bug of the caller). velocity_m throws nothing.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "decas/kernel/defs.hpp"
+#include "decas/kernel/path.hpp"
+#include "decas/kernel/wide_int.hpp"
+
+namespace decas {
+
+using StepVector = std::array<std::int8_t, kMaxAxes>;  // -1, 0 or +1 per axis
+
+// Smallest m >= 1 that satisfies the velocity rule d * max|P_{k+1} - P_k| <= 2^m on every axis
+// (docs/algorithm.md 4.3). Sufficient for both modes' one-step-per-iteration guarantee in exact
+// mode; paper mode starts its search from it.
+int velocity_m(const Segment& segment);
+
+// Exact-mode set-up values (host library): D_t(0) for t = 0..degree, per axis.
+struct ExactSetup {
+    int degree = 0;
+    int m = 0;
+    int scale_degree = 0;  // N >= degree; binary point s = N * m
+    std::vector<std::vector<WideInt>> diffs;  // [axis][t], t = 0..degree
+    int binary_point() const { return scale_degree * m; }
+};
+ExactSetup make_exact_setup(const Segment& segment, int m, int scale_degree);
+
+// Paper-mode initial integrands Y_k^r(0) = r (P_{k+1} - P_k), per axis.
+struct PaperSetup {
+    int degree = 0;
+    int m = 0;
+    // integrand[axis][r-1][k], r = 1..degree, k = 0..degree-r
+    std::vector<std::vector<std::vector<std::int64_t>>> integrand;
+};
+PaperSetup make_paper_setup(const Segment& segment, int m);
+
+}  // namespace decas

@@ -1,0 +1,80 @@
+// core_config.cpp -- RTL core parameters, derived widths, and the segment image.
+#include "decas/kernel/core_config.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "decas/kernel/cascade.hpp"
+
+namespace decas {
+
+int CoreConfig::words_per_segment() const {
+    if (mode == Mode::Exact) return 1 + axes * (degree + 1) * words_for(diff_width());
+    return 1 + axes * integrators_per_axis() * words_for(paper_integrand_width());
+}
+
+void CoreConfig::validate() const {
+    if (degree < 1 || degree > kMaxDegree) throw std::invalid_argument("core DEGREE must be 1.." + std::to_string(kMaxDegree));
+    if (axes < 1 || axes > kMaxAxes) throw std::invalid_argument("core AXES must be 1.." + std::to_string(kMaxAxes));
+    if (m_max < kMinM || m_max > kCoreMaxM) throw std::invalid_argument("core M_MAX must be 1.." + std::to_string(kCoreMaxM));
+}
+
+std::uint32_t image_header(int m, int degree, std::uint32_t tag) {
+    const auto field = [](std::uint32_t value, int lsb, int bits) {
+        return (value & ((std::uint32_t{1} << bits) - 1)) << lsb;
+    };
+    return field(static_cast<std::uint32_t>(m), DECAS_HDR_M_LSB, DECAS_HDR_M_BITS) |
+           field(static_cast<std::uint32_t>(degree), DECAS_HDR_DEGREE_LSB, DECAS_HDR_DEGREE_BITS) |
+           field(tag, DECAS_HDR_TAG_LSB, DECAS_HDR_TAG_BITS);
+}
+
+namespace {
+
+// Appends `value` modulo 2^(32 * count) as `count` little-endian 32-bit words.
+void append_words(std::vector<std::uint32_t>& image, const WideInt& value, int count) {
+    const auto& limbs = value.limbs();
+    for (int w = 0; w < count; ++w) {
+        const std::uint64_t limb = limbs[w / 2];
+        image.push_back(static_cast<std::uint32_t>(w % 2 == 0 ? limb : limb >> 32));
+    }
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> make_load_image(const Segment& segment, int m, std::uint32_t tag,
+                                           const CoreConfig& core) {
+    core.validate();
+    const int d = segment.degree();
+    const int segment_axes = static_cast<int>(segment.points.front().size());
+    if (d > core.degree || segment_axes > core.axes || m > core.m_max || m < kMinM) {
+        throw std::invalid_argument("segment (degree " + std::to_string(d) + ", " + std::to_string(segment_axes) +
+                                    " axes, m " + std::to_string(m) + ") does not fit the core");
+    }
+    std::vector<std::uint32_t> image;
+    image.reserve(static_cast<std::size_t>(core.words_per_segment()));
+    image.push_back(image_header(m, d, tag));
+    if (core.mode == Mode::Exact) {
+        const ExactSetup setup = make_exact_setup(segment, m, core.degree);
+        const int words = CoreConfig::words_for(core.diff_width());
+        for (int a = 0; a < core.axes; ++a) {
+            for (int t = 0; t <= core.degree; ++t) {
+                const WideInt value = (a < segment_axes && t <= d) ? setup.diffs[a][t] : WideInt(0);
+                append_words(image, value, words);
+            }
+        }
+    } else {
+        const PaperSetup setup = make_paper_setup(segment, m);
+        const int words = CoreConfig::words_for(core.paper_integrand_width());
+        for (int a = 0; a < core.axes; ++a) {
+            for (int r = 1; r <= core.degree; ++r) {
+                for (int k = 0; k + r <= core.degree; ++k) {
+                    const bool used = a < segment_axes && r <= d && k + r <= d;
+                    append_words(image, WideInt(used ? setup.integrand[a][r - 1][k] : 0), words);
+                }
+            }
+        }
+    }
+    return image;
+}
+
+}  // namespace decas

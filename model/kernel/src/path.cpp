@@ -1,0 +1,71 @@
+// path.cpp -- the rules of a decas path (kernel/path.hpp): axes, arity, integer range,
+// continuity, degree limits.
+#include "decas/kernel/path.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "decas/kernel/defs.hpp"
+#include "decas/kernel/errors.hpp"
+
+namespace decas {
+
+namespace {
+
+std::string segment_prefix(const std::string& source, std::size_t index) {
+    return source + ": segment " + std::to_string(index) + ": ";
+}
+
+}  // namespace
+
+int Path::max_degree() const {
+    int degree = 0;
+    for (const auto& s : segments) degree = std::max(degree, s.degree());
+    return degree;
+}
+
+void validate_path(const Path& path, const std::string& source) {
+    const int axes = path.axis_count();
+    if (axes < 1 || axes > kMaxAxes) {
+        throw InputError(source + ": axes: " + std::to_string(axes) + " axes given, 1 to " + std::to_string(kMaxAxes) +
+                         " allowed");
+    }
+    std::set<std::string> names;
+    for (const auto& name : path.axes) {
+        if (name.empty()) throw InputError(source + ": axes: an axis name is empty");
+        if (!names.insert(name).second) throw InputError(source + ": axes: axis '" + name + "' appears twice");
+    }
+    if (path.segments.empty()) throw InputError(source + ": segments: at least one segment is required");
+    for (std::size_t i = 0; i < path.segments.size(); ++i) {
+        const Segment& segment = path.segments[i];
+        const std::string where = segment_prefix(source, i);
+        if (segment.points.size() < 2) {
+            throw InputError(where + "a segment needs at least 2 points, got " + std::to_string(segment.points.size()));
+        }
+        if (segment.degree() > kMaxDegree) {
+            throw InputError(where + "degree " + std::to_string(segment.degree()) + " exceeds the limit of " +
+                             std::to_string(kMaxDegree) + " (" + std::to_string(kMaxDegree + 1) + " points)");
+        }
+        for (std::size_t k = 0; k < segment.points.size(); ++k) {
+            const Point& point = segment.points[k];
+            const std::string at = where + "point " + std::to_string(k) + ": ";
+            if (static_cast<int>(point.size()) != axes) {
+                throw InputError(at + "expected " + std::to_string(axes) + " coordinates (one per axis), got " +
+                                 std::to_string(point.size()));
+            }
+            for (auto c : point) {
+                if (c > kCoordLimit || c < -kCoordLimit) {
+                    throw InputError(at + "coordinate " + std::to_string(c) + " is out of range (|c| <= " +
+                                     std::to_string(kCoordLimit) + ")");
+                }
+            }
+        }
+        if (segment.feed && !(*segment.feed > 0)) throw InputError(where + "feed must be a positive number");
+        if (i > 0 && segment.points.front() != path.segments[i - 1].points.back()) {
+            throw InputError(where + "does not start where segment " + std::to_string(i - 1) +
+                             " ends (each segment must start at the previous segment's last point)");
+        }
+    }
+}
+
+}  // namespace decas

@@ -1,0 +1,64 @@
+// plan.cpp -- the choice of m per segment (plan.hpp, docs/algorithm.md 4.3).
+#include "decas/kernel/plan.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "decas/kernel/cascade.hpp"
+#include "decas/kernel/errors.hpp"
+
+namespace decas {
+
+bool paper_runs_clean(const Segment& segment, int m) {
+    auto cascade = make_paper_cascade(make_paper_setup(segment, m));
+    while (!cascade->done() && !cascade->overflowed()) cascade->step();
+    return !cascade->overflowed();
+}
+
+std::string m_problem(const Segment& segment, Mode mode, int m) {
+    const int lower = velocity_m(segment);
+    if (m > kModelMaxM) return "m = " + std::to_string(m) + " exceeds the model's limit of " + std::to_string(kModelMaxM);
+    if (m < lower) {
+        return "m = " + std::to_string(m) +
+               " is too small: the velocity rule (degree * longest control leg <= 2^m) needs m >= " + std::to_string(lower);
+    }
+    if (mode == Mode::Paper && !paper_runs_clean(segment, m)) {
+        return "m = " + std::to_string(m) + " is too small for paper mode: an integrand exceeds 2^m during the run";
+    }
+    return "";
+}
+
+std::optional<int> smallest_valid_m(const Segment& segment, Mode mode, int max_m, int paper_search) {
+    const int lower = velocity_m(segment);
+    if (mode == Mode::Exact) return lower <= max_m ? std::optional<int>(lower) : std::nullopt;
+    const int last = std::min(max_m, lower + paper_search);
+    for (int m = lower; m <= last; ++m) {
+        if (paper_runs_clean(segment, m)) return m;
+    }
+    return std::nullopt;
+}
+
+int choose_m(const Segment& segment, Mode mode, int requested, int segment_index) {
+    const std::string where = "segment " + std::to_string(segment_index) + ": ";
+    if (requested > 0) {
+        const std::string problem = m_problem(segment, mode, requested);
+        if (!problem.empty()) throw InputError(where + problem);
+        return requested;
+    }
+    const std::optional<int> m = smallest_valid_m(segment, mode);
+    if (!m) {
+        throw InputError(where + "no m up to " + std::to_string(kModelMaxM) + " keeps the paper-mode integrands in range");
+    }
+    return *m;
+}
+
+std::vector<int> plan_path(const Path& path, Mode mode, int requested_m) {
+    std::vector<int> ms;
+    ms.reserve(path.segments.size());
+    for (std::size_t i = 0; i < path.segments.size(); ++i) {
+        ms.push_back(choose_m(path.segments[i], mode, requested_m, static_cast<int>(i)));
+    }
+    return ms;
+}
+
+}  // namespace decas

@@ -1,0 +1,93 @@
+// setup.cpp -- load-time set-up of a segment (the host library's part, docs/algorithm.md 4.6):
+// exact mode's initial forward differences, paper mode's initial integrands, the velocity rule.
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "decas/kernel/setup.hpp"
+
+namespace decas {
+
+namespace {
+
+std::int64_t binomial(int n, int k) {
+    std::int64_t result = 1;
+    for (int i = 1; i <= k; ++i) result = result * (n - k + i) / i;
+    return result;
+}
+
+std::int64_t max_leg(const Segment& segment) {
+    std::int64_t leg = 0;
+    for (std::size_t k = 0; k + 1 < segment.points.size(); ++k) {
+        for (std::size_t a = 0; a < segment.points[k].size(); ++a) {
+            const std::int64_t diff = segment.points[k + 1][a] - segment.points[k][a];
+            leg = std::max(leg, diff < 0 ? -diff : diff);
+        }
+    }
+    return leg;
+}
+
+}  // namespace
+
+int velocity_m(const Segment& segment) {
+    const std::int64_t need = static_cast<std::int64_t>(segment.degree()) * max_leg(segment);
+    int m = kMinM;
+    while ((std::int64_t{1} << m) < need) ++m;
+    return m;
+}
+
+ExactSetup make_exact_setup(const Segment& segment, int m, int scale_degree) {
+    const int d = segment.degree();
+    if (scale_degree < d) throw std::invalid_argument("make_exact_setup: scale degree below segment degree");
+    if (m < kMinM || m > kModelMaxM) throw std::invalid_argument("make_exact_setup: m out of range");
+    ExactSetup setup;
+    setup.degree = d;
+    setup.m = m;
+    setup.scale_degree = scale_degree;
+    const int s = scale_degree * m;
+    const WideInt half = WideInt::power_of_two(s - 1);
+    const std::size_t axes = segment.points.front().size();
+    setup.diffs.assign(axes, {});
+    for (std::size_t a = 0; a < axes; ++a) {
+        // X(i) = 2^(s - d m) sum_k C(d,k) i^k (2^m - i)^(d-k) P_k + 2^(s-1), for i = 0..d.
+        std::vector<WideInt> values;
+        for (int i = 0; i <= d; ++i) {
+            WideInt sum;
+            for (int k = 0; k <= d; ++k) {
+                WideInt term(binomial(d, k) * segment.points[k][a]);
+                for (int e = 0; e < k; ++e) term = term * i;
+                for (int e = 0; e < d - k; ++e) term = term * ((std::int64_t{1} << m) - i);
+                sum += term;
+            }
+            values.push_back(sum.shifted_left(s - d * m) + half);
+        }
+        // D_t(0) = Delta^t X(0): difference the table in place, keeping the first entry each time.
+        std::vector<WideInt>& diffs = setup.diffs[a];
+        for (int t = 0; t <= d; ++t) {
+            diffs.push_back(values[0]);
+            for (int i = 0; i + 1 < static_cast<int>(values.size()); ++i) values[i] = values[i + 1] - values[i];
+            values.pop_back();
+        }
+    }
+    return setup;
+}
+
+PaperSetup make_paper_setup(const Segment& segment, int m) {
+    const int d = segment.degree();
+    if (m < kMinM || m > kModelMaxM) throw std::invalid_argument("make_paper_setup: m out of range");
+    PaperSetup setup;
+    setup.degree = d;
+    setup.m = m;
+    const std::size_t axes = segment.points.front().size();
+    setup.integrand.assign(axes, {});
+    for (std::size_t a = 0; a < axes; ++a) {
+        for (int r = 1; r <= d; ++r) {
+            std::vector<std::int64_t> level;
+            for (int k = 0; k + r <= d; ++k) level.push_back(r * (segment.points[k + 1][a] - segment.points[k][a]));
+            setup.integrand[a].push_back(level);
+        }
+    }
+    return setup;
+}
+
+}  // namespace decas

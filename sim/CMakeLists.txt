@@ -1,0 +1,141 @@
+# decas_sim: the simulation layer, everything that runs the RTL as a product (README.md in this
+# folder): the verilated cores (one library each), their registry, the Dut interface and its
+# Harness<V>, waveform tracing, and the verilator backend of `decas run --backend verilator`.
+# The lockstep testbenches that use it are in tests/lockstep; nothing here is test code.
+#
+# Every parameter set of DECAS_VCORE_SETS is verilated once per mode into a library target
+# decas_vcore_d<DEGREE>_a<AXES>_<mode>; the backend and the lockstep tests reuse them. The
+# Verilator runtime (verilated.cpp, tracing) is compiled once, in runtime/.
+
+if(NOT DECAS_WITH_VERILATOR)
+  message(STATUS "decas: DECAS_WITH_VERILATOR=OFF: no simulation layer, no verilator backend")
+  return()
+endif()
+if(NOT verilator_FOUND)  # found by the top-level CMakeLists.txt
+  message(STATUS "decas: Verilator not found: no simulation layer, no verilator backend")
+  return()
+endif()
+
+set(DECAS_VCORE_SETS "1,2;3,3;5,2;7,3;3,6" CACHE STRING
+    "DEGREE,AXES pairs verilated for the verilator backend and the tests (each in exact and paper mode)")
+set(DECAS_VCORE_M_MAX 20 CACHE STRING "M_MAX parameter of the verilated cores")
+set(DECAS_VERILATOR_TRACE VCD CACHE STRING "Waveform format the cores are verilated with: VCD, FST or OFF")
+set_property(CACHE DECAS_VERILATOR_TRACE PROPERTY STRINGS VCD FST OFF)
+
+set(DECAS_RTL_DIR ${PROJECT_SOURCE_DIR}/rtl)
+
+# Compile-time settings shared by every translation unit that sees a Verilated class or Dut.
+add_library(decas_sim_config INTERFACE)
+target_include_directories(decas_sim_config INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set(decas_trace_option)
+if(DECAS_VERILATOR_TRACE STREQUAL "VCD")
+  target_compile_definitions(decas_sim_config INTERFACE DECAS_SIM_TRACE_VCD)
+  set(decas_trace_option TRACE)
+elseif(DECAS_VERILATOR_TRACE STREQUAL "FST")
+  target_compile_definitions(decas_sim_config INTERFACE DECAS_SIM_TRACE_FST)
+  set(decas_trace_option TRACE_FST)
+endif()
+
+add_subdirectory(runtime)
+
+# Verilator options: full lint (-Wall) on the RTL; the RTL engineer keeps it warning-free.
+set(DECAS_VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
+    --top-module decas_core)
+set(DECAS_VERILATOR_ARGS ${DECAS_VERILATOR_ARGS} PARENT_SCOPE)
+set(DECAS_VCORE_M_MAX ${DECAS_VCORE_M_MAX} PARENT_SCOPE)
+
+set(decas_vcore_names)
+set(decas_vcore_entries)
+set(decas_vcore_decls)
+foreach(pair IN LISTS DECAS_VCORE_SETS)
+  string(REPLACE "," ";" pair_list "${pair}")
+  list(GET pair_list 0 degree)
+  list(GET pair_list 1 axes)
+  foreach(mode_name IN LISTS DECAS_MODE_NAMES)
+    set(mode_value ${DECAS_MODE_VALUE_${mode_name}})
+    set(name d${degree}_a${axes}_${mode_name})
+    set(gparams -GDEGREE=${degree} -GAXES=${axes} -GM_MAX=${DECAS_VCORE_M_MAX} -GMODE=${mode_value})
+    # Lint first, so that an RTL that does not verilate does not break the configure step of
+    # the whole project: the core is left out and a failing test shows Verilator's output.
+    execute_process(
+      COMMAND ${VERILATOR_BIN} --lint-only ${DECAS_VERILATOR_ARGS} ${gparams} ${DECAS_RTL_DIR}/decas_core.v
+      RESULT_VARIABLE lint_rc OUTPUT_VARIABLE lint_out ERROR_VARIABLE lint_out)
+    if(lint_rc)
+      message(WARNING "decas: Verilator rejects decas_core with ${gparams}; core ${name} left out:\n${lint_out}")
+      if(BUILD_TESTING)
+        add_test(NAME sim.verilate.${name}
+                 COMMAND ${VERILATOR_BIN} --lint-only ${DECAS_VERILATOR_ARGS} ${gparams} ${DECAS_RTL_DIR}/decas_core.v)
+      endif()
+      continue()
+    endif()
+
+    set(VPREFIX Vdecas_core_${name})
+    set(VNAME ${name})
+    set(VDEGREE ${degree})
+    set(VAXES ${axes})
+    set(VMMAX ${DECAS_VCORE_M_MAX})
+    set(VMODE ${mode_value})
+    set(VDESC "DEGREE=${degree} AXES=${axes} M_MAX=${DECAS_VCORE_M_MAX} MODE=${mode_value}")
+    configure_file(src/core_factory.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/factory_${name}.cpp @ONLY)
+
+    add_library(decas_vcore_${name} STATIC ${CMAKE_CURRENT_BINARY_DIR}/factory_${name}.cpp)
+    verilate(decas_vcore_${name} ${decas_trace_option}
+      PREFIX ${VPREFIX}
+      SOURCES ${DECAS_RTL_DIR}/decas_core.v
+      VERILATOR_ARGS ${DECAS_VERILATOR_ARGS} ${gparams}
+      OPT_SLOW -O1)  # construction and trace set-up: run once, compile fast
+    target_link_libraries(decas_vcore_${name} PUBLIC decas_sim_config decas_verilated_runtime decas_kernel)
+    set_target_properties(decas_vcore_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    list(APPEND decas_vcore_names ${name})
+    # Registry entries, sorted below by this key: degree, axes, mode.
+    math(EXPR sort_key "100000 + ${degree} * 1000 + ${axes} * 10 + ${mode_value}")
+    list(APPEND decas_vcore_entries
+      "${sort_key}|    {\"${name}\", CoreParams{${degree}, ${axes}, ${DECAS_VCORE_M_MAX}, static_cast<Mode>(${mode_value})}, &make_core_${name}},")
+    list(APPEND decas_vcore_decls "std::unique_ptr<Dut> make_core_${name}()")
+  endforeach()
+endforeach()
+
+# The runtime sources verilate() adds to every core are compiled once, in runtime/.
+set_source_files_properties(${DECAS_VERILATOR_RUNTIME_SOURCES} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                            PROPERTIES HEADER_FILE_ONLY ON)
+
+if(NOT decas_vcore_names)
+  message(WARNING "decas: no decas_core parameter set verilates; the verilator backend is not built")
+  return()
+endif()
+
+list(SORT decas_vcore_entries)
+set(registry_entries "")
+foreach(entry IN LISTS decas_vcore_entries)
+  string(REGEX REPLACE "^[0-9]+\\|" "" entry "${entry}")
+  string(APPEND registry_entries "${entry}\n")
+endforeach()
+list(JOIN decas_vcore_decls ";\n" registry_decls)
+string(APPEND registry_decls ";")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/cores_registry.cpp CONTENT [=[
+// Generated by sim/CMakeLists.txt. Do not edit.
+#include "decas/sim/cores.hpp"
+
+namespace decas::sim {
+
+@registry_decls@
+
+const std::vector<CoreInfo>& verilated_cores() {
+    static const std::vector<CoreInfo> cores = {
+@registry_entries@    };
+    return cores;
+}
+
+}  // namespace decas::sim
+]=] @ONLY)
+
+# decas_sim: the registry of verilated cores, every core, tracing, and the verilator backend.
+add_library(decas_sim STATIC src/cores.cpp src/trace.cpp src/verilator_backend.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/cores_registry.cpp)
+add_library(decas::sim ALIAS decas_sim)
+target_link_libraries(decas_sim PUBLIC decas_sim_config decas_kernel)
+foreach(name IN LISTS decas_vcore_names)
+  target_link_libraries(decas_sim PUBLIC decas_vcore_${name})
+endforeach()
+target_compile_options(decas_sim PRIVATE -Wall -Wextra)
+set_target_properties(decas_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,88 @@
+// dut.hpp -- the pins of decas_core as seen by the testbenches, and the abstract device under
+// test. Harness<V> (harness.hpp) implements Dut for one Verilated class; the lockstep engine,
+// the soak, and the verilator backend work on Dut& so that they are compiled once, not once
+// per parameter set.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "decas/kernel/core_config.hpp"
+#include "decas/kernel/defs.hpp"
+
+namespace decas::sim {
+
+// The parameters a Verilated core was built with (the -G values of its verilate() call).
+struct CoreParams {
+    int degree = 3;
+    int axes = 3;
+    int m_max = 20;
+    Mode mode = Mode::Exact;
+};
+
+// The model's view of the same core (widths, words per segment, load image).
+inline CoreConfig to_config(const CoreParams& params) {
+    CoreConfig c;
+    c.degree = params.degree;
+    c.axes = params.axes;
+    c.m_max = params.m_max;
+    c.mode = params.mode;
+    return c;
+}
+
+// Inputs of decas_core, applied before a rising edge (i_clk is the harness's business).
+struct DutInputs {
+    bool reset = false;
+    bool ld_valid = false;
+    std::uint32_t ld_data = 0;
+    bool ce = false;
+};
+
+// Outputs of decas_core. The registered ones (tick .. fault) describe the last edge;
+// ld_ready, busy and pending are the values before the next edge.
+struct DutOutputs {
+    bool ld_ready = false;
+    bool tick = false;
+    std::uint32_t step = 0;  // bit a: axis a stepped
+    std::uint32_t dir = 0;   // bit a: axis a stepped in the negative direction
+    std::uint32_t tag = 0;
+    bool seg_last = false;
+    bool busy = false;
+    bool pending = false;
+    bool fault = false;
+};
+
+class Dut {
+public:
+    virtual ~Dut() = default;
+    virtual const CoreParams& params() const = 0;
+    virtual const std::string& name() const = 0;
+    // Words of one segment image as the RTL counts them (its public localparam
+    // WORDS_PER_SEGMENT), or -1 when the RTL does not expose it.
+    virtual int rtl_words_per_segment() const = 0;
+
+    virtual void set_inputs(const DutInputs& inputs) = 0;
+    virtual void eval() = 0;               // settle combinational outputs (clock low)
+    virtual void tick() = 0;               // one full clock: rising edge, then falling edge
+    virtual DutOutputs outputs() const = 0;
+    // Holds i_reset high (all other inputs low) for `cycles` clocks, then releases it.
+    virtual void reset(int cycles = 2) = 0;
+    virtual std::uint64_t cycles() const = 0;  // rising edges so far
+
+    // Waveform tracing (VCD or FST, as the cores were verilated; see trace_extension()).
+    // open_trace returns false when the cores were built without tracing.
+    virtual bool open_trace(const std::string& filename) = 0;
+    virtual void flush_trace() = 0;
+    virtual void close_trace() = 0;
+    virtual bool tracing() const = 0;
+};
+
+// ".vcd", ".fst", or "" when the cores were verilated without tracing.
+const char* trace_extension();
+
+// The trace file named by the environment variable DECAS_TRACE, with "{name}" replaced by
+// `name` (so that concurrent tests do not write the same file), or "" when it is not set.
+std::string trace_file_from_env(const std::string& name);
+
+}  // namespace decas::sim

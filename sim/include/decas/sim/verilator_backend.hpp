@@ -1,0 +1,27 @@
+// verilator_backend.hpp -- `decas run --backend verilator`: the whole path through a Verilated
+// decas_core (target decas_verilator_backend, verilator_tb/).
+#pragma once
+
+#include <string>
+
+#include "decas/kernel/path.hpp"
+#include "decas/kernel/run.hpp"
+
+namespace decas::verilator_backend {
+
+// Runs `path` on the smallest verilated parameter set (by DEGREE, then AXES) of the mode that
+// holds the path's degree and axes with M_MAX >= every segment's m (the m plan is
+// decas::plan_path's). i_ce is high every clock and the images are loaded back to back.
+// The result (segments, steps, ticks = iterations = o_tick pulses) equals decas::run_path's
+// for the same options. Throws InputError when no verilated core fits (the message lists the
+// available ones) or the m plan fails, std::runtime_error if the core misbehaves (o_fault,
+// wrong tag, a stall). With DECAS_TRACE=<file> in the environment the run is traced.
+RunResult run_path(const Path& path, const RunOptions& options);
+
+// The name of the core run_path would use (e.g. "d3_a3_exact"); throws like run_path.
+std::string select_core(const Path& path, const RunOptions& options);
+
+// "(DEGREE, AXES) = (1, 2), (3, 3), ... M_MAX 20, exact and paper".
+std::string available_cores();
+
+}  // namespace decas::verilator_backend

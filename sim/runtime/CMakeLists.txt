@@ -1,0 +1,30 @@
+# The Verilator runtime, compiled once for every --cc core of sim/ (verilate() would
+# compile it into each core library; the parent directory marks those copies header-only).
+set(rt ${VERILATOR_ROOT}/include)
+set(DECAS_VERILATOR_RUNTIME_SOURCES ${rt}/verilated.cpp ${rt}/verilated_dpi.cpp ${rt}/verilated_threads.cpp
+    ${rt}/verilated_vcd_c.cpp ${rt}/verilated_fst_c.cpp)
+set(DECAS_VERILATOR_RUNTIME_SOURCES ${DECAS_VERILATOR_RUNTIME_SOURCES} PARENT_SCOPE)
+
+set(sources ${rt}/verilated.cpp ${rt}/verilated_dpi.cpp ${rt}/verilated_threads.cpp)
+set(trace_vcd 0)
+set(trace_fst 0)
+if(DECAS_VERILATOR_TRACE STREQUAL "VCD")
+  list(APPEND sources ${rt}/verilated_vcd_c.cpp)
+  set(trace_vcd 1)
+elseif(DECAS_VERILATOR_TRACE STREQUAL "FST")
+  list(APPEND sources ${rt}/verilated_fst_c.cpp)
+  set(trace_fst 1)
+endif()
+add_library(decas_verilated_runtime STATIC ${sources})
+target_include_directories(decas_verilated_runtime PUBLIC ${rt} ${rt}/vltstd)
+math(EXPR trace_any "${trace_vcd} + ${trace_fst}")
+target_compile_definitions(decas_verilated_runtime PRIVATE VM_COVERAGE=0 VM_SC=0 VM_TRACE=${trace_any}
+                           VM_TRACE_VCD=${trace_vcd} VM_TRACE_FST=${trace_fst})
+target_compile_options(decas_verilated_runtime PRIVATE ${VERILATOR_CFLAGS})
+set_target_properties(decas_verilated_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
+find_package(Threads REQUIRED)
+target_link_libraries(decas_verilated_runtime PUBLIC Threads::Threads)
+if(trace_fst)
+  find_package(ZLIB REQUIRED)
+  target_link_libraries(decas_verilated_runtime PUBLIC ZLIB::ZLIB)
+endif()

@@ -1,0 +1,160 @@
+// verilator_backend.cpp -- the decas command's verilator backend (see verilator_backend.hpp).
+#include "decas/sim/verilator_backend.hpp"
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "decas/kernel/core_config.hpp"
+#include "decas/kernel/plan.hpp"
+#include "decas/kernel/errors.hpp"
+#include "decas/sim/cores.hpp"
+
+namespace decas::verilator_backend {
+
+namespace {
+
+const sim::CoreInfo& choose(const Path& path, Mode mode, const std::vector<int>& ms) {
+    const int degree = path.max_degree();
+    const int axes = path.axis_count();
+    const int m = ms.empty() ? 1 : *std::max_element(ms.begin(), ms.end());
+    const sim::CoreInfo* best = nullptr;
+    for (const sim::CoreInfo& core : sim::verilated_cores()) {
+        const sim::CoreParams& p = core.params;
+        if (p.mode != mode || p.degree < degree || p.axes < axes || p.m_max < m) continue;
+        if (best == nullptr || std::pair(p.degree, p.axes) < std::pair(best->params.degree, best->params.axes)) best = &core;
+    }
+    if (best == nullptr) {
+        throw InputError("--backend verilator: no verilated core holds degree " + std::to_string(degree) + " with " +
+                         std::to_string(axes) + " axes and m " + std::to_string(m) + " in " + mode_name(mode) +
+                         " mode; available: " + available_cores());
+    }
+    return *best;
+}
+
+}  // namespace
+
+std::string available_cores() {
+    std::set<std::pair<int, int>> sets;
+    std::set<int> m_max;
+    std::set<std::string> modes;
+    for (const sim::CoreInfo& core : sim::verilated_cores()) {
+        sets.insert({core.params.degree, core.params.axes});
+        m_max.insert(core.params.m_max);
+        modes.insert(mode_name(core.params.mode));
+    }
+    std::ostringstream out;
+    out << "(DEGREE, AXES) =";
+    bool first = true;
+    for (const auto& [d, a] : sets) {
+        out << (first ? " " : ", ") << "(" << d << ", " << a << ")";
+        first = false;
+    }
+    out << "; M_MAX";
+    for (int m : m_max) out << " " << m;
+    out << "; modes";
+    for (const auto& m : modes) out << " " << m;
+    return out.str();
+}
+
+std::string select_core(const Path& path, const RunOptions& options) {
+    return choose(path, options.mode, plan_path(path, options.mode, options.m)).name;
+}
+
+RunResult run_path(const Path& path, const RunOptions& options) {
+    const std::vector<int> ms = plan_path(path, options.mode, options.m);
+    const sim::CoreInfo& info = choose(path, options.mode, ms);
+    const CoreConfig config = info.config();
+
+    RunResult result;
+    result.mode = options.mode;
+    result.segments = segment_timings(path, ms);
+    if (path.segments.empty()) return result;
+
+    std::unique_ptr<sim::Dut> dut = info.make();
+    const std::string trace = sim::trace_file_from_env("decas_" + info.name);
+    if (!trace.empty() && !dut->open_trace(trace)) {
+        throw std::runtime_error("DECAS_TRACE is set but the verilated cores were built without tracing");
+    }
+    dut->reset(2);
+
+    const std::size_t count = path.segments.size();
+    std::size_t loading = 0;      // segment whose image is being sent
+    std::size_t word = 0;
+    std::vector<std::uint32_t> image = make_load_image(path.segments[0], ms[0], 0, config);
+    std::size_t running = 0;      // segment of the next o_tick
+    std::uint64_t tick = 0;
+    std::uint64_t idle_clocks = 0;
+    const auto axes = static_cast<int>(path.axis_count());
+
+    while (running < count) {
+        sim::DutInputs in;
+        in.ce = true;
+        in.ld_valid = loading < count;
+        in.ld_data = in.ld_valid ? image[word] : 0;
+        dut->set_inputs(in);
+        dut->eval();
+        const bool accepted = in.ld_valid && dut->outputs().ld_ready;
+        dut->tick();
+        const sim::DutOutputs out = dut->outputs();
+        if (accepted && ++word == image.size()) {
+            word = 0;
+            if (++loading < count) {
+                image = make_load_image(path.segments[loading], ms[loading],
+                                        static_cast<std::uint32_t>(loading & 0xFFFFU), config);
+            }
+        }
+        if (out.fault) {
+            dut->flush_trace();
+            throw std::runtime_error("verilated core " + info.name + " raised o_fault in segment " +
+                                     std::to_string(running) + " at tick " + std::to_string(tick));
+        }
+        if (!out.tick) {
+            if (++idle_clocks > 4 * static_cast<std::uint64_t>(config.words_per_segment()) + 16) {
+                dut->flush_trace();
+                throw std::runtime_error("verilated core " + info.name + " stalled before segment " +
+                                         std::to_string(running));
+            }
+            continue;
+        }
+        idle_clocks = 0;
+        if (out.tag != (running & 0xFFFFU)) {
+            dut->flush_trace();
+            throw std::runtime_error("verilated core " + info.name + ": o_tag " + std::to_string(out.tag) +
+                                     " at tick " + std::to_string(tick) + ", expected segment " +
+                                     std::to_string(running));
+        }
+        if ((out.step >> axes) != 0) {
+            dut->flush_trace();
+            throw std::runtime_error("verilated core " + info.name + " stepped an axis the path does not have at tick " +
+                                     std::to_string(tick));
+        }
+        if (out.step != 0) {
+            StepRecord record;
+            record.tick = tick;
+            record.segment = static_cast<int>(running);
+            for (int a = 0; a < axes; ++a) {
+                if ((out.step >> a) & 1U) record.step[a] = ((out.dir >> a) & 1U) ? -1 : 1;
+            }
+            result.steps.push_back(record);
+        }
+        ++tick;
+        if (out.seg_last) {
+            const SegmentTiming& timing = result.segments[running];
+            if (tick != timing.first_tick + timing.iterations) {
+                dut->flush_trace();
+                throw std::runtime_error("verilated core " + info.name + ": segment " + std::to_string(running) +
+                                         " ended after " + std::to_string(tick - timing.first_tick) +
+                                         " iterations, expected " + std::to_string(timing.iterations));
+            }
+            ++running;
+        }
+    }
+    dut->close_trace();
+    result.total_iterations = tick;
+    return result;
+}
+
+}  // namespace decas::verilator_backend

@@ -1,0 +1,14 @@
+# The decas command end to end (GoogleTest driving the binary), and the layering checks.
+add_executable(decas_cli_tests test_cli.cpp)
+target_link_libraries(decas_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(decas_cli_tests PRIVATE
+  DECAS_BINARY="$<TARGET_FILE:decas>" DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
+add_dependencies(decas_cli_tests decas)
+gtest_discover_tests(decas_cli_tests DISCOVERY_MODE PRE_TEST)
+
+# Layering: the shipped command links no test code (no symbol of the lockstep benches, of
+# GoogleTest or of the test support library), and no kernel header includes a higher layer.
+add_test(NAME layering.command_links_no_test_code
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_test_symbols $<TARGET_FILE:decas>)
+add_test(NAME layering.includes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_includes ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,63 @@
+# Importer tests: unit tests of G-code, SVG, text and NURBS, and the command on the import examples.
+# Unit tests (GoogleTest).
+include(GoogleTest)
+add_executable(decas_import_tests
+  test_util.cpp
+  test_gcode.cpp
+  test_svg.cpp
+  test_text.cpp
+  test_nurbs.cpp
+)
+target_link_libraries(decas_import_tests PRIVATE decas_import decas_analysis decas_formats GTest::gtest_main)
+target_compile_definitions(decas_import_tests PRIVATE
+  DECAS_TEST_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
+  DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
+gtest_discover_tests(decas_import_tests DISCOVERY_MODE PRE_TEST)
+
+# End-to-end: the decas command on every import example (run, and convert + run of the result).
+# The decas target is defined later (apps/decas); generator expressions resolve at generate time.
+set(decas_import_examples
+  gcode/shapes.ngc
+  svg/drawing.svg
+  text/hello.json
+)
+foreach(example IN LISTS decas_import_examples)
+  string(MAKE_C_IDENTIFIER "${example}" example_id)
+  set(example_out ${CMAKE_CURRENT_BINARY_DIR}/example_runs/${example_id})
+  add_test(NAME import.example.run.${example_id}
+    COMMAND $<TARGET_FILE:decas> run ${DECAS_EXAMPLES_DIR}/${example} --quiet
+        --steps ${example_out}.steps.txt --report ${example_out}.report.json
+        --plot ${example_out}.plot.svg)
+  add_test(NAME import.example.convert.${example_id}
+    COMMAND $<TARGET_FILE:decas> convert ${DECAS_EXAMPLES_DIR}/${example} -o ${example_out}.path.json)
+endforeach()
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/example_runs)
+
+# The command line: `decas text`, a convert round trip, exit status 2 on bad input with a
+# file:line:column message, and no output file left behind.
+set(cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${cli_dir})
+file(WRITE ${cli_dir}/bad.ngc "G0 X1\nG1 X2 E1000\n")
+file(WRITE ${cli_dir}/bad.svg "<svg>\n<path d=\"M0 0 L1 1\">\n</svg>\n")
+add_test(NAME import.cli.text
+  COMMAND $<TARGET_FILE:decas> text "Hi" --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
+    --height 1000 --lift 100 -o ${cli_dir}/hi.json)
+add_test(NAME import.cli.text_run
+  COMMAND $<TARGET_FILE:decas> run ${cli_dir}/hi.json --quiet --steps ${cli_dir}/hi.steps.txt
+    --report ${cli_dir}/hi.report.json --plot ${cli_dir}/hi.plot.svg)
+set_tests_properties(import.cli.text_run PROPERTIES DEPENDS import.cli.text)
+add_test(NAME import.cli.convert_steps_per_mm
+  COMMAND $<TARGET_FILE:decas> convert ${DECAS_EXAMPLES_DIR}/gcode/shapes.ngc
+    --steps-per-mm X=80,Y=80,Z=40 -o ${cli_dir}/shapes80.json)
+foreach(bad IN ITEMS bad.ngc bad.svg)
+  string(MAKE_C_IDENTIFIER "${bad}" bad_id)
+  add_test(NAME import.cli.error_${bad_id}
+    COMMAND sh -c "rm -f \"$2\"; \"$0\" convert \"$1\" -o \"$2\" 2>\"$2.err\"; s=$?; cat \"$2.err\"; test $s -eq 2 && test ! -e \"$2\" && grep -q \"decas: error: .*$3\" \"$2.err\""
+      $<TARGET_FILE:decas> ${cli_dir}/${bad} ${cli_dir}/${bad_id}.out.json "${bad}:[0-9]*:[0-9]*:")
+endforeach()
+add_test(NAME import.cli.error_missing_font
+  COMMAND sh -c "\"$0\" text x --font /nonexistent.ttf --height 10 -o \"$1\"; test $? -eq 2 && test ! -e \"$1\""
+    $<TARGET_FILE:decas> ${cli_dir}/nofont.json)
+add_test(NAME import.cli.error_run_bad_gcode
+  COMMAND sh -c "rm -f \"$2\"; \"$0\" run \"$1\" --quiet --steps \"$2\" --report \"$2.r\" --plot \"$2.p\"; test $? -eq 2 && test ! -e \"$2\""
+    $<TARGET_FILE:decas> ${cli_dir}/bad.ngc ${cli_dir}/bad.steps.txt)

@@ -1,0 +1,421 @@
+// lockstep.cpp -- the cycle-level interface reference, the lockstep driver and the random
+// segments of the testbenches (see lockstep.hpp).
+#include "lockstep.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <utility>
+
+#include "decas/kernel/errors.hpp"
+#include "decas/kernel/plan.hpp"
+
+namespace decas::tb {
+
+std::string describe_segment(const SegmentSpec& spec) {
+    std::ostringstream out;
+    out << "degree " << spec.segment.degree() << ", "
+        << (spec.segment.points.empty() ? 0 : spec.segment.points.front().size()) << " axes, m " << spec.m
+        << ", points [";
+    for (std::size_t k = 0; k < spec.segment.points.size(); ++k) {
+        out << (k ? ", " : "") << "[";
+        for (std::size_t a = 0; a < spec.segment.points[k].size(); ++a) {
+            out << (a ? "," : "") << spec.segment.points[k][a];
+        }
+        out << "]";
+    }
+    out << "]";
+    return out.str();
+}
+
+// ---------------------------------------------------------------- InterfaceModel
+
+InterfaceModel::InterfaceModel(const CoreParams& params, int fault_latency)
+    : params_(params), words_per_segment_(to_config(params).words_per_segment()), fault_latency_(fault_latency) {}
+
+void InterfaceModel::push_job(std::shared_ptr<const Job> job) { loading_.push_back(std::move(job)); }
+
+std::unique_ptr<InterfaceModel::Active> InterfaceModel::make_active(std::shared_ptr<const Job> job) const {
+    auto active = std::make_unique<Active>();
+    // Exact mode: the core's binary point is DEGREE * m, so the model runs with scale degree N.
+    active->cascade = make_cascade(job->spec.segment, params_.mode, job->spec.m,
+                                   params_.mode == Mode::Exact ? params_.degree : 0);
+    active->job = std::move(job);
+    return active;
+}
+
+const Expected& InterfaceModel::edge(const DutInputs& in) {
+    if (in.reset) {
+        if (clear_jobs_on_reset_) loading_.clear();
+        words_received_ = 0;
+        pending_ = false;
+        pending_segment_.reset();
+        active_.reset();
+        out_ = Expected{};
+        last_ = Where{};
+        fault_pending_ = false;
+        return out_;
+    }
+    const bool accept = in.ld_valid && !pending_;
+    const bool iterate = active_ != nullptr && in.ce;
+    const bool last = active_ != nullptr && active_->iteration + 1 == active_->cascade->iterations();
+    const bool activate = pending_ && (active_ == nullptr || (iterate && last));
+
+    Expected next;
+    next.tag = out_.tag;
+    next.fault = out_.fault || fault_pending_;
+    fault_pending_ = false;
+    if (iterate) {
+        next.tick = true;
+        next.tag = active_->job->tag & 0xFFFFU;
+        next.seg_last = last;
+        last_ = Where{active_->job, active_->iteration};
+        if (!active_->overflowed) {
+            next.step = active_->cascade->step();
+            if (active_->cascade->overflowed()) {
+                active_->overflowed = true;
+                if (fault_latency_ == 0) {
+                    next.fault = true;
+                } else {
+                    fault_pending_ = true;
+                }
+                ++overflows_;
+            }
+        }
+        next.step_known = !active_->overflowed;
+        ++active_->iteration;
+    }
+    if (activate) {
+        active_ = std::move(pending_segment_);
+        pending_ = false;
+    } else if (iterate && last) {
+        active_.reset();
+    }
+    if (accept) {
+        if (++words_received_ == words_per_segment_) {
+            words_received_ = 0;
+            pending_ = true;
+            if (loading_.empty()) throw std::logic_error("InterfaceModel: an image completed without a job");
+            pending_segment_ = make_active(loading_.front());
+            loading_.pop_front();
+        }
+    }
+    out_ = next;
+    return out_;
+}
+
+// ---------------------------------------------------------------- Lockstep
+
+Lockstep::Lockstep(Dut& dut, const StimulusOptions& options, std::uint64_t seed)
+    : dut_(dut), options_(options), rng_(seed), model_(dut.params(), options.fault_latency),
+      next_index_(options.first_index) {}
+
+std::string Lockstep::summary() const {
+    return "matched " + std::to_string(stats_.iterations) + " iterations, " + std::to_string(stats_.steps) + " steps";
+}
+
+bool Lockstep::fail(const std::string& what) {
+    failure_ = "[" + dut_.name() + "] mismatch at cycle " + std::to_string(dut_.cycles()) + ": " + what +
+               "\n  after " + summary();
+    if (dut_.tracing()) {
+        dut_.flush_trace();
+        failure_ += "\n  (trace flushed)";
+    }
+    return false;
+}
+
+std::string Lockstep::describe_current() const {
+    return describe_iteration(model_.last_iteration(), iteration_index_);
+}
+
+namespace {
+const char* bit(bool b) { return b ? "1" : "0"; }
+}  // namespace
+
+std::string check_before_edge(const InterfaceModel& model, const DutInputs& in, const DutOutputs& out) {
+    if (out.ld_ready != model.ld_ready(in)) {
+        return std::string("o_ld_ready: expected ") + bit(model.ld_ready(in)) + ", actual " + bit(out.ld_ready);
+    }
+    if (out.busy != model.busy()) return std::string("o_busy: expected ") + bit(model.busy()) + ", actual " + bit(out.busy);
+    if (out.pending != model.pending()) {
+        return std::string("o_pending: expected ") + bit(model.pending()) + ", actual " + bit(out.pending);
+    }
+    return "";
+}
+
+std::string check_after_edge(int axes, const Expected& exp, const DutOutputs& out, int* steps) {
+    if (out.tick != exp.tick) return std::string("o_tick: expected ") + bit(exp.tick) + ", actual " + bit(out.tick);
+    int count = 0;
+    for (int a = 0; a < axes; ++a) {
+        const bool s = ((out.step >> a) & 1U) != 0;
+        const bool d = ((out.dir >> a) & 1U) != 0;
+        if (!s && d) return "axis " + std::to_string(a) + ": o_dir set without o_step";
+        const int actual = s ? (d ? -1 : 1) : 0;
+        if (exp.tick && !exp.step_known) continue;  // paper overflow: the model has no step
+        const int expected = exp.tick ? exp.step[a] : 0;
+        if (actual != expected) {
+            return "axis " + std::to_string(a) + ": expected step " + std::to_string(expected) + ", actual " +
+                   std::to_string(actual);
+        }
+        count += expected != 0 ? 1 : 0;
+    }
+    if (out.fault != exp.fault) return std::string("o_fault: expected ") + bit(exp.fault) + ", actual " + bit(out.fault);
+    if (exp.tick) {
+        if (out.tag != exp.tag) return "o_tag: expected " + std::to_string(exp.tag) + ", actual " + std::to_string(out.tag);
+        if (out.seg_last != exp.seg_last) {
+            return std::string("o_seg_last: expected ") + bit(exp.seg_last) + ", actual " + bit(out.seg_last);
+        }
+    } else if (out.seg_last) {
+        return "o_seg_last set without o_tick";
+    }
+    if (steps) *steps = count;
+    return "";
+}
+
+std::string describe_iteration(const InterfaceModel::Where& where, std::uint64_t global_iteration) {
+    std::ostringstream out;
+    out << "iteration " << global_iteration;
+    if (where.job) {
+        out << " (segment #" << where.job->index << " tag " << (where.job->tag & 0xFFFFU) << ", local iteration "
+            << where.local_iteration << " of " << (std::uint64_t{1} << where.job->spec.m) << "; "
+            << describe_segment(where.job->spec) << ")";
+    }
+    return out.str();
+}
+
+bool Lockstep::compare_before_edge(const DutInputs& in) {
+    const std::string error = check_before_edge(model_, in, dut_.outputs());
+    return error.empty() ? true : fail(error);
+}
+
+bool Lockstep::compare_after_edge(const Expected& exp) {
+    const DutOutputs out = dut_.outputs();
+    iteration_index_ = rtl_iterations_;  // 0-based global iteration of this edge
+    if (out.tick) ++rtl_iterations_;
+    int steps = 0;
+    const std::string error = check_after_edge(dut_.params().axes, exp, out, &steps);
+    if (!error.empty()) return fail(error + " at " + describe_current());
+    if (exp.tick) {
+        ++stats_.iterations;
+        stats_.steps += static_cast<std::uint64_t>(steps);
+        if (exp.seg_last) ++stats_.segments;
+    }
+    return true;
+}
+
+bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
+    std::bernoulli_distribution ce(options_.ce_probability);
+    std::bernoulli_distribution valid(options_.valid_probability);
+    std::bernoulli_distribution reset(options_.reset_probability);
+    std::bernoulli_distribution idle(options_.idle_probability);
+
+    const CoreConfig config = to_config(dut_.params());
+    if (dut_.rtl_words_per_segment() >= 0 && dut_.rtl_words_per_segment() != config.words_per_segment()) {
+        return fail("WORDS_PER_SEGMENT: model " + std::to_string(config.words_per_segment()) + ", RTL " +
+                    std::to_string(dut_.rtl_words_per_segment()));
+    }
+
+    std::shared_ptr<Job> current;
+    std::size_t position = 0;
+    int idle_wait = 0;
+    int reset_left = 2;  // start with a reset
+    bool in_reset_started = false;
+    bool synced = false;  // the first reset edge has passed
+    bool exhausted = false;
+    std::uint64_t last_progress = 0;
+
+    for (std::uint64_t cycle = 0;; ++cycle) {
+        DutInputs in;
+        if (reset_left == 0 && synced && options_.reset_probability > 0 && reset(rng_)) {
+            reset_left = 1 + static_cast<int>(rng_() % 3);
+            in_reset_started = false;
+        }
+        in.reset = reset_left > 0;
+        if (in.reset && !in_reset_started) {
+            in_reset_started = true;
+            if (synced) ++stats_.resets;
+        }
+        in.ce = ce(rng_);
+        if (!current && !exhausted && idle_wait == 0 && !in.reset) {
+            std::optional<SegmentSpec> spec = source();
+            if (!spec) {
+                exhausted = true;
+            } else {
+                current = std::make_shared<Job>();
+                current->spec = std::move(*spec);
+                current->index = next_index_++;
+                current->tag = static_cast<std::uint32_t>(current->index & 0xFFFFU);
+                current->image = make_load_image(current->spec.segment, current->spec.m, current->tag, config);
+                position = 0;
+                model_.push_job(current);
+                if (options_.corrupt_first_image && current->index == options_.first_index) {
+                    // The RTL gets the altered words, the model keeps the segment.
+                    auto altered = std::make_shared<Job>(*current);
+                    options_.corrupt_first_image(altered->image);
+                    current = altered;
+                }
+            }
+        }
+        if (current) {
+            in.ld_valid = valid(rng_);
+            in.ld_data = current->image[position];
+        } else {
+            in.ld_valid = false;
+            in.ld_data = static_cast<std::uint32_t>(rng_());
+        }
+
+        dut_.set_inputs(in);
+        dut_.eval();
+        if (synced && !compare_before_edge(in)) return false;
+        const bool accepted = in.ld_valid && model_.ld_ready(in);
+        dut_.tick();
+        const Expected& exp = model_.edge(in);
+        if (synced && !compare_after_edge(exp)) return false;
+        if (exp.tick || accepted) last_progress = cycle;
+        if (exp.fault && stats_.faults < model_.overflows()) stats_.faults = model_.overflows();
+
+        if (in.reset) {
+            current.reset();
+            --reset_left;
+            synced = true;
+            last_progress = cycle;
+        } else if (accepted && ++position == current->image.size()) {
+            current.reset();
+            if (options_.idle_probability > 0 && idle(rng_)) idle_wait = 1 + static_cast<int>(rng_() % 64);
+        }
+        if (!current && idle_wait > 0) --idle_wait;
+        stats_.cycles = cycle + 1;
+
+        if (stats_.iterations >= max_iterations) break;
+        if (exhausted && !current && reset_left == 0 && model_.idle()) break;
+        if (cycle - last_progress > 200000) return fail("no progress for 200000 clocks (core stalled?)");
+    }
+    if (dut_.tracing()) dut_.flush_trace();
+    return true;
+}
+
+// ---------------------------------------------------------------- random segments
+
+namespace {
+
+std::int64_t uniform(std::mt19937_64& rng, std::int64_t lo, std::int64_t hi) {
+    return std::uniform_int_distribution<std::int64_t>(lo, hi)(rng);
+}
+
+std::int64_t clamp_coord(std::int64_t v) { return std::clamp<std::int64_t>(v, -kCoordLimit, kCoordLimit); }
+
+// Smallest m for the mode up to m_max, or -1. Paper mode searches only a few m above the
+// velocity rule (each candidate is a dry run of 2^m iterations).
+int minimum_m(const Segment& segment, Mode mode, int m_max) {
+    return smallest_valid_m(segment, mode, m_max, 4).value_or(-1);
+}
+
+Segment make_points(std::mt19937_64& rng, int degree, int axes, std::int64_t leg, SegmentKind kind) {
+    Segment seg;
+    seg.points.assign(static_cast<std::size_t>(degree) + 1, Point(static_cast<std::size_t>(axes), 0));
+    for (int a = 0; a < axes; ++a) {
+        std::int64_t start = 0;
+        switch (kind) {
+        case SegmentKind::NearLimits: {
+            const std::int64_t sign = (rng() & 1U) ? 1 : -1;
+            // At the limit itself, or within one leg-span of it.
+            start = (rng() % 4 == 0) ? sign * kCoordLimit : sign * (kCoordLimit - uniform(rng, 0, leg * degree));
+            break;
+        }
+        case SegmentKind::LongLegs: start = uniform(rng, -(kCoordLimit / 2), kCoordLimit / 2); break;
+        case SegmentKind::Degenerate:
+            start = (rng() % 4 == 0) ? ((rng() & 1U) ? kCoordLimit : -kCoordLimit) : uniform(rng, -kCoordLimit, kCoordLimit);
+            break;
+        default: start = (rng() % 2 == 0) ? uniform(rng, -1000, 1000) : uniform(rng, -kCoordLimit, kCoordLimit); break;
+        }
+        seg.points[0][a] = clamp_coord(start);
+        // LongLegs: one leg of every axis is exactly +-leg (the velocity rule's bound).
+        const int full_leg = static_cast<int>(rng() % static_cast<unsigned>(degree));
+        for (int k = 1; k <= degree; ++k) {
+            std::int64_t delta = 0;
+            if (kind != SegmentKind::Degenerate) {
+                const bool at_bound = (kind == SegmentKind::LongLegs && k - 1 == full_leg) || rng() % 4 == 0;
+                delta = at_bound ? ((rng() & 1U) ? leg : -leg) : uniform(rng, -leg, leg);
+            }
+            seg.points[k][a] = clamp_coord(seg.points[k - 1][a] + delta);
+        }
+    }
+    return seg;
+}
+
+}  // namespace
+
+SegmentSpec random_segment(std::mt19937_64& rng, const CoreParams& core, const SegmentOptions& options) {
+    SegmentKind kind = options.kind;
+    if (kind == SegmentKind::Mixed) {
+        const auto r = rng() % 10;
+        kind = r == 0 ? SegmentKind::NearLimits : (r == 1 ? SegmentKind::Degenerate : SegmentKind::Random);
+    }
+    const int max_axes = options.max_axes > 0 ? std::min(options.max_axes, core.axes) : core.axes;
+    const int min_axes = std::clamp(options.min_axes, 1, max_axes);
+    const int cap = std::clamp(options.m_cap, 1, core.m_max);
+    for (int attempt = 0;; ++attempt) {
+        const int degree = static_cast<int>(uniform(rng, 1, core.degree));
+        const int axes = static_cast<int>(uniform(rng, min_axes, max_axes));
+        int m_target = 1;
+        switch (kind) {
+        case SegmentKind::NearLimits: m_target = static_cast<int>(uniform(rng, 1, std::min(cap, 8))); break;
+        case SegmentKind::LongLegs: m_target = std::max(1, core.m_max - attempt / 8); break;  // paper: back off
+        case SegmentKind::Degenerate: m_target = static_cast<int>(uniform(rng, 1, std::min(cap, 4))); break;
+        default: m_target = static_cast<int>(uniform(rng, 1, cap)); break;
+        }
+        // Paper mode needs more m than the velocity rule; shrink the legs on later attempts.
+        const int shrink = core.mode == Mode::Paper && kind != SegmentKind::LongLegs ? std::min(attempt / 4, m_target) : 0;
+        const std::int64_t leg = (std::int64_t{1} << (m_target - shrink)) / degree;
+        Segment seg = make_points(rng, degree, axes, leg, kind);
+        const int m_min = minimum_m(seg, core.mode, core.m_max);
+        if (m_min < 0 || m_min > core.m_max) continue;
+        int m = m_min;
+        if (kind != SegmentKind::LongLegs) {
+            const int upper = std::max(m_min, kind == SegmentKind::Degenerate ? std::min(cap, 4) : cap);
+            if (rng() % 2 == 0) m = static_cast<int>(uniform(rng, m_min, upper));
+            if (core.mode == Mode::Paper && m != m_min && !paper_clean(seg, m)) m = m_min;
+        } else if (kind == SegmentKind::LongLegs && core.mode == Mode::Exact && m != core.m_max) {
+            continue;  // exact long legs run at exactly M_MAX
+        }
+        return SegmentSpec{std::move(seg), m};
+    }
+}
+
+std::optional<SegmentSpec> overflowing_paper_segment(std::mt19937_64& rng, const CoreParams& core) {
+    if (core.degree < 2) return std::nullopt;  // a degree-1 integrand is constant: no overflow
+    for (int attempt = 0; attempt < 2000; ++attempt) {
+        const int degree = static_cast<int>(uniform(rng, 2, core.degree));
+        const int axes = static_cast<int>(uniform(rng, 1, core.axes));
+        const int m_target = static_cast<int>(uniform(rng, 2, std::min(core.m_max, 8)));
+        const std::int64_t leg = (std::int64_t{1} << m_target) / degree;
+        Segment seg = make_points(rng, degree, axes, leg, SegmentKind::Random);
+        const int m = velocity_m(seg);
+        if (m > core.m_max || paper_clean(seg, m)) continue;
+        return SegmentSpec{std::move(seg), m};
+    }
+    return std::nullopt;
+}
+
+SegmentSource random_source(std::uint64_t seed, const CoreParams& core, const SegmentOptions& options,
+                            std::uint64_t count) {
+    auto rng = std::make_shared<std::mt19937_64>(seed);
+    auto left = std::make_shared<std::uint64_t>(count);
+    return [rng, left, core, options]() -> std::optional<SegmentSpec> {
+        if (*left == 0) return std::nullopt;
+        --*left;
+        return random_segment(*rng, core, options);
+    };
+}
+
+SegmentSource list_source(std::vector<SegmentSpec> specs) {
+    auto list = std::make_shared<std::vector<SegmentSpec>>(std::move(specs));
+    auto next = std::make_shared<std::size_t>(0);
+    return [list, next]() -> std::optional<SegmentSpec> {
+        if (*next >= list->size()) return std::nullopt;
+        return (*list)[(*next)++];
+    };
+}
+
+}  // namespace decas::tb

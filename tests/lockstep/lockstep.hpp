@@ -1,0 +1,204 @@
+// lockstep.hpp -- runs the Verilated core and the C++ model side by side and compares them at
+// every clock edge.
+//
+// InterfaceModel is a cycle-level reference of decas_core's pins built on decas::Cascade: it
+// follows the load handshake, the double buffer (pending image, activation when idle or at the
+// edge of the last iteration) and runs one model iteration per edge with i_ce high while a
+// segment is active. Lockstep drives a Dut and an InterfaceModel with the same random stimulus
+// (i_ce gaps, i_ld_valid gaps, resets) and compares every output at every edge: o_tick, the
+// signed step of every axis (o_step/o_dir -> -1/0/+1; axes beyond the segment's must not
+// step), o_tag and o_seg_last with o_tick, o_fault, and before every edge o_ld_ready, o_busy
+// and o_pending.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "decas/kernel/cascade.hpp"
+#include "decas/kernel/core_config.hpp"
+#include "decas/kernel/path.hpp"
+#include "decas/sim/dut.hpp"
+
+namespace decas::tb {
+
+// The device-under-test interface and the core registry are the simulation layer's (sim/).
+using namespace decas::sim;  // NOLINT(google-build-using-namespace): test code only
+
+// One segment to run, with its m (>= the segment's minimum for the mode, <= the core's M_MAX).
+struct SegmentSpec {
+    Segment segment;
+    int m = 1;
+};
+
+// A segment as the testbench loads it: the image words and, once loaded, the model cascade.
+struct Job {
+    SegmentSpec spec;
+    std::uint64_t index = 0;  // running number since the start of the run
+    std::uint32_t tag = 0;    // header tag (index mod 2^16)
+    std::vector<std::uint32_t> image;
+};
+
+// Expected registered outputs of one edge.
+struct Expected {
+    bool tick = false;
+    StepVector step{};
+    bool step_known = true;  // false after a paper-mode overflow (the model stops there)
+    std::uint32_t tag = 0;
+    bool seg_last = false;
+    bool fault = false;
+};
+
+class InterfaceModel {
+public:
+    // fault_latency: clocks from the o_tick of the iteration that overflows to o_fault
+    // (decas_core registers the overflow check in the axes: 1).
+    explicit InterfaceModel(const CoreParams& params, int fault_latency = 1);
+    // Whether a reset edge also forgets the images being streamed (the SystemC bench's loader
+    // discards them itself, see discard_loading()).
+    void set_clear_jobs_on_reset(bool clear) { clear_jobs_on_reset_ = clear; }
+    void discard_loading() { loading_.clear(); }
+
+    // The loader has started to stream this job's image (the jobs complete in this order).
+    void push_job(std::shared_ptr<const Job> job);
+
+    // Combinational outputs for the inputs of the coming edge.
+    bool ld_ready(const DutInputs& in) const { return !pending_ && !in.reset; }
+    bool busy() const { return active_ != nullptr; }
+    bool pending() const { return pending_; }
+
+    // Advances one rising edge with the given inputs; returns the registered outputs.
+    const Expected& edge(const DutInputs& in);
+    const Expected& expected() const { return out_; }
+
+    // Describes the iteration just compared (for messages).
+    struct Where {
+        std::shared_ptr<const Job> job;
+        std::uint64_t local_iteration = 0;  // 0-based iteration inside the segment
+    };
+    const Where& last_iteration() const { return last_; }
+    bool idle() const { return !active_ && !pending_ && loading_.empty(); }
+    std::uint64_t overflows() const { return overflows_; }
+
+private:
+    struct Active {
+        std::shared_ptr<const Job> job;
+        std::unique_ptr<Cascade> cascade;
+        std::uint64_t iteration = 0;
+        bool overflowed = false;
+    };
+    std::unique_ptr<Active> make_active(std::shared_ptr<const Job> job) const;
+
+    CoreParams params_;
+    int words_per_segment_;
+    std::deque<std::shared_ptr<const Job>> loading_;  // images being streamed, in order
+    int words_received_ = 0;
+    bool pending_ = false;
+    std::unique_ptr<Active> pending_segment_;
+    std::unique_ptr<Active> active_;
+    Expected out_;
+    Where last_;
+    std::uint64_t overflows_ = 0;
+    int fault_latency_;
+    bool fault_pending_ = false;
+    bool clear_jobs_on_reset_ = true;
+};
+
+// The comparisons of one clock, shared by Lockstep and the SystemC checker. Each returns ""
+// when the outputs match, else what differs. check_after_edge counts the axis steps.
+std::string check_before_edge(const InterfaceModel& model, const DutInputs& in, const DutOutputs& out);
+std::string check_after_edge(int axes, const Expected& exp, const DutOutputs& out, int* steps);
+std::string describe_iteration(const InterfaceModel::Where& where, std::uint64_t global_iteration);
+
+struct StimulusOptions {
+    double ce_probability = 1.0;     // i_ce high at a clock
+    double valid_probability = 1.0;  // i_ld_valid high at a clock while the loader has a word
+    double reset_probability = 0.0;  // a reset of 1..3 clocks starts at a clock
+    double idle_probability = 0.0;   // the loader pauses 1..64 clocks before an image
+    std::uint64_t first_index = 0;   // running number (and tag, mod 2^16) of the first segment
+    int fault_latency = 1;           // see InterfaceModel
+    // Self-test of the checker: alters the first image sent to the RTL (not the model's).
+    std::function<void(std::vector<std::uint32_t>&)> corrupt_first_image;
+};
+
+struct LockstepStats {
+    std::uint64_t iterations = 0;  // matched o_tick pulses
+    std::uint64_t steps = 0;       // matched axis steps (sum over axes of |step|)
+    std::uint64_t segments = 0;    // segments whose last iteration matched
+    std::uint64_t cycles = 0;
+    std::uint64_t resets = 0;
+    std::uint64_t faults = 0;      // expected (and matched) paper-mode overflows
+};
+
+// The next segment to load, or nothing when the source is exhausted.
+using SegmentSource = std::function<std::optional<SegmentSpec>()>;
+
+class Lockstep {
+public:
+    Lockstep(Dut& dut, const StimulusOptions& options, std::uint64_t seed);
+
+    // Resets the core, then runs until the source is exhausted and the core has finished every
+    // loaded segment, or until `max_iterations` iterations matched, or until a mismatch.
+    // Returns false on a mismatch (failure() says where; the trace, if any, is flushed).
+    bool run(const SegmentSource& source, std::uint64_t max_iterations = UINT64_MAX);
+
+    const LockstepStats& stats() const { return stats_; }
+    const std::string& failure() const { return failure_; }
+    std::string summary() const;  // "matched N iterations, M steps"
+
+private:
+    bool fail(const std::string& what);
+    bool compare_before_edge(const DutInputs& in);
+    bool compare_after_edge(const Expected& exp);
+    std::string describe_current() const;
+
+    Dut& dut_;
+    StimulusOptions options_;
+    std::mt19937_64 rng_;
+    InterfaceModel model_;
+    LockstepStats stats_;
+    std::string failure_;
+    std::uint64_t next_index_ = 0;
+    std::uint64_t rtl_iterations_ = 0;  // o_tick pulses seen
+    std::uint64_t iteration_index_ = 0;
+};
+
+// ---------------------------------------------------------------- random segments
+
+enum class SegmentKind {
+    Random,      // degrees 1..DEGREE, 1..AXES axes, random legs and m
+    NearLimits,  // |c| close to (or at) 2^23 with short legs
+    LongLegs,    // legs of 2^M_MAX / degree: m = M_MAX (2^M_MAX iterations)
+    Degenerate,  // all control points equal
+    Mixed,       // mostly Random, sometimes one of the others (never LongLegs)
+};
+
+struct SegmentOptions {
+    SegmentKind kind = SegmentKind::Random;
+    int m_cap = 10;           // largest m drawn for Random/NearLimits/Degenerate (<= M_MAX)
+    int min_axes = 1;         // axes of a segment: min_axes .. max_axes (0: the core's AXES)
+    int max_axes = 0;
+};
+
+// A random segment that runs on the core: degree <= DEGREE, axes <= AXES, m <= M_MAX, and in
+// paper mode free of integrand overflow at its m.
+SegmentSpec random_segment(std::mt19937_64& rng, const CoreParams& core, const SegmentOptions& options);
+
+// A paper-mode segment whose integrands overflow at its m (velocity-rule m): the core must
+// raise o_fault at the iteration where the model throws CascadeOverflow. nullopt if none found.
+std::optional<SegmentSpec> overflowing_paper_segment(std::mt19937_64& rng, const CoreParams& core);
+
+// A source of `count` segments from random_segment.
+SegmentSource random_source(std::uint64_t seed, const CoreParams& core, const SegmentOptions& options,
+                            std::uint64_t count);
+// A source over a fixed list.
+SegmentSource list_source(std::vector<SegmentSpec> specs);
+
+std::string describe_segment(const SegmentSpec& spec);
+
+}  // namespace decas::tb

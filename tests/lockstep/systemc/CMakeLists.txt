@@ -1,0 +1,36 @@
+# SystemC lockstep bench: decas_core (3, 3) verilated with --sc, once per mode, in one sc_main
+# beside the model wrapped as sc_modules (loader, i_ce driver, model core, checker).
+if(NOT DEFINED ENV{SYSTEMC_INCLUDE} AND EXISTS /usr/include/systemc.h)
+  set(ENV{SYSTEMC_INCLUDE} /usr/include)
+endif()
+if(NOT DEFINED ENV{SYSTEMC_LIBDIR} AND EXISTS /usr/lib/x86_64-linux-gnu/libsystemc.so)
+  set(ENV{SYSTEMC_LIBDIR} /usr/lib/x86_64-linux-gnu)
+endif()
+find_path(DECAS_SYSTEMC_H systemc.h HINTS $ENV{SYSTEMC_INCLUDE})
+find_library(DECAS_SYSTEMC_LIB systemc HINTS $ENV{SYSTEMC_LIBDIR})
+if(NOT DECAS_SYSTEMC_H OR NOT DECAS_SYSTEMC_LIB)
+  message(STATUS "decas: SystemC not found (set SYSTEMC_INCLUDE / SYSTEMC_LIBDIR): skipping the SystemC bench")
+  return()
+endif()
+
+set(DECAS_SYSTEMC_CPLUSPLUS 201703L CACHE STRING "C++ standard libsystemc was built with (its sc_api_version symbol)")
+
+add_executable(decas_sc_lockstep sc_lockstep.cpp)
+foreach(mode_name IN ITEMS exact paper)
+  set(mode_value ${DECAS_MODE_VALUE_${mode_name}})
+  verilate(decas_sc_lockstep SYSTEMC
+    PREFIX Vsc_decas_core_d3_a3_${mode_name}
+    SOURCES ${DECAS_RTL_DIR}/decas_core.v
+    VERILATOR_ARGS ${DECAS_VERILATOR_ARGS} -GDEGREE=3 -GAXES=3 -GM_MAX=${DECAS_VCORE_M_MAX} -GMODE=${mode_value}
+    OPT_SLOW -O1)
+endforeach()
+verilator_link_systemc(decas_sc_lockstep)
+# decas_lockstep holds the interface model and the comparisons, no core: the --cc cores and
+# their runtime (decas_sim) must not meet the --sc runtime in one binary.
+target_link_libraries(decas_sc_lockstep PRIVATE decas_lockstep decas_kernel)
+# Debian's libsystemc is built as C++17 (API symbol sc_api_version_2_3_4_cxx201703L); the
+# project is C++20 (the model's headers need it), so tell the SystemC headers which API to use.
+target_compile_definitions(decas_sc_lockstep PRIVATE DECAS_SC_M_MAX=${DECAS_VCORE_M_MAX}
+                           SC_CPLUSPLUS=${DECAS_SYSTEMC_CPLUSPLUS})
+add_test(NAME verilator_tb.systemc_lockstep COMMAND decas_sc_lockstep --seed 1 --segments 400)
+set_tests_properties(verilator_tb.systemc_lockstep PROPERTIES TIMEOUT 300 LABELS verilator)

@@ -1,0 +1,102 @@
+// test_backend.cpp -- decas::verilator_backend::run_path against decas::run_path, in process.
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "decas/kernel/errors.hpp"
+#include "decas/kernel/run.hpp"
+#include "decas/sim/cores.hpp"
+#include "test_util.hpp"
+#include "decas/sim/verilator_backend.hpp"
+
+namespace decas::tb {
+namespace {
+
+void expect_same(const Path& path, const RunOptions& options, const std::string& what) {
+    const RunResult model = decas::run_path(path, options);
+    const RunResult rtl = verilator_backend::run_path(path, options);
+    EXPECT_EQ(rtl.mode, model.mode) << what;
+    EXPECT_EQ(rtl.total_iterations, model.total_iterations) << what;
+    ASSERT_EQ(rtl.segments.size(), model.segments.size()) << what;
+    for (std::size_t i = 0; i < model.segments.size(); ++i) {
+        EXPECT_EQ(rtl.segments[i].m, model.segments[i].m) << what << " segment " << i;
+        EXPECT_EQ(rtl.segments[i].first_tick, model.segments[i].first_tick) << what << " segment " << i;
+        EXPECT_EQ(rtl.segments[i].iterations, model.segments[i].iterations) << what << " segment " << i;
+        EXPECT_EQ(rtl.segments[i].degree, model.segments[i].degree) << what << " segment " << i;
+    }
+    ASSERT_EQ(rtl.steps.size(), model.steps.size()) << what;
+    for (std::size_t i = 0; i < model.steps.size(); ++i) {
+        ASSERT_EQ(rtl.steps[i], model.steps[i]) << what << ": step record " << i << " (tick " << model.steps[i].tick << ")";
+    }
+}
+
+TEST(VerilatorBackend, RandomPathsEqualTheModel) {
+    std::mt19937_64 rng(20261213);
+    std::uint64_t iterations = 0;
+    for (Mode mode : {Mode::Exact, Mode::Paper}) {
+        for (int degree = 1; degree <= 7; ++degree) {
+            for (int axes : {1, 2, 3}) {
+                const Path path = test::random_path(rng, degree, axes, 6, mode, 9, 20, degree);
+                RunOptions options;
+                options.mode = mode;
+                const std::string what = std::string(mode_name(mode)) + " degree " + std::to_string(degree) + " axes " +
+                                         std::to_string(axes) + " on " + verilator_backend::select_core(path, options);
+                expect_same(path, options, what);
+                iterations += decas::run_path(path, options).total_iterations;
+            }
+        }
+    }
+    std::printf("backend: %llu iterations equal to the model\n", static_cast<unsigned long long>(iterations));
+}
+
+TEST(VerilatorBackend, ForcedMAndScaleDegree) {
+    std::mt19937_64 rng(7);
+    const Path path = test::random_path(rng, 3, 3, 4, Mode::Exact, 6);
+    RunOptions options;
+    options.m = 9;
+    expect_same(path, options, "--m 9");
+    options.scale_degree = 3;
+    expect_same(path, options, "--m 9, scale degree 3");
+}
+
+TEST(VerilatorBackend, ChoosesTheSmallestCore) {
+    // Written for the default DECAS_VCORE_SETS (1,2;3,3;5,2;7,3;3,6).
+    for (const char* name : {"d1_a2_exact", "d3_a3_exact", "d5_a2_exact", "d7_a3_exact", "d3_a6_exact", "d3_a6_paper"}) {
+        if (find_core(name) == nullptr) GTEST_SKIP() << "not the default parameter sets: no " << name;
+    }
+    std::mt19937_64 rng(11);
+    RunOptions options;
+    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 1, 1, 2, Mode::Exact, 5, 20, 1), options), "d1_a2_exact");
+    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 1, 3, 2, Mode::Exact, 5, 20, 1), options), "d3_a3_exact");
+    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 2, 2, 2, Mode::Exact, 5, 20, 2), options), "d3_a3_exact");
+    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 4, 1, 2, Mode::Exact, 5, 20, 4), options), "d5_a2_exact");
+    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 3, 4, 2, Mode::Exact, 5, 20, 3), options), "d3_a6_exact");
+    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 6, 3, 2, Mode::Exact, 5, 20, 6), options), "d7_a3_exact");
+    options.mode = Mode::Paper;
+    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 1, 6, 2, Mode::Paper, 5, 20, 1), options), "d3_a6_paper");
+}
+
+TEST(VerilatorBackend, NoCoreFitsIsAnInputError) {
+    std::mt19937_64 rng(13);
+    RunOptions options;
+    const Path high = test::random_path(rng, 9, 2, 1, Mode::Exact, 5, 20, 9);
+    try {
+        verilator_backend::run_path(high, options);
+        FAIL() << "degree 9 ran";
+    } catch (const InputError& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("no verilated core holds degree 9 with 2 axes"), std::string::npos) << message;
+        EXPECT_NE(message.find("available: (DEGREE, AXES) = (1, 2)"), std::string::npos) << message;
+        std::printf("%s\n", message.c_str());
+    }
+    const Path wide = test::random_path(rng, 5, 4, 1, Mode::Exact, 5, 20, 5);  // 4 axes: only (3, 6) has them
+    EXPECT_THROW(verilator_backend::run_path(wide, options), InputError);
+    const Path ok = test::random_path(rng, 2, 2, 1, Mode::Exact, 5, 20, 2);
+    options.m = 21;  // above M_MAX = 20 of every core
+    EXPECT_THROW(verilator_backend::run_path(ok, options), InputError);
+}
+
+}  // namespace
+}  // namespace decas::tb

@@ -1,0 +1,165 @@
+// test_cli_backend.cpp -- `decas run <path> --backend verilator` against `--backend model`:
+// the step files must be identical byte for byte. Runs the bundled examples (every file under
+// examples/ that `decas run --backend model` accepts) and random paths of degrees 1..7 in both
+// modes. Usage: decas_cli_backend_tests --decas <binary> --examples <dir> --workdir <dir>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "decas/formats/path_json.hpp"
+#include "decas/kernel/path.hpp"
+#include "decas/kernel/run.hpp"
+#include "test_util.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string g_decas;
+fs::path g_examples;
+fs::path g_workdir;
+
+std::string quote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+std::string slurp(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream out;
+    out << in.rdbuf();
+    return out.str();
+}
+
+struct Outcome {
+    int status = -1;
+    std::string steps;
+    std::string log;
+};
+
+Outcome run_decas(const fs::path& input, const std::string& backend, const std::string& mode, const std::string& tag) {
+    const fs::path steps = g_workdir / (tag + "." + backend + ".steps.txt");
+    const fs::path log = g_workdir / (tag + "." + backend + ".log");
+    fs::remove(steps);
+    const std::string command = quote(g_decas) + " run " + quote(input.string()) + " --backend " + backend +
+                                " --mode " + mode + " --steps " + quote(steps.string()) + " --report " +
+                                quote((g_workdir / (tag + "." + backend + ".report.json")).string()) + " --plot " +
+                                quote((g_workdir / (tag + "." + backend + ".plot.svg")).string()) + " --quiet > " +
+                                quote(log.string()) + " 2>&1";
+    const int raw = std::system(command.c_str());
+    Outcome outcome;
+    outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    if (fs::exists(steps)) outcome.steps = slurp(steps);
+    outcome.log = slurp(log);
+    return outcome;
+}
+
+// Compares both backends on `input`. Returns false when the verilator backend has no core for
+// it (exit 2, "no verilated core"), after checking that this is the reason.
+bool compare_backends(const fs::path& input, const std::string& mode, const std::string& tag, bool must_fit) {
+    const Outcome model = run_decas(input, "model", mode, tag);
+    if (model.status != 0) {
+        EXPECT_FALSE(must_fit) << tag << ": the model rejects it: " << model.log;
+        return false;
+    }
+    const Outcome rtl = run_decas(input, "verilator", mode, tag);
+    if (rtl.status == 2 && rtl.log.find("no verilated core") != std::string::npos && !must_fit) {
+        std::printf("  %s (%s): no verilated core: %s", tag.c_str(), mode.c_str(), rtl.log.c_str());
+        return false;
+    }
+    EXPECT_EQ(rtl.status, 0) << tag << " (" << mode << "): " << rtl.log;
+    EXPECT_FALSE(model.steps.empty()) << tag;
+    EXPECT_TRUE(rtl.steps == model.steps) << tag << " (" << mode << "): step files differ; see "
+                                          << (g_workdir / (tag + ".*.steps.txt")).string();
+    return true;
+}
+
+TEST(CliBackend, BundledExamples) {
+    int compared = 0, skipped = 0;
+    std::error_code ec;
+    if (!fs::is_directory(g_examples, ec)) GTEST_SKIP() << "no examples directory";
+    for (const auto& entry : fs::recursive_directory_iterator(g_examples)) {
+        if (!entry.is_regular_file()) continue;
+        const std::string ext = entry.path().extension().string();
+        if (ext != ".json" && ext != ".gcode" && ext != ".nc" && ext != ".ngc" && ext != ".svg") continue;
+        const std::string tag = "example_" + fs::relative(entry.path(), g_examples).string();
+        std::string safe = tag;
+        for (char& c : safe) {
+            if (c == '/' || c == '.') c = '_';
+        }
+        for (const char* mode : {"exact", "paper"}) {
+            if (compare_backends(entry.path(), mode, safe + "_" + mode, false)) {
+                ++compared;
+            } else {
+                ++skipped;
+            }
+        }
+    }
+    std::printf("examples: %d runs compared byte for byte, %d skipped\n", compared, skipped);
+    if (compared == 0) GTEST_SKIP() << "no bundled example runs on both backends yet";
+}
+
+TEST(CliBackend, RandomPathsDegrees1To7) {
+    std::mt19937_64 rng(424242);
+    int compared = 0;
+    for (const char* mode : {"exact", "paper"}) {
+        const decas::Mode m = std::string(mode) == "exact" ? decas::Mode::Exact : decas::Mode::Paper;
+        for (int degree = 1; degree <= 7; ++degree) {
+            const int axes = 1 + degree % 3;
+            const decas::Path path = decas::tb::test::random_path(rng, degree, axes, 5, m, 8, 20, degree);
+            const std::string tag = std::string("random_") + mode + "_d" + std::to_string(degree);
+            const fs::path file = g_workdir / (tag + ".json");
+            std::ofstream(file) << decas::path_to_json(path);
+            EXPECT_TRUE(compare_backends(file, mode, tag, true));
+            ++compared;
+        }
+        // A mixed-degree path, 6 axes (only the (3, 6) core holds it when degrees <= 3).
+        const decas::Path mixed = decas::tb::test::random_path(rng, 3, 6, 8, m, 8);
+        const fs::path file = g_workdir / (std::string("random_") + mode + "_mixed6.json");
+        std::ofstream(file) << decas::path_to_json(mixed);
+        EXPECT_TRUE(compare_backends(file, mode, std::string("random_") + mode + "_mixed6", true));
+        ++compared;
+    }
+    std::printf("random paths: %d runs compared byte for byte\n", compared);
+}
+
+TEST(CliBackend, NoCoreIsExitStatus2) {
+    std::mt19937_64 rng(99);
+    const decas::Path path = decas::tb::test::random_path(rng, 9, 2, 2, decas::Mode::Exact, 6, 20, 9);
+    const fs::path file = g_workdir / "degree9.json";
+    std::ofstream(file) << decas::path_to_json(path);
+    const Outcome rtl = run_decas(file, "verilator", "exact", "degree9");
+    EXPECT_EQ(rtl.status, 2) << rtl.log;
+    EXPECT_NE(rtl.log.find("no verilated core holds degree 9 with 2 axes"), std::string::npos) << rtl.log;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string key = argv[i];
+        if (key == "--decas") g_decas = argv[i + 1];
+        else if (key == "--examples") g_examples = argv[i + 1];
+        else if (key == "--workdir") g_workdir = argv[i + 1];
+        else {
+            std::fprintf(stderr, "unknown option %s\n", argv[i]);
+            return 2;
+        }
+    }
+    if (g_decas.empty() || g_workdir.empty()) {
+        std::fprintf(stderr, "usage: %s --decas <binary> --examples <dir> --workdir <dir>\n", argv[0]);
+        return 2;
+    }
+    fs::create_directories(g_workdir);
+    return RUN_ALL_TESTS();
+}

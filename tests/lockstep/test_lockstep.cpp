@@ -1,0 +1,264 @@
+// test_lockstep.cpp -- RTL and model in lockstep, every case on every verilated core.
+//
+// Each test prints "matched N iterations, M steps" and fails on a mismatch or when nothing
+// was compared. DECAS_SEED=<n> in the environment changes the seed of every case;
+// DECAS_TRACE=<file> (with "{name}" for the test's name) writes a waveform.
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "decas/formats/path_json.hpp"
+#include "decas/kernel/errors.hpp"
+#include "decas/kernel/path.hpp"
+#include "decas/kernel/run.hpp"
+#include "decas/sim/cores.hpp"
+#include "lockstep.hpp"
+#include "test_util.hpp"
+
+namespace decas::tb {
+namespace {
+
+std::uint64_t seed_for(const std::string& test) {
+    std::uint64_t seed = std::hash<std::string>{}(test) & 0xFFFFFFFFU;  // fixed per test name
+    if (const char* env = std::getenv("DECAS_SEED")) seed ^= std::strtoull(env, nullptr, 0);
+    return seed;
+}
+
+class Lock : public ::testing::TestWithParam<std::string> {
+protected:
+    void SetUp() override {
+        info_ = find_core(GetParam());
+        ASSERT_NE(info_, nullptr) << "no verilated core " << GetParam();
+        dut_ = info_->make();
+        const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+        name_ = std::string(test->test_suite_name()) + "." + test->name();
+        for (char& c : name_) {
+            if (c == '/') c = '_';
+        }
+        const std::string trace = trace_file_from_env(name_);
+        if (!trace.empty()) {
+            ASSERT_TRUE(dut_->open_trace(trace)) << "cores built without tracing (DECAS_VERILATOR_TRACE=OFF)";
+            std::printf("tracing to %s\n", trace.c_str());
+        }
+    }
+    void TearDown() override {
+        if (dut_) dut_->close_trace();
+    }
+
+    const CoreParams& core() const { return info_->params; }
+
+    // Runs the source in lockstep; fails on a mismatch or when no iteration was compared.
+    LockstepStats run(const SegmentSource& source, const StimulusOptions& options, bool expect_iterations = true) {
+        const std::uint64_t seed = seed_for(name_);
+        Lockstep lock(*dut_, options, seed);
+        const bool ok = lock.run(source);
+        std::printf("[%s] %s (%llu segments, %llu clocks, %llu resets, seed %llu)\n", info_->name.c_str(),
+                    lock.summary().c_str(), static_cast<unsigned long long>(lock.stats().segments),
+                    static_cast<unsigned long long>(lock.stats().cycles),
+                    static_cast<unsigned long long>(lock.stats().resets), static_cast<unsigned long long>(seed));
+        EXPECT_TRUE(ok) << lock.failure() << "\n  seed " << seed << " (DECAS_SEED changes it)";
+        if (expect_iterations) {
+            EXPECT_GT(lock.stats().iterations, 0U) << "nothing was compared";
+        }
+        return lock.stats();
+    }
+    SegmentSource random(const SegmentOptions& options, std::uint64_t count) {
+        return random_source(seed_for(name_) + 1, core(), options, count);
+    }
+
+    const CoreInfo* info_ = nullptr;
+    std::unique_ptr<Dut> dut_;
+    std::string name_;
+};
+
+TEST_P(Lock, WordsPerSegmentMatchesModel) {
+    if (dut_->rtl_words_per_segment() < 0) GTEST_SKIP() << "WORDS_PER_SEGMENT is not /*verilator public*/";
+    EXPECT_EQ(dut_->rtl_words_per_segment(), to_config(core()).words_per_segment());
+}
+
+TEST_P(Lock, BackToBackCeAlwaysHigh) {
+    SegmentOptions seg;
+    seg.kind = SegmentKind::Mixed;
+    run(random(seg, 300), StimulusOptions{});
+}
+
+TEST_P(Lock, RandomCeAndLoadGaps) {
+    SegmentOptions seg;
+    seg.kind = SegmentKind::Mixed;
+    StimulusOptions stim;
+    stim.ce_probability = 0.6;
+    stim.valid_probability = 0.7;
+    stim.idle_probability = 0.2;
+    run(random(seg, 200), stim);
+}
+
+TEST_P(Lock, SparseCeAndSparseLoads) {
+    SegmentOptions seg;
+    seg.kind = SegmentKind::Mixed;
+    seg.m_cap = 7;
+    StimulusOptions stim;
+    stim.ce_probability = 0.1;
+    stim.valid_probability = 0.25;
+    run(random(seg, 60), stim);
+}
+
+TEST_P(Lock, ResetsInTheMiddleOfSegments) {
+    SegmentOptions seg;
+    seg.kind = SegmentKind::Mixed;
+    StimulusOptions stim;
+    stim.ce_probability = 0.8;
+    stim.valid_probability = 0.8;
+    stim.reset_probability = 0.004;
+    const LockstepStats stats = run(random(seg, 300), stim);
+    EXPECT_GT(stats.resets, 0U);
+}
+
+TEST_P(Lock, OneAxisOnlyOthersMustNotStep) {
+    SegmentOptions seg;
+    seg.kind = SegmentKind::Random;
+    seg.max_axes = 1;
+    run(random(seg, 100), StimulusOptions{});
+}
+
+TEST_P(Lock, EveryAxisCount) {
+    // Segments with 1 .. AXES axes, in turn.
+    std::vector<SegmentSpec> specs;
+    std::mt19937_64 rng(seed_for(name_) + 2);
+    for (int round = 0; round < 8; ++round) {
+        for (int axes = 1; axes <= core().axes; ++axes) {
+            SegmentOptions seg;
+            seg.min_axes = axes;
+            seg.max_axes = axes;
+            specs.push_back(random_segment(rng, core(), seg));
+        }
+    }
+    StimulusOptions stim;
+    stim.ce_probability = 0.9;
+    run(list_source(std::move(specs)), stim);
+}
+
+TEST_P(Lock, EveryDegreeAndManyM) {
+    // Every degree 1..DEGREE, m from the segment's minimum up to 12.
+    std::vector<SegmentSpec> specs;
+    std::mt19937_64 rng(seed_for(name_) + 3);
+    for (int target = 1; target <= std::min(12, core().m_max); ++target) {
+        for (int tries = 0; tries < 4; ++tries) {
+            SegmentOptions seg;
+            seg.m_cap = target;
+            SegmentSpec spec = random_segment(rng, core(), seg);
+            specs.push_back(std::move(spec));
+        }
+    }
+    run(list_source(std::move(specs)), StimulusOptions{});
+}
+
+TEST_P(Lock, CoordinatesNearTheLimit) {
+    SegmentOptions seg;
+    seg.kind = SegmentKind::NearLimits;
+    StimulusOptions stim;
+    stim.ce_probability = 0.9;
+    stim.valid_probability = 0.9;
+    run(random(seg, 200), stim);
+}
+
+TEST_P(Lock, LongLegsAtMMax) {
+    // Legs of 2^M_MAX / degree: 2^M_MAX iterations (exact: m = M_MAX exactly).
+    SegmentOptions seg;
+    seg.kind = SegmentKind::LongLegs;
+    run(random(seg, 1), StimulusOptions{});
+}
+
+TEST_P(Lock, DegenerateSegments) {
+    SegmentOptions seg;
+    seg.kind = SegmentKind::Degenerate;
+    StimulusOptions stim;
+    stim.ce_probability = 0.7;
+    const LockstepStats stats = run(random(seg, 100), stim);
+    EXPECT_EQ(stats.steps, 0U) << "a segment whose points are all equal must not step";
+}
+
+TEST_P(Lock, TagWrapsAt16Bits) {
+    SegmentOptions seg;
+    seg.m_cap = 3;
+    StimulusOptions stim;
+    stim.first_index = 65536 - 10;
+    run(random(seg, 20), stim);
+}
+
+TEST_P(Lock, PaperOverflowRaisesFault) {
+    if (core().mode != Mode::Paper) GTEST_SKIP() << "exact mode never overflows";
+    std::mt19937_64 rng(seed_for(name_) + 4);
+    std::optional<SegmentSpec> bad = overflowing_paper_segment(rng, core());
+    if (!bad) GTEST_SKIP() << "no overflowing segment for DEGREE " << core().degree;
+    std::printf("overflowing segment: %s\n", describe_segment(*bad).c_str());
+    SegmentOptions seg;
+    std::vector<SegmentSpec> specs{random_segment(rng, core(), seg), *bad, random_segment(rng, core(), seg)};
+    const LockstepStats stats = run(list_source(std::move(specs)), StimulusOptions{});
+    EXPECT_EQ(stats.faults, 1U) << "the model's overflow (and the matching o_fault) did not happen";
+}
+
+TEST_P(Lock, CheckerCatchesACorruptedImage) {
+    // Self-test of the harness: the RTL gets a line whose first velocity differs from the
+    // model's by half a BLU per segment; the lockstep must report an axis-0 step mismatch.
+    Segment line;
+    line.points = {Point(static_cast<std::size_t>(core().axes), 0), Point(static_cast<std::size_t>(core().axes), 0)};
+    line.points[1][0] = 100;
+    const int m = 7;
+    const CoreConfig config = to_config(core());
+    StimulusOptions stim;
+    stim.corrupt_first_image = [&](std::vector<std::uint32_t>& image) {
+        if (core().mode == Mode::Exact) {
+            const int words = CoreConfig::words_for(config.diff_width());
+            const int bit = core().degree * m - 1;  // D_1 of axis 0, bit s-1
+            image[static_cast<std::size_t>(1 + words + bit / 32)] ^= std::uint32_t{1} << (bit % 32);
+        } else {
+            image[1] ^= 16U;  // Y_0^1 of axis 0: 100 -> 116
+        }
+    };
+    Lockstep lock(*dut_, stim, 1);
+    EXPECT_FALSE(lock.run(list_source({SegmentSpec{line, m}})));
+    std::printf("expected failure: %s\n", lock.failure().c_str());
+    EXPECT_NE(lock.failure().find("axis 0: expected step"), std::string::npos) << lock.failure();
+}
+
+TEST_P(Lock, BundledExamples) {
+    const auto files = test::example_paths(DECAS_EXAMPLES_DIR);
+    std::vector<SegmentSpec> specs;
+    std::string used;
+    for (const auto& file : files) {
+        const Path path = read_path_file(file.string());
+        std::vector<int> ms;
+        for (const Segment& segment : path.segments) ms.push_back(smallest_valid_m(segment, core().mode).value_or(-1));
+        if (std::find(ms.begin(), ms.end(), -1) != ms.end()) continue;  // not runnable in this mode
+        // Every segment that fits this core, with the path's m plan.
+        if (path.axis_count() > core().axes) continue;
+        int taken = 0;
+        for (std::size_t i = 0; i < path.segments.size(); ++i) {
+            if (path.segments[i].degree() > core().degree || ms[i] > core().m_max) continue;
+            specs.push_back(SegmentSpec{path.segments[i], ms[i]});
+            ++taken;
+        }
+        if (taken > 0) {
+            used += " " + file.filename().string() + "(" + std::to_string(taken) + "/" +
+                    std::to_string(path.segments.size()) + ")";
+        }
+    }
+    if (specs.empty()) GTEST_SKIP() << "no bundled example fits this core";
+    std::printf("examples:%s\n", used.c_str());
+    run(list_source(std::move(specs)), StimulusOptions{});
+}
+
+std::vector<std::string> core_names() {
+    std::vector<std::string> names;
+    for (const auto& core : verilated_cores()) names.push_back(core.name);
+    return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cores, Lock, ::testing::ValuesIn(core_names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+}  // namespace
+}  // namespace decas::tb

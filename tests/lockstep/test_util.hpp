@@ -1,0 +1,66 @@
+// test_util.hpp -- helpers shared by the verilator_tb tests: random continuous paths, the
+// bundled examples.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "decas/kernel/defs.hpp"
+#include "decas/kernel/errors.hpp"
+#include "decas/kernel/path.hpp"
+#include "decas/kernel/run.hpp"
+
+namespace decas::tb::test {
+
+// A random continuous path: `segments` segments of degree 1..max_degree (exactly `degree`
+// when > 0), `axes` axes, legs up to 2^leg_log2 / degree. In paper mode, retries until the m
+// plan exists with every m <= m_max.
+inline Path random_path(std::mt19937_64& rng, int max_degree, int axes, int segments, Mode mode, int leg_log2,
+                        int m_max = 20, int degree = 0) {
+    static const char* names[] = {"X", "Y", "Z", "A", "B", "C"};
+    for (int attempt = 0;; ++attempt) {
+        Path path;
+        for (int a = 0; a < axes; ++a) path.axes.push_back(names[a]);
+        Point at(static_cast<std::size_t>(axes));
+        for (auto& c : at) c = std::uniform_int_distribution<std::int64_t>(-100000, 100000)(rng);
+        const int shrink = mode == Mode::Paper ? std::min(attempt / 3, leg_log2 - 1) : 0;
+        for (int s = 0; s < segments; ++s) {
+            const int d = degree > 0 ? degree : std::uniform_int_distribution<int>(1, max_degree)(rng);
+            const std::int64_t leg = std::max<std::int64_t>(1, (std::int64_t{1} << (leg_log2 - shrink)) / d);
+            Segment seg;
+            seg.points.push_back(at);
+            for (int k = 1; k <= d; ++k) {
+                Point next = seg.points.back();
+                for (auto& c : next) {
+                    c = std::clamp<std::int64_t>(c + std::uniform_int_distribution<std::int64_t>(-leg, leg)(rng),
+                                                 -kCoordLimit, kCoordLimit);
+                }
+                seg.points.push_back(next);
+            }
+            at = seg.points.back();
+            path.segments.push_back(std::move(seg));
+        }
+        if (std::all_of(path.segments.begin(), path.segments.end(),
+                        [&](const Segment& s) { return smallest_valid_m(s, mode, m_max).has_value(); })) {
+            return path;
+        }
+    }
+}
+
+// decas-path/1 JSON files bundled under examples/ (any depth), sorted.
+inline std::vector<std::filesystem::path> example_paths(const std::filesystem::path& dir) {
+    std::vector<std::filesystem::path> files;
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) return files;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+        if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+}  // namespace decas::tb::test

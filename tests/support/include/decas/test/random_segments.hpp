@@ -1,0 +1,33 @@
+// random_segments.hpp -- reproducible random Bezier segments for tests, benchmarks and
+// algorithm exploration (plain modulo mapping, the same on every standard library).
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include "decas/kernel/path.hpp"
+
+namespace decas {
+
+// A random segment of `degree` on `axes` axes: a base point anywhere in the coordinate range
+// and control legs up to `max_leg`, so that m stays small while coordinates reach the limits.
+inline Segment random_segment(std::mt19937_64& rng, int degree, int axes, std::int64_t max_leg,
+                              std::int64_t limit = std::int64_t{1} << 23) {
+    Segment segment;
+    // Plain modulo mapping (not std::uniform_int_distribution, whose output differs between
+    // standard libraries) so that fixed seeds give the same segments everywhere.
+    auto uniform = [&rng](std::int64_t lo, std::int64_t hi) {
+        return lo + static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(hi - lo + 1));
+    };
+    const std::int64_t reach = limit - max_leg * degree;
+    Point base;
+    for (int a = 0; a < axes; ++a) base.push_back(uniform(-reach, reach));
+    for (int k = 0; k <= degree; ++k) {
+        Point p;
+        for (int a = 0; a < axes; ++a) p.push_back(base[a] + (k == 0 ? 0 : uniform(-max_leg, max_leg)));
+        segment.points.push_back(p);
+    }
+    return segment;
+}
+
+}  // namespace decas
