@@ -187,6 +187,26 @@ private:
                 allowed.find(w.letter) == std::string::npos)
                 fail(file_, b.line, w.column, std::string("word '") + w.letter + "' is not allowed " + context);
     }
+    // What one line asks for, beyond the modal words read_words applies on the way.
+    struct LineCodes {
+        std::optional<Motion> motion;  // G0 G1 G2 G3 G5 G5.1 on this line
+        bool nurbs_start = false, nurbs_stop = false;  // G5.2, G5.3
+        int motion_column = 0;
+        bool has_axis = false;
+        bool end_program = false;  // M2 or M30
+        std::string timing_words;  // P/Q that belong to G64 or G4 on this line
+    };
+    LineCodes read_words(const Block& b);
+    void read_g_word(const Block& b, const Word& w, LineCodes& codes);
+    bool read_motion_code(const Block& b, const Word& w, long code, LineCodes& codes) const;
+    void set_motion(const Block& b, LineCodes& codes, Motion m, int column) const;
+    void apply_modal_g_code(const Block& b, const Word& w, long code, LineCodes& codes);
+    bool m_word_ends_program(const Block& b, const Word& w) const;
+    void continue_nurbs_block(const Block& b, const LineCodes& codes);
+    void start_nurbs_block(const Block& b, const LineCodes& codes);
+    void run_motion(const Block& b, const LineCodes& codes);
+    void dispatch_motion(const Block& b, bool has_axis);
+    void straight(const Block& b, bool has_axis);
     void arc(const Block& b, bool clockwise);
     void cubic(const Block& b);
     void quadratic(const Block& b);
@@ -209,84 +229,36 @@ private:
 };
 
 bool Interpreter::execute(const Block& b) {
-    std::optional<Motion> motion;
-    bool end_program = false, nurbs_start = false, nurbs_stop = false;
-    int motion_column = 0;
-    auto set_motion = [&](Motion m, int column) {
-        if (motion || nurbs_start || nurbs_stop)
-            fail(file_, b.line, column, "two motion codes in one line");
-        motion = m;
-        motion_column = column;
-    };
-    bool has_axis = false;
-    std::string timing_words;  // P/Q that belong to G64 or G4 on this line
+    const LineCodes codes = read_words(b);
+    if (nurbs_) {
+        continue_nurbs_block(b, codes);
+    } else if (codes.nurbs_stop) {
+        fail(file_, b.line, codes.motion_column, "G5.3 without a G5.2 NURBS block");
+    } else if (codes.nurbs_start) {
+        start_nurbs_block(b, codes);
+    } else {
+        run_motion(b, codes);
+    }
+    return !codes.end_program;
+}
+
+// Checks every word in line order and applies the modal ones (F, units, distance modes) at
+// once, so a later word of the same line already sees them; the motion is only recorded.
+Interpreter::LineCodes Interpreter::read_words(const Block& b) {
+    LineCodes codes;
     for (const Word& w : b.words) {
         switch (w.letter) {
         case 'N': break;
-        case 'X': case 'Y': case 'Z': has_axis = true; break;
+        case 'X': case 'Y': case 'Z': codes.has_axis = true; break;
         case 'I': case 'J': case 'P': case 'Q': case 'R': case 'L': break;
         case 'F':
             if (w.value <= 0) fail(file_, b.line, w.column, "F must be positive");
             feed_ = w.value;
             break;
-        case 'G': {
-            const long code = std::lround(w.value * 10);
-            if (std::fabs(w.value * 10 - static_cast<double>(code)) > 1e-6 || w.value < 0)
-                fail(file_, b.line, w.column, "bad G code");
-            switch (code) {
-            case 0: set_motion(Motion::Rapid, w.column); break;
-            case 10: set_motion(Motion::Linear, w.column); break;
-            case 20: set_motion(Motion::ArcCw, w.column); break;
-            case 30: set_motion(Motion::ArcCcw, w.column); break;
-            case 50: set_motion(Motion::Cubic, w.column); break;
-            case 51: set_motion(Motion::Quadratic, w.column); break;
-            case 52:
-                if (motion || nurbs_stop) fail(file_, b.line, w.column, "two motion codes in one line");
-                nurbs_start = true;
-                motion_column = w.column;
-                break;
-            case 53:
-                if (motion || nurbs_start) fail(file_, b.line, w.column, "two motion codes in one line");
-                nurbs_stop = true;
-                motion_column = w.column;
-                break;
-            case 170: break;
-            case 180: case 190:
-                fail(file_, b.line, w.column, "only the XY plane (G17) is supported");
-            case 200: unit_ = 25.4; break;
-            case 210: unit_ = 1.0; break;
-            case 900: absolute_ = true; break;
-            case 910: absolute_ = false; break;
-            case 901: arc_absolute_ = true; break;
-            case 911: arc_absolute_ = false; break;
-            case 940: case 400: case 490: case 540: break;  // the defaults decas already assumes
-            // Path control (G61 exact stop, G61.1, G64 blending with P/Q tolerances) and dwell
-            // (G4 P): timing of the machine, not geometry; the interpolated path is exact anyway.
-            case 610: case 611: break;
-            case 640: timing_words = "PQ"; break;
-            case 40: timing_words = "P"; break;
-            case 800: motion_ = Motion::None; break;
-            default: {
-                std::ostringstream s;
-                s << "unsupported G code G" << w.value;
-                fail(file_, b.line, w.column, s.str());
-            }
-            }
+        case 'G': read_g_word(b, w, codes); break;
+        case 'M':
+            if (m_word_ends_program(b, w)) codes.end_program = true;
             break;
-        }
-        case 'M': {
-            const long code = std::lround(w.value);
-            // Spindle (M3 M4 M5), tool change (M6), coolant (M7 M8 M9) and pauses (M0 M1) do not
-            // change the toolpath; they are accepted and leave no trace in it.
-            const bool machine_only = code == 0 || code == 1 || (code >= 3 && code <= 9);
-            if (std::fabs(w.value - static_cast<double>(code)) > 1e-9 || (code != 2 && code != 30 && !machine_only)) {
-                std::ostringstream s;
-                s << "unsupported M code M" << w.value << " (supported: M0 M1 M2 M3-M9 M30)";
-                fail(file_, b.line, w.column, s.str());
-            }
-            if (!machine_only) end_program = true;
-            break;
-        }
         case 'S': case 'T': break;  // spindle speed, tool number: machine settings, not geometry
         case 'K':
             fail(file_, b.line, w.column, "word 'K' is not supported (arcs are in the XY plane, G17)");
@@ -294,82 +266,172 @@ bool Interpreter::execute(const Block& b) {
             fail(file_, b.line, w.column, std::string("unsupported word '") + w.letter + "'");
         }
     }
+    return codes;
+}
 
-    if (nurbs_) {
-        if (motion || nurbs_start)
-            fail(file_, b.line, motion_column, "motion code inside a G5.2 NURBS block (end it with G5.3)");
-        if (nurbs_stop) {
-            nurbs_end(b);
-        } else if (!b.words.empty() && (has_axis || find(b, 'P'))) {
-            nurbs_point(b);
-        } else if (!b.words.empty()) {
-            reject_unused(b, "P", "inside a NURBS block");
-        }
-        return !end_program;
-    }
-    if (nurbs_stop) fail(file_, b.line, motion_column, "G5.3 without a G5.2 NURBS block");
-    if (nurbs_start) {
-        if (!absolute_) fail(file_, b.line, motion_column, "G5.2 NURBS blocks in incremental mode (G91) are not supported");
-        reject_unused(b, "PL", "with G5.2");
-        Nurbs n;
-        n.line = b.line;
-        if (const Word* l = find(b, 'L')) {
-            if (l->value != std::floor(l->value) || l->value < 2 || l->value > 16)
-                fail(file_, b.line, l->column, "NURBS order L must be an integer from 2 to 16");
-            n.order = static_cast<int>(l->value);
-        }
-        if (const Word* z = find(b, 'Z')) fail(file_, b.line, z->column, "NURBS blocks take X and Y only");
-        n.points.push_back(pos_);
-        n.weights.push_back(1.0);
-        motion_ = Motion::Nurbs;
-        last_was_cubic_ = false;
-        nurbs_ = std::move(n);
-        if (has_axis) {
-            nurbs_point(b);  // the G5.2 line's X Y P give the second control point
-        } else if (const Word* p = find(b, 'P')) {
-            if (p->value <= 0) fail(file_, b.line, p->column, "NURBS weight P must be positive");
-            nurbs_->weights.front() = p->value;  // weight of the current point
-        }
-        return !end_program;
-    }
+void Interpreter::read_g_word(const Block& b, const Word& w, LineCodes& codes) {
+    const long code = std::lround(w.value * 10);  // tenths: G5.2 is 52
+    if (std::fabs(w.value * 10 - static_cast<double>(code)) > 1e-6 || w.value < 0)
+        fail(file_, b.line, w.column, "bad G code");
+    if (!read_motion_code(b, w, code, codes)) apply_modal_g_code(b, w, code, codes);
+}
 
-    if (motion) motion_ = *motion;
-    if ((has_axis || motion) && !timing_words.empty()) {
+// G0 G1 G2 G3 G5 G5.1 G5.2 G5.3: at most one of them per line. False for any other code.
+bool Interpreter::read_motion_code(const Block& b, const Word& w, long code, LineCodes& codes) const {
+    switch (code) {
+    case 0: set_motion(b, codes, Motion::Rapid, w.column); return true;
+    case 10: set_motion(b, codes, Motion::Linear, w.column); return true;
+    case 20: set_motion(b, codes, Motion::ArcCw, w.column); return true;
+    case 30: set_motion(b, codes, Motion::ArcCcw, w.column); return true;
+    case 50: set_motion(b, codes, Motion::Cubic, w.column); return true;
+    case 51: set_motion(b, codes, Motion::Quadratic, w.column); return true;
+    case 52:
+        if (codes.motion || codes.nurbs_stop) fail(file_, b.line, w.column, "two motion codes in one line");
+        codes.nurbs_start = true;
+        codes.motion_column = w.column;
+        return true;
+    case 53:
+        if (codes.motion || codes.nurbs_start) fail(file_, b.line, w.column, "two motion codes in one line");
+        codes.nurbs_stop = true;
+        codes.motion_column = w.column;
+        return true;
+    default: return false;
+    }
+}
+
+void Interpreter::set_motion(const Block& b, LineCodes& codes, Motion m, int column) const {
+    if (codes.motion || codes.nurbs_start || codes.nurbs_stop)
+        fail(file_, b.line, column, "two motion codes in one line");
+    codes.motion = m;
+    codes.motion_column = column;
+}
+
+// The non-motion G codes: plane, units, distance modes, and the accepted no-ops.
+void Interpreter::apply_modal_g_code(const Block& b, const Word& w, long code, LineCodes& codes) {
+    switch (code) {
+    case 170: break;
+    case 180: case 190:
+        fail(file_, b.line, w.column, "only the XY plane (G17) is supported");
+    case 200: unit_ = 25.4; break;
+    case 210: unit_ = 1.0; break;
+    case 900: absolute_ = true; break;
+    case 910: absolute_ = false; break;
+    case 901: arc_absolute_ = true; break;
+    case 911: arc_absolute_ = false; break;
+    case 940: case 400: case 490: case 540: break;  // the defaults decas already assumes
+    // Path control (G61 exact stop, G61.1, G64 blending with P/Q tolerances) and dwell
+    // (G4 P): timing of the machine, not geometry; the interpolated path is exact anyway.
+    case 610: case 611: break;
+    case 640: codes.timing_words = "PQ"; break;
+    case 40: codes.timing_words = "P"; break;
+    case 800: motion_ = Motion::None; break;
+    default: {
+        std::ostringstream s;
+        s << "unsupported G code G" << w.value;
+        fail(file_, b.line, w.column, s.str());
+    }
+    }
+}
+
+// True for M2 and M30; the machine-only M codes are accepted; any other M code is an error.
+bool Interpreter::m_word_ends_program(const Block& b, const Word& w) const {
+    const long code = std::lround(w.value);
+    // Spindle (M3 M4 M5), tool change (M6), coolant (M7 M8 M9) and pauses (M0 M1) do not
+    // change the toolpath; they are accepted and leave no trace in it.
+    const bool machine_only = code == 0 || code == 1 || (code >= 3 && code <= 9);
+    if (std::fabs(w.value - static_cast<double>(code)) > 1e-9 || (code != 2 && code != 30 && !machine_only)) {
+        std::ostringstream s;
+        s << "unsupported M code M" << w.value << " (supported: M0 M1 M2 M3-M9 M30)";
+        fail(file_, b.line, w.column, s.str());
+    }
+    return !machine_only;
+}
+
+// Between G5.2 and G5.3 a line is a control point, the closing G5.3, or carries no geometry.
+void Interpreter::continue_nurbs_block(const Block& b, const LineCodes& codes) {
+    if (codes.motion || codes.nurbs_start)
+        fail(file_, b.line, codes.motion_column, "motion code inside a G5.2 NURBS block (end it with G5.3)");
+    if (codes.nurbs_stop) {
+        nurbs_end(b);
+    } else if (!b.words.empty() && (codes.has_axis || find(b, 'P'))) {
+        nurbs_point(b);
+    } else if (!b.words.empty()) {
+        reject_unused(b, "P", "inside a NURBS block");
+    }
+}
+
+// G5.2: the current point becomes the first control point; X Y P on the same line, if any,
+// give the second one (or P alone the first one's weight).
+void Interpreter::start_nurbs_block(const Block& b, const LineCodes& codes) {
+    if (!absolute_) fail(file_, b.line, codes.motion_column, "G5.2 NURBS blocks in incremental mode (G91) are not supported");
+    reject_unused(b, "PL", "with G5.2");
+    Nurbs n;
+    n.line = b.line;
+    if (const Word* l = find(b, 'L')) {
+        if (l->value != std::floor(l->value) || l->value < 2 || l->value > 16)
+            fail(file_, b.line, l->column, "NURBS order L must be an integer from 2 to 16");
+        n.order = static_cast<int>(l->value);
+    }
+    if (const Word* z = find(b, 'Z')) fail(file_, b.line, z->column, "NURBS blocks take X and Y only");
+    n.points.push_back(pos_);
+    n.weights.push_back(1.0);
+    motion_ = Motion::Nurbs;
+    last_was_cubic_ = false;
+    nurbs_ = std::move(n);
+    if (codes.has_axis) {
+        nurbs_point(b);  // the G5.2 line's X Y P give the second control point
+    } else if (const Word* p = find(b, 'P')) {
+        if (p->value <= 0) fail(file_, b.line, p->column, "NURBS weight P must be positive");
+        nurbs_->weights.front() = p->value;  // weight of the current point
+    }
+}
+
+// Outside a NURBS block: the line's motion code (or the modal one) moves to its axis words.
+void Interpreter::run_motion(const Block& b, const LineCodes& codes) {
+    if (codes.motion) motion_ = *codes.motion;
+    const bool moves = codes.has_axis || codes.motion;
+    if (moves && !codes.timing_words.empty()) {
         fail(file_, b.line, b.words.front().column,
              "put G4 or G64 on a line of its own: their P/Q would be read as the motion's");
     }
-    if (has_axis || motion) {
-        switch (motion_) {
-        case Motion::None:
-            if (has_axis) fail(file_, b.line, b.words.front().column, "axis words without a motion mode (G0, G1, ...)");
-            break;
-        case Motion::Rapid:
-        case Motion::Linear: {
-            reject_unused(b, "", motion_ == Motion::Rapid ? "with G0" : "with G1");
-            const P3 t = target(b);
-            if (has_axis) {
-                const bool rapid = motion_ == Motion::Rapid;
-                std::vector<DPoint> blu{to_blu(pos_), to_blu(t)};
-                const auto feed = rapid ? std::nullopt : feed_for(blu);
-                builder_.add(std::move(blu), rapid, feed, "line " + std::to_string(b.line));
-                pos_ = t;
-            }
-            last_was_cubic_ = false;
-            break;
-        }
-        case Motion::ArcCw: case Motion::ArcCcw:
-            arc(b, motion_ == Motion::ArcCw);
-            last_was_cubic_ = false;
-            break;
-        case Motion::Cubic: cubic(b); break;
-        case Motion::Quadratic: quadratic(b); last_was_cubic_ = false; break;
-        case Motion::Nurbs:
-            fail(file_, b.line, b.words.front().column, "axis words after G5.3 need a motion code");
-        }
+    if (moves) {
+        dispatch_motion(b, codes.has_axis);
     } else {
-        reject_unused(b, timing_words, "without a motion");
+        reject_unused(b, codes.timing_words, "without a motion");
     }
-    return !end_program;
+}
+
+void Interpreter::dispatch_motion(const Block& b, bool has_axis) {
+    switch (motion_) {
+    case Motion::None:
+        if (has_axis) fail(file_, b.line, b.words.front().column, "axis words without a motion mode (G0, G1, ...)");
+        break;
+    case Motion::Rapid:
+    case Motion::Linear:
+        straight(b, has_axis);
+        last_was_cubic_ = false;
+        break;
+    case Motion::ArcCw: case Motion::ArcCcw:
+        arc(b, motion_ == Motion::ArcCw);
+        last_was_cubic_ = false;
+        break;
+    case Motion::Cubic: cubic(b); break;
+    case Motion::Quadratic: quadratic(b); last_was_cubic_ = false; break;
+    case Motion::Nurbs:
+        fail(file_, b.line, b.words.front().column, "axis words after G5.3 need a motion code");
+    }
+}
+
+// G0/G1. A motion code without axis words only sets the mode (and draws nothing).
+void Interpreter::straight(const Block& b, bool has_axis) {
+    const bool rapid = motion_ == Motion::Rapid;
+    reject_unused(b, "", rapid ? "with G0" : "with G1");
+    const P3 t = target(b);
+    if (!has_axis) return;
+    std::vector<DPoint> blu{to_blu(pos_), to_blu(t)};
+    const auto feed = rapid ? std::nullopt : feed_for(blu);
+    builder_.add(std::move(blu), rapid, feed, "line " + std::to_string(b.line));
+    pos_ = t;
 }
 
 void Interpreter::arc(const Block& b, bool clockwise) {

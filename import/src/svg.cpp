@@ -111,6 +111,59 @@ std::string fmt(double v) {
     return s.str();
 }
 
+// One path's data while it is drawn: where the scanner is, which command is being read, and
+// the points the next command depends on.
+struct PathCursor {
+    PathCursor(const pugi::xml_node& n, const std::string& d, const Affine& m) : scan(d), node(n), ctm(m) {}
+    NumberScanner scan;
+    const pugi::xml_node& node;
+    const Affine& ctm;
+    double cx = 0, cy = 0, sx = 0, sy = 0;  // current point, subpath start (user space)
+    double qx = 0, qy = 0;                  // last control point (for S and T)
+    double ox = 0, oy = 0;                  // origin of this command's coordinates (cx cy if relative)
+    char command = 0;                       // the command being read, as written (m, L, c, ...)
+    char previous = 0;                      // the one before it, upper case (for S and T)
+    bool any = false;                       // a moveto has been read
+};
+
+// An arc as path data gives it (SVG's endpoint parameterization), radii not negative.
+struct ArcEndpoints {
+    double x0 = 0, y0 = 0;  // start (the current point)
+    double rx = 0, ry = 0, phi = 0;  // radii, x-axis rotation in radians
+    bool large = false, sweep = false;
+    double x = 0, y = 0;  // end
+};
+
+// The same arc in centre form: centre, radii (scaled up if too small), start angle and sweep.
+struct ArcCenter {
+    double cx, cy, rx, ry, cos_phi, sin_phi, theta1, dtheta;
+};
+
+// SVG 1.1 implementation notes F.6.5 (endpoint to center) and F.6.6 (radii).
+ArcCenter arc_center(const ArcEndpoints& arc) {
+    double rx = arc.rx, ry = arc.ry;
+    const double cp = std::cos(arc.phi), sp = std::sin(arc.phi);
+    const double dx2 = (arc.x0 - arc.x) / 2, dy2 = (arc.y0 - arc.y) / 2;
+    const double x1p = cp * dx2 + sp * dy2, y1p = -sp * dx2 + cp * dy2;
+    const double lambda = x1p * x1p / (rx * rx) + y1p * y1p / (ry * ry);
+    if (lambda > 1) rx *= std::sqrt(lambda), ry *= std::sqrt(lambda);
+    const double num2 = rx * rx * ry * ry - rx * rx * y1p * y1p - ry * ry * x1p * x1p;
+    const double den = rx * rx * y1p * y1p + ry * ry * x1p * x1p;
+    double coef = std::sqrt(std::max(0.0, num2 / den));
+    if (arc.large == arc.sweep) coef = -coef;
+    const double cxp = coef * rx * y1p / ry, cyp = -coef * ry * x1p / rx;
+    const double ecx = cp * cxp - sp * cyp + (arc.x0 + arc.x) / 2;
+    const double ecy = sp * cxp + cp * cyp + (arc.y0 + arc.y) / 2;
+    auto angle = [](double ux, double uy, double vx, double vy) {
+        return std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+    };
+    const double theta1 = angle(1, 0, (x1p - cxp) / rx, (y1p - cyp) / ry);
+    double dtheta = angle((x1p - cxp) / rx, (y1p - cyp) / ry, (-x1p - cxp) / rx, (-y1p - cyp) / ry);
+    if (!arc.sweep && dtheta > 0) dtheta -= 2 * kPi;
+    if (arc.sweep && dtheta < 0) dtheta += 2 * kPi;
+    return {ecx, ecy, rx, ry, cp, sp, theta1, dtheta};
+}
+
 class SvgImporter {
 public:
     SvgImporter(const std::string& text, const std::string& file, const SvgOptions& options)
@@ -140,6 +193,20 @@ private:
     Affine parse_transform(const pugi::xml_node& node) const;
     void walk(const pugi::xml_node& node, const Affine& ctm);
     void draw_path(const pugi::xml_node& node, const std::string& d, const Affine& ctm);
+    void begin_path_command(PathCursor& path) const;
+    void draw_path_command(PathCursor& path, char upper);
+    [[noreturn]] void path_error(const PathCursor& path, const std::string& why) const;
+    double path_number(PathCursor& path) const;
+    bool path_flag(PathCursor& path) const;
+    void add_path_bezier(const PathCursor& path, const std::vector<std::array<double, 2>>& pts);
+    void path_moveto(PathCursor& path);
+    void path_closepath(PathCursor& path);
+    void path_lineto(PathCursor& path, char upper);
+    std::array<double, 2> first_control_point(PathCursor& path, bool given, bool follows_same_kind) const;
+    void path_cubic(PathCursor& path, char upper);
+    void path_quadratic(PathCursor& path, char upper);
+    void path_arc(PathCursor& path);
+    void add_elliptical_arc(const PathCursor& path, const ArcCenter& arc, double x, double y);
 
     // Output: user space -> BLU.
     DPoint out(const Affine& ctm, double x, double y) const { return (root_ * ctm).apply(x, y); }
@@ -240,164 +307,167 @@ Affine SvgImporter::parse_transform(const pugi::xml_node& node) const {
 }
 
 void SvgImporter::draw_path(const pugi::xml_node& node, const std::string& d, const Affine& ctm) {
-    NumberScanner scan(d);
-    double cx = 0, cy = 0, sx = 0, sy = 0;      // current point, subpath start (user space)
-    double qx = 0, qy = 0;                      // last control point (for S and T)
-    char previous = 0;
-    bool any = false;
-    auto bad = [&](const std::string& why) {
-        fail(node, "path data at character " + std::to_string(scan.position() + 1) + ": " + why);
-    };
-    auto num = [&]() {
-        const auto n = scan.number();
-        if (!n) bad("expected a number");
-        return *n;
-    };
-    auto flag = [&]() {
-        const auto f = scan.flag();
-        if (!f) bad("expected an arc flag 0 or 1");
-        return *f;
-    };
-    auto bezier = [&](std::vector<std::array<double, 2>> pts, char command) {
-        std::vector<DPoint> blu;
-        for (const auto& p : pts) blu.push_back(out(ctm, p[0], p[1]));
-        builder_.add(std::move(blu), false, std::nullopt, note(node, command));
-    };
-    char command = 0;
-    while (!scan.at_end()) {
-        const char c = scan.peek();
-        if (std::isalpha(static_cast<unsigned char>(c))) {
-            if (std::string("MmLlHhVvCcSsQqTtAaZz").find(c) == std::string::npos)
-                bad(std::string("unknown path command '") + c + "'");
-            command = scan.take();
-            if (!any && command != 'M' && command != 'm') bad("path data must begin with a moveto (M or m)");
-        } else if (command == 0) {
-            bad("path data must begin with a moveto (M or m)");
-        } else if (command == 'Z' || command == 'z') {
-            bad("numbers after closepath (Z)");
-        }
-        // else: an implicit repetition of the previous command.
-        const bool rel = std::islower(static_cast<unsigned char>(command));
-        const double ox = rel ? cx : 0, oy = rel ? cy : 0;
-        const char upper = static_cast<char>(std::toupper(static_cast<unsigned char>(command)));
-        switch (upper) {
-        case 'M': {
-            const double x = ox + num(), y = oy + num();
-            move_to(out(ctm, x, y), note(node, command));
-            cx = sx = x, cy = sy = y;
-            any = true;
-            command = rel ? 'l' : 'L';  // further pairs are lineto
-            previous = 'M';
-            continue;
-        }
-        case 'Z':
-            if (cx != sx || cy != sy) bezier({{cx, cy}, {sx, sy}}, command);
-            cx = sx, cy = sy;
-            break;
-        case 'L': {
-            const double x = ox + num(), y = oy + num();
-            bezier({{cx, cy}, {x, y}}, command);
-            cx = x, cy = y;
-            break;
-        }
-        case 'H': {
-            const double x = ox + num();
-            bezier({{cx, cy}, {x, cy}}, command);
-            cx = x;
-            break;
-        }
-        case 'V': {
-            const double y = oy + num();
-            bezier({{cx, cy}, {cx, y}}, command);
-            cy = y;
-            break;
-        }
-        case 'C': case 'S': {
-            double x1, y1;
-            if (upper == 'C') {
-                x1 = ox + num(), y1 = oy + num();
-            } else if (previous == 'C' || previous == 'S') {
-                x1 = 2 * cx - qx, y1 = 2 * cy - qy;
-            } else {
-                x1 = cx, y1 = cy;
-            }
-            const double x2 = ox + num(), y2 = oy + num();
-            const double x = ox + num(), y = oy + num();
-            bezier({{cx, cy}, {x1, y1}, {x2, y2}, {x, y}}, command);
-            qx = x2, qy = y2, cx = x, cy = y;
-            break;
-        }
-        case 'Q': case 'T': {
-            double x1, y1;
-            if (upper == 'Q') {
-                x1 = ox + num(), y1 = oy + num();
-            } else if (previous == 'Q' || previous == 'T') {
-                x1 = 2 * cx - qx, y1 = 2 * cy - qy;
-            } else {
-                x1 = cx, y1 = cy;
-            }
-            const double x = ox + num(), y = oy + num();
-            bezier({{cx, cy}, {x1, y1}, {x, y}}, command);
-            qx = x1, qy = y1, cx = x, cy = y;
-            break;
-        }
-        case 'A': {
-            double rx = std::fabs(num()), ry = std::fabs(num());
-            const double phi = num() * kPi / 180;
-            const bool large = flag(), sweep = flag();
-            const double x = ox + num(), y = oy + num();
-            if (x == cx && y == cy) break;  // SVG: an arc to the current point draws nothing
-            if (rx == 0 || ry == 0) {
-                bezier({{cx, cy}, {x, y}}, command);
-                cx = x, cy = y;
-                break;
-            }
-            // SVG 1.1 implementation notes F.6.5 (endpoint to center) and F.6.6 (radii).
-            const double cp = std::cos(phi), sp = std::sin(phi);
-            const double dx2 = (cx - x) / 2, dy2 = (cy - y) / 2;
-            const double x1p = cp * dx2 + sp * dy2, y1p = -sp * dx2 + cp * dy2;
-            const double lambda = x1p * x1p / (rx * rx) + y1p * y1p / (ry * ry);
-            if (lambda > 1) rx *= std::sqrt(lambda), ry *= std::sqrt(lambda);
-            const double num2 = rx * rx * ry * ry - rx * rx * y1p * y1p - ry * ry * x1p * x1p;
-            const double den = rx * rx * y1p * y1p + ry * ry * x1p * x1p;
-            double coef = std::sqrt(std::max(0.0, num2 / den));
-            if (large == sweep) coef = -coef;
-            const double cxp = coef * rx * y1p / ry, cyp = -coef * ry * x1p / rx;
-            const double ecx = cp * cxp - sp * cyp + (cx + x) / 2;
-            const double ecy = sp * cxp + cp * cyp + (cy + y) / 2;
-            auto angle = [](double ux, double uy, double vx, double vy) {
-                return std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
-            };
-            const double theta1 = angle(1, 0, (x1p - cxp) / rx, (y1p - cyp) / ry);
-            double dtheta = angle((x1p - cxp) / rx, (y1p - cyp) / ry, (-x1p - cxp) / rx, (-y1p - cyp) / ry);
-            if (!sweep && dtheta > 0) dtheta -= 2 * kPi;
-            if (sweep && dtheta < 0) dtheta += 2 * kPi;
-            const Affine total = root_ * ctm;
-            const double ex = x, ey = y;
-            SmoothCurve curve;
-            curve.t0 = theta1;
-            curve.t1 = theta1 + dtheta;
-            curve.angular = true;
-            curve.max_piece = kPi / 2;
-            const double end_t = curve.t1;
-            curve.at = [=](double t) {
-                if (t == end_t) return total.apply(ex, ey);
-                const double ux = rx * std::cos(t), uy = ry * std::sin(t);
-                return total.apply(cp * ux - sp * uy + ecx, sp * ux + cp * uy + ecy);
-            };
-            curve.derivative = [=](double t) {
-                const double ux = -rx * std::sin(t), uy = ry * std::cos(t);
-                return total.linear(cp * ux - sp * uy, sp * ux + cp * uy);
-            };
-            const CubicApproximation approx = approximate_by_cubics(curve, kApproximationTolerance);
-            for (const auto& piece : approx.pieces)
-                builder_.add(piece, false, std::nullopt, note(node, command), approx.error);
-            cx = x, cy = y;
-            break;
-        }
-        }
-        previous = upper;
+    PathCursor path(node, d, ctm);
+    while (!path.scan.at_end()) {
+        begin_path_command(path);
+        const char upper = static_cast<char>(std::toupper(static_cast<unsigned char>(path.command)));
+        draw_path_command(path, upper);
+        path.previous = upper;
     }
+}
+
+// Reads a command letter, or accepts numbers without one as a repetition of the previous
+// command; sets the origin that this command's coordinates are relative to.
+void SvgImporter::begin_path_command(PathCursor& path) const {
+    const char c = path.scan.peek();
+    if (std::isalpha(static_cast<unsigned char>(c))) {
+        if (std::string("MmLlHhVvCcSsQqTtAaZz").find(c) == std::string::npos)
+            path_error(path, std::string("unknown path command '") + c + "'");
+        path.command = path.scan.take();
+        if (!path.any && path.command != 'M' && path.command != 'm')
+            path_error(path, "path data must begin with a moveto (M or m)");
+    } else if (path.command == 0) {
+        path_error(path, "path data must begin with a moveto (M or m)");
+    } else if (path.command == 'Z' || path.command == 'z') {
+        path_error(path, "numbers after closepath (Z)");
+    }
+    // else: an implicit repetition of the previous command.
+    const bool rel = std::islower(static_cast<unsigned char>(path.command));
+    path.ox = rel ? path.cx : 0;
+    path.oy = rel ? path.cy : 0;
+}
+
+void SvgImporter::draw_path_command(PathCursor& path, char upper) {
+    switch (upper) {
+    case 'M': path_moveto(path); break;
+    case 'Z': path_closepath(path); break;
+    case 'L': case 'H': case 'V': path_lineto(path, upper); break;
+    case 'C': case 'S': path_cubic(path, upper); break;
+    case 'Q': case 'T': path_quadratic(path, upper); break;
+    case 'A': path_arc(path); break;
+    }
+}
+
+void SvgImporter::path_error(const PathCursor& path, const std::string& why) const {
+    fail(path.node, "path data at character " + std::to_string(path.scan.position() + 1) + ": " + why);
+}
+
+double SvgImporter::path_number(PathCursor& path) const {
+    const auto n = path.scan.number();
+    if (!n) path_error(path, "expected a number");
+    return *n;
+}
+
+bool SvgImporter::path_flag(PathCursor& path) const {
+    const auto f = path.scan.flag();
+    if (!f) path_error(path, "expected an arc flag 0 or 1");
+    return *f;
+}
+
+// One Bezier segment from user-space control points, noted with the command that drew it.
+void SvgImporter::add_path_bezier(const PathCursor& path, const std::vector<std::array<double, 2>>& pts) {
+    std::vector<DPoint> blu;
+    for (const auto& p : pts) blu.push_back(out(path.ctm, p[0], p[1]));
+    builder_.add(std::move(blu), false, std::nullopt, note(path.node, path.command));
+}
+
+// M: a new subpath (a pen-up move unless it is the first point); further pairs are lineto.
+void SvgImporter::path_moveto(PathCursor& path) {
+    const double x = path.ox + path_number(path), y = path.oy + path_number(path);
+    move_to(out(path.ctm, x, y), note(path.node, path.command));
+    path.cx = path.sx = x, path.cy = path.sy = y;
+    path.any = true;
+    path.command = std::islower(static_cast<unsigned char>(path.command)) ? 'l' : 'L';
+}
+
+// Z: a line back to the subpath's start, unless already there.
+void SvgImporter::path_closepath(PathCursor& path) {
+    if (path.cx != path.sx || path.cy != path.sy) add_path_bezier(path, {{path.cx, path.cy}, {path.sx, path.sy}});
+    path.cx = path.sx, path.cy = path.sy;
+}
+
+// L, H, V.
+void SvgImporter::path_lineto(PathCursor& path, char upper) {
+    double x = path.cx, y = path.cy;
+    if (upper == 'L') {
+        x = path.ox + path_number(path), y = path.oy + path_number(path);
+    } else if (upper == 'H') {
+        x = path.ox + path_number(path);
+    } else {
+        y = path.oy + path_number(path);
+    }
+    add_path_bezier(path, {{path.cx, path.cy}, {x, y}});
+    path.cx = x, path.cy = y;
+}
+
+// The first control point of C/Q (given), or of S/T: the previous curve's last control point
+// reflected about the current point when that curve was of the same kind, else the current point.
+std::array<double, 2> SvgImporter::first_control_point(PathCursor& path, bool given, bool follows_same_kind) const {
+    if (given) {
+        const double x1 = path.ox + path_number(path), y1 = path.oy + path_number(path);
+        return {x1, y1};
+    }
+    if (follows_same_kind) return {2 * path.cx - path.qx, 2 * path.cy - path.qy};
+    return {path.cx, path.cy};
+}
+
+// C, S.
+void SvgImporter::path_cubic(PathCursor& path, char upper) {
+    const auto [x1, y1] = first_control_point(path, upper == 'C', path.previous == 'C' || path.previous == 'S');
+    const double x2 = path.ox + path_number(path), y2 = path.oy + path_number(path);
+    const double x = path.ox + path_number(path), y = path.oy + path_number(path);
+    add_path_bezier(path, {{path.cx, path.cy}, {x1, y1}, {x2, y2}, {x, y}});
+    path.qx = x2, path.qy = y2, path.cx = x, path.cy = y;
+}
+
+// Q, T: quadratic segments stay quadratic.
+void SvgImporter::path_quadratic(PathCursor& path, char upper) {
+    const auto [x1, y1] = first_control_point(path, upper == 'Q', path.previous == 'Q' || path.previous == 'T');
+    const double x = path.ox + path_number(path), y = path.oy + path_number(path);
+    add_path_bezier(path, {{path.cx, path.cy}, {x1, y1}, {x, y}});
+    path.qx = x1, path.qy = y1, path.cx = x, path.cy = y;
+}
+
+// A: degenerate arcs as SVG says (nothing, or a line); the rest approximated by cubics.
+void SvgImporter::path_arc(PathCursor& path) {
+    ArcEndpoints arc;
+    arc.x0 = path.cx, arc.y0 = path.cy;
+    arc.rx = std::fabs(path_number(path)), arc.ry = std::fabs(path_number(path));
+    arc.phi = path_number(path) * kPi / 180;
+    arc.large = path_flag(path), arc.sweep = path_flag(path);
+    arc.x = path.ox + path_number(path), arc.y = path.oy + path_number(path);
+    if (arc.x == path.cx && arc.y == path.cy) return;  // SVG: an arc to the current point draws nothing
+    if (arc.rx == 0 || arc.ry == 0) {
+        add_path_bezier(path, {{path.cx, path.cy}, {arc.x, arc.y}});
+    } else {
+        add_elliptical_arc(path, arc_center(arc), arc.x, arc.y);
+    }
+    path.cx = arc.x, path.cy = arc.y;
+}
+
+// The cubic approximation of an arc in centre form, ending exactly at (x, y).
+void SvgImporter::add_elliptical_arc(const PathCursor& path, const ArcCenter& arc, double x, double y) {
+    const Affine total = root_ * path.ctm;
+    const double ex = x, ey = y;
+    const double rx = arc.rx, ry = arc.ry, cp = arc.cos_phi, sp = arc.sin_phi, ecx = arc.cx, ecy = arc.cy;
+    SmoothCurve curve;
+    curve.t0 = arc.theta1;
+    curve.t1 = arc.theta1 + arc.dtheta;
+    curve.angular = true;
+    curve.max_piece = kPi / 2;
+    const double end_t = curve.t1;
+    curve.at = [=](double t) {
+        if (t == end_t) return total.apply(ex, ey);
+        const double ux = rx * std::cos(t), uy = ry * std::sin(t);
+        return total.apply(cp * ux - sp * uy + ecx, sp * ux + cp * uy + ecy);
+    };
+    curve.derivative = [=](double t) {
+        const double ux = -rx * std::sin(t), uy = ry * std::cos(t);
+        return total.linear(cp * ux - sp * uy, sp * ux + cp * uy);
+    };
+    const CubicApproximation approx = approximate_by_cubics(curve, kApproximationTolerance);
+    for (const auto& piece : approx.pieces)
+        builder_.add(piece, false, std::nullopt, note(path.node, path.command), approx.error);
 }
 
 void SvgImporter::walk(const pugi::xml_node& node, const Affine& parent) {
