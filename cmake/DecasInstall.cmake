@@ -20,7 +20,8 @@ install(FILES ${decas_rtl_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/decas/rtl)
 
 install(EXPORT decasTargets NAMESPACE decas:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/decas)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/decasConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/decasConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/decas)
+  ${PROJECT_BINARY_DIR}/decasConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/decas
+  PATH_VARS CMAKE_INSTALL_DATADIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/decasConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/decasConfig.cmake ${PROJECT_BINARY_DIR}/decasConfigVersion.cmake

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "decas/formats/text_position.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/import/geometry.hpp"
 
@@ -28,7 +29,7 @@ struct Block {
 };
 
 std::string where(const std::string& file, int line, int column) {
-    return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+    return format_position(file, TextPosition{line, column});
 }
 
 [[noreturn]] void fail(const std::string& file, int line, int column, const std::string& message) {

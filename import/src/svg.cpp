@@ -11,6 +11,8 @@
 
 #include <pugixml.hpp>
 
+#include "decas/formats/number_format.hpp"
+#include "decas/formats/text_position.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/import/geometry.hpp"
 
@@ -28,24 +30,6 @@ struct Affine {
     }
     DPoint apply(double x, double y) const { return {a * x + c * y + e, b * x + d * y + f}; }
     DPoint linear(double x, double y) const { return {a * x + c * y, b * x + d * y}; }
-};
-
-class LineIndex {
-public:
-    explicit LineIndex(const std::string& text) {
-        starts_.push_back(0);
-        for (std::size_t i = 0; i < text.size(); ++i)
-            if (text[i] == '\n') starts_.push_back(i + 1);
-    }
-    std::pair<int, int> at(std::ptrdiff_t offset) const {
-        if (offset < 0) offset = 0;
-        auto it = std::upper_bound(starts_.begin(), starts_.end(), static_cast<std::size_t>(offset));
-        const std::size_t line = static_cast<std::size_t>(it - starts_.begin());
-        return {static_cast<int>(line), static_cast<int>(static_cast<std::size_t>(offset) - starts_[line - 1]) + 1};
-    }
-
-private:
-    std::vector<std::size_t> starts_;
 };
 
 // Reads numbers (and arc flags) from path data, points lists, transform argument lists.
@@ -104,12 +88,7 @@ private:
     std::size_t i_ = 0;
 };
 
-std::string fmt(double v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-}
+std::string fmt(double v) { return format_number(v, 17); }
 
 // One path's data while it is drawn: where the scanner is, which command is being read, and
 // the points the next command depends on.

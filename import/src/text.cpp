@@ -124,7 +124,7 @@ Imported import_text(const TextOptions& options) {
     if (options.lift && !(*options.lift > 0)) throw InputError("text: --lift must be a positive number of BLU");
     if (options.text.empty()) throw InputError("text: the text is empty");
     FreeType ft;
-    if (FT_Init_FreeType(&ft.library)) throw std::runtime_error("FreeType could not be initialised");
+    if (FT_Init_FreeType(&ft.library)) throw InternalError("FreeType could not be initialised");
     if (const FT_Error e = FT_New_Face(ft.library, options.font.c_str(), 0, &ft.face)) {
         ft.face = nullptr;
         throw InputError(options.font + ": cannot open font (" +

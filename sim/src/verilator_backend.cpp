@@ -76,7 +76,7 @@ RunResult run_path(const Path& path, const RunOptions& options) {
     std::unique_ptr<sim::Dut> dut = info.make();
     const std::string trace = sim::trace_file_from_env("decas_" + info.name);
     if (!trace.empty() && !dut->open_trace(trace)) {
-        throw std::runtime_error("DECAS_TRACE is set but the verilated cores were built without tracing");
+        throw InternalError("DECAS_TRACE is set but the verilated cores were built without tracing");
     }
     dut->reset(2);
 
@@ -103,32 +103,32 @@ RunResult run_path(const Path& path, const RunOptions& options) {
             word = 0;
             if (++loading < count) {
                 image = make_load_image(path.segments[loading], ms[loading],
-                                        static_cast<std::uint32_t>(loading & 0xFFFFU), config);
+                                        static_cast<std::uint32_t>(loading & kTagMask), config);
             }
         }
         if (out.fault) {
             dut->flush_trace();
-            throw std::runtime_error("verilated core " + info.name + " raised o_fault in segment " +
+            throw InternalError("verilated core " + info.name + " raised o_fault in segment " +
                                      std::to_string(running) + " at tick " + std::to_string(tick));
         }
         if (!out.tick) {
             if (++idle_clocks > 4 * static_cast<std::uint64_t>(config.words_per_segment()) + 16) {
                 dut->flush_trace();
-                throw std::runtime_error("verilated core " + info.name + " stalled before segment " +
+                throw InternalError("verilated core " + info.name + " stalled before segment " +
                                          std::to_string(running));
             }
             continue;
         }
         idle_clocks = 0;
-        if (out.tag != (running & 0xFFFFU)) {
+        if (out.tag != (running & kTagMask)) {
             dut->flush_trace();
-            throw std::runtime_error("verilated core " + info.name + ": o_tag " + std::to_string(out.tag) +
+            throw InternalError("verilated core " + info.name + ": o_tag " + std::to_string(out.tag) +
                                      " at tick " + std::to_string(tick) + ", expected segment " +
                                      std::to_string(running));
         }
         if ((out.step >> axes) != 0) {
             dut->flush_trace();
-            throw std::runtime_error("verilated core " + info.name + " stepped an axis the path does not have at tick " +
+            throw InternalError("verilated core " + info.name + " stepped an axis the path does not have at tick " +
                                      std::to_string(tick));
         }
         if (out.step != 0) {
@@ -145,7 +145,7 @@ RunResult run_path(const Path& path, const RunOptions& options) {
             const SegmentTiming& timing = result.segments[running];
             if (tick != timing.first_tick + timing.iterations) {
                 dut->flush_trace();
-                throw std::runtime_error("verilated core " + info.name + ": segment " + std::to_string(running) +
+                throw InternalError("verilated core " + info.name + ": segment " + std::to_string(running) +
                                          " ended after " + std::to_string(tick - timing.first_tick) +
                                          " iterations, expected " + std::to_string(timing.iterations));
             }

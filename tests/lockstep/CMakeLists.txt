@@ -16,17 +16,17 @@ add_executable(decas_lockstep_tests test_lockstep.cpp test_backend.cpp)
 target_link_libraries(decas_lockstep_tests PRIVATE decas_lockstep decas_sim decas_formats GTest::gtest GTest::gtest_main)
 target_compile_definitions(decas_lockstep_tests PRIVATE DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
 target_compile_options(decas_lockstep_tests PRIVATE -Wall -Wextra)
-gtest_discover_tests(decas_lockstep_tests TEST_PREFIX "verilator_tb." DISCOVERY_TIMEOUT 60
+gtest_discover_tests(decas_lockstep_tests TEST_PREFIX "lockstep." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 LABELS verilator)
 
 # `decas run --backend verilator` against `--backend model`, byte for byte on the step files.
 add_executable(decas_cli_backend_tests test_cli_backend.cpp)
 target_link_libraries(decas_cli_backend_tests PRIVATE decas_kernel decas_formats decas_test_support GTest::gtest)
 target_compile_options(decas_cli_backend_tests PRIVATE -Wall -Wextra)
-add_test(NAME verilator_tb.cli_backend
+add_test(NAME lockstep.cli_backend
          COMMAND decas_cli_backend_tests --decas $<TARGET_FILE:decas> --examples ${DECAS_EXAMPLES_DIR}
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_backend_work)
-set_tests_properties(verilator_tb.cli_backend PROPERTIES TIMEOUT 600 LABELS verilator)
+set_tests_properties(lockstep.cli_backend PROPERTIES TIMEOUT 600 LABELS verilator)
 
 # Soak: not in CTest. `decas_lockstep_soak --seed S --iterations N [--core NAME]`.
 add_executable(decas_lockstep_soak soak_main.cpp)

@@ -68,7 +68,7 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
     fault_pending_ = false;
     if (iterate) {
         next.tick = true;
-        next.tag = active_->job->tag & 0xFFFFU;
+        next.tag = active_->job->tag & kTagMask;
         next.seg_last = last;
         last_ = Where{active_->job, active_->iteration};
         if (!active_->overflowed) {
@@ -177,7 +177,7 @@ std::string describe_iteration(const InterfaceModel::Where& where, std::uint64_t
     std::ostringstream out;
     out << "iteration " << global_iteration;
     if (where.job) {
-        out << " (segment #" << where.job->index << " tag " << (where.job->tag & 0xFFFFU) << ", local iteration "
+        out << " (segment #" << where.job->index << " tag " << (where.job->tag & kTagMask) << ", local iteration "
             << where.local_iteration << " of " << (std::uint64_t{1} << where.job->spec.m) << "; "
             << describe_segment(where.job->spec) << ")";
     }
@@ -245,7 +245,7 @@ bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
                 current = std::make_shared<Job>();
                 current->spec = std::move(*spec);
                 current->index = next_index_++;
-                current->tag = static_cast<std::uint32_t>(current->index & 0xFFFFU);
+                current->tag = static_cast<std::uint32_t>(current->index & kTagMask);
                 current->image = make_load_image(current->spec.segment, current->spec.m, current->tag, config);
                 position = 0;
                 model_.push_job(current);
@@ -375,7 +375,7 @@ SegmentSpec random_segment(std::mt19937_64& rng, const CoreParams& core, const S
         if (kind != SegmentKind::LongLegs) {
             const int upper = std::max(m_min, kind == SegmentKind::Degenerate ? std::min(cap, 4) : cap);
             if (rng() % 2 == 0) m = static_cast<int>(uniform(rng, m_min, upper));
-            if (core.mode == Mode::Paper && m != m_min && !paper_clean(seg, m)) m = m_min;
+            if (core.mode == Mode::Paper && m != m_min && !m_is_valid(seg, Mode::Paper, m)) m = m_min;
         } else if (kind == SegmentKind::LongLegs && core.mode == Mode::Exact && m != core.m_max) {
             continue;  // exact long legs run at exactly M_MAX
         }
@@ -392,7 +392,7 @@ std::optional<SegmentSpec> overflowing_paper_segment(std::mt19937_64& rng, const
         const std::int64_t leg = (std::int64_t{1} << m_target) / degree;
         Segment seg = make_points(rng, degree, axes, leg, SegmentKind::Random);
         const int m = velocity_m(seg);
-        if (m > core.m_max || paper_clean(seg, m)) continue;
+        if (m > core.m_max || m_is_valid(seg, Mode::Paper, m)) continue;
         return SegmentSpec{std::move(seg), m};
     }
     return std::nullopt;

@@ -12,6 +12,7 @@
 #include "decas/sim/verilator_backend.hpp"
 
 namespace decas::tb {
+using namespace decas::sim;  // NOLINT(google-build-using-namespace): test code only
 namespace {
 
 void expect_same(const Path& path, const RunOptions& options, const std::string& what) {

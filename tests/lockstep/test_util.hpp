@@ -1,4 +1,4 @@
-// test_util.hpp -- helpers shared by the verilator_tb tests: random continuous paths, the
+// test_util.hpp -- helpers shared by the tests/lockstep tests: random continuous paths, the
 // bundled examples.
 #pragma once
 
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "decas/formats/io.hpp"
 #include "decas/kernel/defs.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/path.hpp"
@@ -57,7 +58,11 @@ inline std::vector<std::filesystem::path> example_paths(const std::filesystem::p
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) return files;
     for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-        if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
+        // decas-text/1 jobs are .json too: only decas-path/1 files are paths.
+        if (entry.is_regular_file() && entry.path().extension() == ".json" &&
+            read_text_file(entry.path().string()).find("\"decas-path/1\"") != std::string::npos) {
+            files.push_back(entry.path());
+        }
     }
     std::sort(files.begin(), files.end());
     return files;

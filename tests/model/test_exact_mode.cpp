@@ -107,7 +107,7 @@ TEST(ExactMode, LongLegsAndWideRegisters) {
     for (int degree = 1; degree <= 7; ++degree) {
         Segment segment;
         for (int k = 0; k <= degree; ++k) {
-            const std::int64_t c = (k % 2 == 0 ? -1 : 1) * ((std::int64_t{1} << 23) - static_cast<std::int64_t>(rng() % 1000));
+            const std::int64_t c = (k % 2 == 0 ? -1 : 1) * (kCoordLimit - static_cast<std::int64_t>(rng() % 1000));
             segment.points.push_back({c, -c / 3});
         }
         // Only every 4096th iteration is measured here to keep the test short: sample positions.

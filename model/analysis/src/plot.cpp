@@ -4,6 +4,7 @@
 #include "decas/analysis/plot.hpp"
 
 #include "decas/analysis/curve_distance.hpp"
+#include "decas/formats/number_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,11 +15,7 @@ namespace decas {
 
 namespace {
 
-std::string fmt(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", value);
-    return buffer;
-}
+std::string fmt(double value) { return format_number(value, 6); }
 
 std::string xml_escape(const std::string& text) {
     std::string out;
@@ -40,29 +37,37 @@ struct Projector {
     double y(const std::vector<double>& p) const { return ya >= 0 ? -p[ya] : 0.0; }  // SVG y grows down
 };
 
-}  // namespace
+// Stroke widths are screen pixels: every path stroke has vector-effect="non-scaling-stroke"
+// (SVG 2, honoured by browsers and Inkscape), so zooming in shows single steps with thin lines.
+std::string px(double pixels) { return fmt(pixels); }
 
-std::string render_plot_svg(const Path& path, const StepFile& steps, const Report& report, const std::string& title) {
-    const Projector proj{path.axis_count() > 1 ? 1 : -1};
-    std::string thinned_note;
-    // Bounding box of everything drawn in the path panel.
+constexpr double kWidth = 1000, kPathHeight = 700, kErrorHeight = 220;
+
+struct Box {
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    auto grow = [&](const std::vector<double>& p) {
-        x0 = std::min(x0, proj.x(p));
-        x1 = std::max(x1, proj.x(p));
-        y0 = std::min(y0, proj.y(p));
-        y1 = std::max(y1, proj.y(p));
-    };
-    for (const auto& segment : path.segments) {
-        for (const auto& p : segment.points) grow(std::vector<double>(p.begin(), p.end()));
-    }
-    const double margin = std::max({(x1 - x0) * 0.03, (y1 - y0) * 0.03, 2.0});
-    x0 -= margin; x1 += margin; y0 -= margin; y1 += margin;
+};
 
-    const double width = 1000, path_height = 700, error_height = 220;
-    // Stroke widths are screen pixels: every path stroke has vector-effect="non-scaling-stroke"
-    // (SVG 2, honoured by browsers and Inkscape), so zooming in shows single steps with thin lines.
-    auto px = [](double pixels) { return fmt(pixels); };
+// Bounding box of everything drawn in the path panel (the control points hold the curves), with
+// a margin.
+Box path_box(const Path& path, const Projector& proj) {
+    Box box;
+    for (const auto& segment : path.segments) {
+        for (const auto& point : segment.points) {
+            const std::vector<double> p(point.begin(), point.end());
+            box.x0 = std::min(box.x0, proj.x(p));
+            box.x1 = std::max(box.x1, proj.x(p));
+            box.y0 = std::min(box.y0, proj.y(p));
+            box.y1 = std::max(box.y1, proj.y(p));
+        }
+    }
+    const double margin = std::max({(box.x1 - box.x0) * 0.03, (box.y1 - box.y0) * 0.03, 2.0});
+    box.x0 -= margin; box.x1 += margin; box.y0 -= margin; box.y1 += margin;
+    return box;
+}
+
+// The document head: title, the summary figures, the legend.
+std::string plot_header(const Path& path, const Report& report, const std::string& title) {
+    const double width = kWidth, path_height = kPathHeight, error_height = kErrorHeight;
     std::string svg;
     svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(width) + "\" height=\"" +
@@ -82,10 +87,12 @@ std::string render_plot_svg(const Path& path, const StepFile& steps, const Repor
            "<line x1=\"420\" y1=\"0\" x2=\"444\" y2=\"0\" stroke=\"#ff9f1c\" stroke-width=\"2\" stroke-dasharray=\"6 3\"/><text x=\"450\" y=\"4\">rapid / pen-up</text>"
            "</g>\n";
 
-    // Path panel: user units are BLU; non-scaling strokes keep lines thin at any zoom.
-    svg += "<svg x=\"0\" y=\"70\" width=\"" + fmt(width) + "\" height=\"" + fmt(path_height) + "\" viewBox=\"" + fmt(x0) + " " +
-           fmt(y0) + " " + fmt(x1 - x0) + " " + fmt(y1 - y0) + "\" preserveAspectRatio=\"xMidYMid meet\">\n";
-    svg += "<g fill=\"none\" vector-effect=\"non-scaling-stroke\">\n";
+    return svg;
+}
+
+// Control polygons (grey, dashed), then the exact curves (blue; rapid moves orange, dashed).
+std::string curve_layers(const Path& path, const Projector& proj) {
+    std::string svg;
     for (const auto& segment : path.segments) {
         std::string polygon;
         for (const auto& p : segment.points) {
@@ -102,9 +109,15 @@ std::string render_plot_svg(const Path& path, const StepFile& steps, const Repor
                "\" stroke-width=\"" + px(2) + "\"" + (segment.rapid ? " stroke-dasharray=\"" + px(6) + " " + px(3) + "\"" : "") +
                " vector-effect=\"non-scaling-stroke\"/>\n";
     }
-    // Stepped path: lattice points after every step; runs of equal steps collapse to one vertex.
-    // Beyond kMaxVertices the path is thinned to every k-th vertex (and the plot says so), so
-    // that a browser can still open the file.
+    return svg;
+}
+
+// Stepped path: lattice points after every step; runs of equal steps collapse to one vertex.
+// Beyond kMaxVertices the path is thinned to every k-th vertex (and `thinned_note` says so), so
+// that a browser can still open the file.
+std::string stepped_path_layer(const Path& path, const StepFile& steps, const Projector& proj,
+                               std::string& thinned_note) {
+    std::string svg;
     {
         constexpr std::size_t kMaxVertices = 400000;
         std::vector<std::vector<double>> vertices;
@@ -126,10 +139,13 @@ std::string render_plot_svg(const Path& path, const StepFile& steps, const Repor
         svg += "<polyline points=\"" + line + "\" stroke=\"#d62728\" stroke-width=\"" + px(1) + "\" stroke-linejoin=\"miter\" vector-effect=\"non-scaling-stroke\"/>\n";
         if (stride > 1) thinned_note = "stepped path thinned to every " + std::to_string(stride) + "th of " + std::to_string(vertices.size()) + " vertices";
     }
-    svg += "</g>\n</svg>\n";
-    if (!thinned_note.empty()) svg += "<text x=\"10\" y=\"" + fmt(70 + path_height) + "\" fill=\"#d62728\">" + thinned_note + "</text>\n";
+    return svg;
+}
 
-    // Contour error along the path (one sample per step).
+// The lower panel: contour error along the path (one sample per step), and the lattice limit.
+std::string contour_error_panel(const Path& path, const Report& report) {
+    const double width = kWidth, path_height = kPathHeight, error_height = kErrorHeight;
+    std::string svg;
     const double top = 70 + path_height + 20;
     const double plot_left = 70, plot_width = width - 90;
     const double bound = 0.5 * std::sqrt(static_cast<double>(path.axis_count()));
@@ -162,7 +178,28 @@ std::string render_plot_svg(const Path& path, const StepFile& steps, const Repor
     }
     svg += "<text x=\"" + fmt(plot_left) + "\" y=\"" + fmt(h + 28) + "\">step 0</text>\n";
     svg += "<text x=\"" + fmt(plot_left + plot_width) + "\" y=\"" + fmt(h + 28) + "\" text-anchor=\"end\">step " + std::to_string(n) + "</text>\n";
+    svg += "</g>\n";
+    return svg;
+}
+
+}  // namespace
+
+std::string render_plot_svg(const Path& path, const StepFile& steps, const Report& report, const std::string& title) {
+    const Projector proj{path.axis_count() > 1 ? 1 : -1};
+    const Box box = path_box(path, proj);
+    std::string svg = plot_header(path, report, title);
+    // Path panel: user units are BLU; non-scaling strokes keep lines thin at any zoom.
+    svg += "<svg x=\"0\" y=\"70\" width=\"" + fmt(kWidth) + "\" height=\"" + fmt(kPathHeight) + "\" viewBox=\"" +
+           fmt(box.x0) + " " + fmt(box.y0) + " " + fmt(box.x1 - box.x0) + " " + fmt(box.y1 - box.y0) +
+           "\" preserveAspectRatio=\"xMidYMid meet\">\n";
+    svg += "<g fill=\"none\" vector-effect=\"non-scaling-stroke\">\n";
+    svg += curve_layers(path, proj);
+    std::string thinned_note;
+    svg += stepped_path_layer(path, steps, proj, thinned_note);
     svg += "</g>\n</svg>\n";
+    if (!thinned_note.empty()) svg += "<text x=\"10\" y=\"" + fmt(70 + kPathHeight) + "\" fill=\"#d62728\">" + thinned_note + "</text>\n";
+    svg += contour_error_panel(path, report);
+    svg += "</svg>\n";
     return svg;
 }
 

@@ -32,5 +32,5 @@ target_link_libraries(decas_sc_lockstep PRIVATE decas_lockstep decas_kernel)
 # project is C++20 (the model's headers need it), so tell the SystemC headers which API to use.
 target_compile_definitions(decas_sc_lockstep PRIVATE DECAS_SC_M_MAX=${DECAS_VCORE_M_MAX}
                            SC_CPLUSPLUS=${DECAS_SYSTEMC_CPLUSPLUS})
-add_test(NAME verilator_tb.systemc_lockstep COMMAND decas_sc_lockstep --seed 1 --segments 400)
-set_tests_properties(verilator_tb.systemc_lockstep PROPERTIES TIMEOUT 300 LABELS verilator)
+add_test(NAME lockstep.systemc_lockstep COMMAND decas_sc_lockstep --seed 1 --segments 400)
+set_tests_properties(lockstep.systemc_lockstep PROPERTIES TIMEOUT 300 LABELS verilator)

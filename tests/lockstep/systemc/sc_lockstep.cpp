@@ -97,7 +97,7 @@ SC_MODULE(Loader) {
                 job = std::make_shared<decas::tb::Job>();
                 job->spec = decas::tb::random_segment(rng, params, options);
                 job->index = index++;
-                job->tag = static_cast<std::uint32_t>(job->index & 0xFFFFU);
+                job->tag = static_cast<std::uint32_t>(job->index & decas::kTagMask);
                 job->image = decas::make_load_image(job->spec.segment, job->spec.m, job->tag, config);
                 position = 0;
                 model->model.push_job(job);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "decas/formats/notes.hpp"
+#include "decas/kernel/progress.hpp"
 #include "decas/kernel/path.hpp"
 
 namespace decas::import {
@@ -25,8 +26,6 @@ struct Imported {
 // Largest distance (BLU, before rounding) between an approximating Bezier and the true curve.
 constexpr double kApproximationTolerance = 0.1;
 
-// Called now and then with (done, total) units of work (lines, elements, glyphs).
-using Progress = std::function<void(std::size_t done, std::size_t total)>;
 
 // ---- G-code (LinuxCNC dialect) --------------------------------------------------------------
 struct GcodeOptions {

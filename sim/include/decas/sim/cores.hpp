@@ -1,5 +1,5 @@
 // cores.hpp -- the Verilated parameter sets built into this tree (generated registry:
-// verilator_tb/CMakeLists.txt, DECAS_VCORE_SETS), sorted by degree, then axes, then mode.
+// sim/CMakeLists.txt, DECAS_VCORE_SETS), sorted by degree, then axes, then mode.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,5 @@
 // verilator_backend.hpp -- `decas run --backend verilator`: the whole path through a Verilated
-// decas_core (target decas_verilator_backend, verilator_tb/).
+// decas_core (library decas_sim, sim/).
 #pragma once
 
 #include <string>

@@ -14,6 +14,9 @@ constexpr int kModelMaxM = DECAS_MODEL_MAX_M;
 constexpr int kCoreMaxM = DECAS_CORE_MAX_M;
 constexpr std::int64_t kCoordLimit = std::int64_t{1} << DECAS_COORD_LIMIT_LOG2;
 constexpr int kLoadWordBits = DECAS_LOAD_WORD_BITS;
+// The segment tag the core reports on o_tag: the header's tag field, DECAS_HDR_TAG_BITS wide.
+constexpr int kTagBits = DECAS_HDR_TAG_BITS;
+constexpr std::uint32_t kTagMask = (std::uint32_t{1} << kTagBits) - 1;
 
 enum class Mode { Exact = DECAS_MODE_EXACT, Paper = DECAS_MODE_PAPER };
 

@@ -9,6 +9,7 @@
 #include "decas/kernel/cascade.hpp"
 #include "decas/kernel/path.hpp"
 #include "decas/kernel/plan.hpp"
+#include "decas/kernel/progress.hpp"
 
 namespace decas {
 
@@ -26,9 +27,6 @@ struct SegmentTiming {
     std::uint64_t iterations = 0;
 };
 
-// Called now and then during long work with (done, total) in the work's own units; the
-// command prints it on a terminal. Empty: no reports.
-using Progress = std::function<void(std::size_t done, std::size_t total)>;
 
 struct RunOptions {
     Mode mode = Mode::Exact;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <random>
 
+#include "decas/kernel/defs.hpp"
 #include "decas/kernel/path.hpp"
 
 namespace decas {
@@ -12,7 +13,7 @@ namespace decas {
 // A random segment of `degree` on `axes` axes: a base point anywhere in the coordinate range
 // and control legs up to `max_leg`, so that m stays small while coordinates reach the limits.
 inline Segment random_segment(std::mt19937_64& rng, int degree, int axes, std::int64_t max_leg,
-                              std::int64_t limit = std::int64_t{1} << 23) {
+                              std::int64_t limit = kCoordLimit) {
     Segment segment;
     // Plain modulo mapping (not std::uniform_int_distribution, whose output differs between
     // standard libraries) so that fixed seeds give the same segments everywhere.
