@@ -1,11 +1,6 @@
 # SystemC lockstep bench: decas_core (3, 3) verilated with --sc, once per mode, in one sc_main
 # beside the model wrapped as sc_modules (loader, i_ce driver, model core, checker).
-if(NOT DEFINED ENV{SYSTEMC_INCLUDE} AND EXISTS /usr/include/systemc.h)
-  set(ENV{SYSTEMC_INCLUDE} /usr/include)
-endif()
-if(NOT DEFINED ENV{SYSTEMC_LIBDIR} AND EXISTS /usr/lib/x86_64-linux-gnu/libsystemc.so)
-  set(ENV{SYSTEMC_LIBDIR} /usr/lib/x86_64-linux-gnu)
-endif()
+# SYSTEMC_INCLUDE and SYSTEMC_LIBDIR are set by the top-level CMakeLists.txt when unset.
 find_path(DECAS_SYSTEMC_H systemc.h HINTS $ENV{SYSTEMC_INCLUDE})
 find_library(DECAS_SYSTEMC_LIB systemc HINTS $ENV{SYSTEMC_LIBDIR})
 if(NOT DECAS_SYSTEMC_H OR NOT DECAS_SYSTEMC_LIB)
