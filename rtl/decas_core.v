@@ -15,8 +15,8 @@
 //   MODE    DECAS_MODE_EXACT (0, default) or DECAS_MODE_PAPER (1).
 // Derived (docs/algorithm.md 4.5; same formulas as decas::CoreConfig in the model):
 //   S = DEGREE*M_MAX, X_WIDTH = S+1, DIFF_WIDTH = S+2, paper accumulator M_MAX bits and
-//   integrand M_MAX+2 bits, WORDS_PER_SEGMENT = 1 + AXES*(DEGREE+1)*ceil((S+2)/32) (exact)
-//   or 1 + AXES*DEGREE*(DEGREE+1)/2*ceil((M_MAX+2)/32) (paper).
+//   integrand M_MAX+2 bits, WORDS_PER_SEGMENT = 1 + AXES*(DEGREE+1)*ceil((S+2)/WB) (exact)
+//   or 1 + AXES*DEGREE*(DEGREE+1)/2*ceil((M_MAX+2)/WB) (paper), WB = DECAS_LOAD_WORD_BITS (32).
 `default_nettype none
 `include "decas_defs.vh"
 
@@ -30,12 +30,12 @@ module decas_core #(
     input  wire              i_reset,      // synchronous, active high: clears everything
     input  wire              i_ld_valid,   // segment image word stream (docs/algorithm.md section 6)
     output wire              o_ld_ready,   // high while the shadow buffer can take words (= no complete image pending)
-    input  wire [31:0]       i_ld_data,
+    input  wire [`DECAS_LOAD_WORD_BITS-1:0] i_ld_data,  // one word of the image
     input  wire              i_ce,         // one iteration per clock with i_ce high, while a segment is active
     output reg               o_tick,       // registered: an iteration was performed at the last clock edge
     output reg  [AXES-1:0]   o_step,       // registered, with o_tick: axis stepped in that iteration (0 when o_tick is 0)
     output reg  [AXES-1:0]   o_dir,        // registered: 1 = negative direction; 0 whenever the axis did not step
-    output reg  [15:0]       o_tag,        // registered: tag (header bits 31:16) of the segment that iteration belonged to
+    output reg  [`DECAS_HDR_TAG_BITS-1:0] o_tag,  // registered: tag (header field DECAS_HDR_TAG_*) of the segment that iteration belonged to
     output reg               o_seg_last,   // registered, with o_tick: that iteration was its segment's last
     output wire              o_busy,       // a segment is active (iterating on i_ce)
     output wire              o_pending,    // a complete next image waits in the shadow buffer
@@ -43,6 +43,8 @@ module decas_core #(
 );
     // ---------------------------------------------------------------- derived sizes
     localparam integer WB = `DECAS_LOAD_WORD_BITS;
+    localparam integer TB = `DECAS_HDR_TAG_BITS;
+    localparam integer IB = 32;                                 // width of a Verilog integer (genvar comparisons)
     localparam integer S = DEGREE * M_MAX;                      // largest binary point s
     localparam integer X_WIDTH /*verilator public*/ = S + 1;    // X register
     localparam integer DIFF_WIDTH /*verilator public*/ = S + 2; // D_1 .. D_N registers
@@ -73,6 +75,12 @@ module decas_core #(
             $error("decas_core: MODE must be DECAS_MODE_EXACT or DECAS_MODE_PAPER");
             decas_illegal_parameter_MODE u_illegal ();
         end
+        // Consistency of rtl/decas_defs.vh: the header fields lie inside one load word.
+        if (`DECAS_HDR_M_LSB + `DECAS_HDR_M_BITS > WB || `DECAS_HDR_DEGREE_LSB + `DECAS_HDR_DEGREE_BITS > WB
+            || `DECAS_HDR_TAG_LSB + `DECAS_HDR_TAG_BITS > WB) begin : g_bad_header_layout
+            $error("decas_core: header fields of decas_defs.vh do not fit in DECAS_LOAD_WORD_BITS");
+            decas_illegal_header_layout u_illegal ();
+        end
     endgenerate
 
     // ---------------------------------------------------------------- shadow buffer
@@ -82,7 +90,7 @@ module decas_core #(
     wire [WB*WORDS_PER_SEGMENT-1:0] image;
     /* verilator lint_on UNUSEDSIGNAL */
 
-    decas_load_buffer #(.WORDS(WORDS_PER_SEGMENT)) u_load (
+    decas_load_buffer #(.WORDS(WORDS_PER_SEGMENT), .WORD_BITS(WB)) u_load (
         .i_clk    (i_clk),
         .i_reset  (i_reset),
         .i_valid  (i_ld_valid),
@@ -99,8 +107,8 @@ module decas_core #(
     wire [`DECAS_HDR_TAG_BITS-1:0]    hdr_tag = image[`DECAS_HDR_TAG_LSB +: `DECAS_HDR_TAG_BITS];
 
     // The header fields widened to integer width, to compare them with integer constants.
-    wire [31:0] hdr_m32   = {{(32-`DECAS_HDR_M_BITS){1'b0}}, hdr_m};
-    wire [31:0] hdr_deg32 = {{(32-`DECAS_HDR_DEGREE_BITS){1'b0}}, hdr_deg};
+    wire [IB-1:0] hdr_m32   = {{(IB-`DECAS_HDR_M_BITS){1'b0}}, hdr_m};
+    wire [IB-1:0] hdr_deg32 = {{(IB-`DECAS_HDR_DEGREE_BITS){1'b0}}, hdr_deg};
 
     // Per-segment constants decoded from the pending header (compare with constants: no shifter).
     wire [M_MAX:0]   new_m_onehot;  // bit m
@@ -134,7 +142,7 @@ module decas_core #(
     reg  [M_MAX+1:0] r_mask;
     reg  [DEGREE:1]  r_deg_onehot;
     reg  [DEGREE:1]  r_deg_therm;
-    reg  [15:0]      r_tag;
+    reg  [TB-1:0]    r_tag;
 
     wire last    = r_cnt[M_MAX];
     wire iterate = r_active & i_ce;
@@ -149,7 +157,7 @@ module decas_core #(
             r_mask       <= {(M_MAX+2){1'b0}};
             r_deg_onehot <= {DEGREE{1'b0}};
             r_deg_therm  <= {DEGREE{1'b0}};
-            r_tag        <= 16'd0;
+            r_tag        <= {TB{1'b0}};
         end else if (activate) begin
             r_active     <= 1'b1;
             r_cnt        <= new_cnt;
@@ -227,7 +235,7 @@ module decas_core #(
             o_tick     <= 1'b0;
             o_step     <= {AXES{1'b0}};
             o_dir      <= {AXES{1'b0}};
-            o_tag      <= 16'd0;
+            o_tag      <= {TB{1'b0}};
             o_seg_last <= 1'b0;
             o_fault    <= 1'b0;
         end else begin

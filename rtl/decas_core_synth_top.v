@@ -4,13 +4,13 @@
 // decas_core has ~60 ports; this wrapper gives it a handful of pins (constraints/*.pcf):
 //   * load stream: a serial bit stream, i_ld_sdi sampled on each rising edge of i_ld_sclk
 //     (both synchronised to i_clk, so i_ld_sclk must be slower than i_clk/4), least
-//     significant bit of each 32-bit word first; every 32 bits form one word offered to the
-//     core. The host must wait for o_ld_ready high before the first bit of a word and may send
+//     significant bit of each load word (DECAS_LOAD_WORD_BITS = 32 bits) first; every 32 bits
+//     form one word offered to the core. The host must wait for o_ld_ready high before the first bit of a word and may send
 //     a word only while o_ld_ready is high (one word of slack is held in the wrapper).
 //   * iteration enable: i_ce_pin (synchronised), gated by a divider: one iteration every
 //     CE_DIV clocks while i_ce_pin is high (CE_DIV = 1: every clock).
 //   * outputs: the core's registered step/dir per axis, tick, last-of-segment, pending,
-//     ready; the 16-bit tag reduced to its parity (keeps the tag logic in the netlist);
+//     ready; the tag (DECAS_HDR_TAG_BITS = 16 bits) reduced to its parity (keeps the tag logic in the netlist);
 //     busy and fault on the two board LEDs (active low, as on the iCEBreaker).
 //   * reset: i_btn_n (active-low button), synchronised, drives the core's i_reset.
 //   * i_uart_rx / o_uart_tx: the host link pins of a motion card, reserved (not used yet;
@@ -18,6 +18,7 @@
 //
 // Parameters: DEGREE, AXES, M_MAX, MODE as decas_core (passed through); CE_DIV >= 1.
 `default_nettype none
+`include "decas_defs.vh"
 
 module decas_core_synth_top #(
     parameter integer DEGREE = 3,   // see decas_core
@@ -50,6 +51,20 @@ module decas_core_synth_top #(
         end
     endgenerate
 
+    localparam integer WB = `DECAS_LOAD_WORD_BITS;  // bits of one load word
+    localparam integer TB = `DECAS_HDR_TAG_BITS;    // bits of the tag
+    localparam integer BW = $clog2(WB);             // bit counter of the serial receiver
+    localparam integer IB = 32;                     // width of a Verilog integer
+    localparam [IB-1:0] LAST_BIT_I = WB - 1;        // index of a word's last bit
+    localparam [BW-1:0] LAST_BIT = LAST_BIT_I[BW-1:0];
+    generate
+        // The bit counter wraps from WB-1 to 0 by overflow: WB must be a power of two.
+        if (WB < 2 || (1 << BW) != WB) begin : g_bad_word_bits
+            $error("decas_core_synth_top: DECAS_LOAD_WORD_BITS must be a power of two >= 2");
+            decas_illegal_word_bits_synth_top u_illegal ();
+        end
+    endgenerate
+
     // ---------------------------------------------------------------- synchronisers, reset
     reg [1:0] r_btn_sync  = 2'b00;
     reg [2:0] r_sclk_sync = 3'b000;
@@ -65,23 +80,23 @@ module decas_core_synth_top #(
     wire bit_strobe = r_sclk_sync[1] & ~r_sclk_sync[2];
 
     // ---------------------------------------------------------------- serial to words
-    reg  [30:0] r_shift;  // bits 0 .. 30 of the word being received
-    reg  [4:0]  r_bits;
-    reg  [31:0] r_word;
+    reg  [WB-2:0] r_shift;  // bits 0 .. WB-2 of the word being received
+    reg  [BW-1:0] r_bits;   // bits of the word received so far (mod WB)
+    reg  [WB-1:0] r_word;
     reg         r_word_valid;
     wire        core_ready;
     always @(posedge i_clk) begin
         if (reset) begin
-            r_shift      <= 31'd0;
-            r_bits       <= 5'd0;
-            r_word       <= 32'd0;
+            r_shift      <= {(WB-1){1'b0}};
+            r_bits       <= {BW{1'b0}};
+            r_word       <= {WB{1'b0}};
             r_word_valid <= 1'b0;
         end else begin
             if (r_word_valid && core_ready) r_word_valid <= 1'b0;
             if (bit_strobe) begin
-                r_shift <= {r_sdi_sync[1], r_shift[30:1]};
-                r_bits  <= r_bits + 5'd1;
-                if (r_bits == 5'd31) begin
+                r_shift <= {r_sdi_sync[1], r_shift[WB-2:1]};
+                r_bits  <= r_bits + 1'b1;
+                if (r_bits == LAST_BIT) begin
                     r_word       <= {r_sdi_sync[1], r_shift};
                     r_word_valid <= 1'b1;
                 end
@@ -105,7 +120,7 @@ module decas_core_synth_top #(
     endgenerate
 
     // ---------------------------------------------------------------- the core
-    wire [15:0] tag;
+    wire [TB-1:0] tag;
     wire        busy;
     wire        fault;
     /* verilator lint_off UNUSEDSIGNAL */ // reserved host link, not used by this wrapper yet

@@ -42,8 +42,8 @@ module decas_paper_integrator #(
     localparam integer SW = M_MAX + 3;  // sum width: 0 <= A < 2^M_MAX plus any YW-bit Y
 
     generate
-        if (R < 1 || R > `DECAS_MAX_DEGREE || M_MAX < 1 || M_MAX > 30) begin : g_bad_params
-            $error("decas_paper_integrator: R or M_MAX (1 .. 30) out of range");
+        if (R < 1 || R > `DECAS_MAX_DEGREE || M_MAX < `DECAS_MIN_M || M_MAX > `DECAS_CORE_MAX_M) begin : g_bad_params
+            $error("decas_paper_integrator: R (1 .. DECAS_MAX_DEGREE) or M_MAX (DECAS_MIN_M .. DECAS_CORE_MAX_M) out of range");
             decas_illegal_parameter_paper_integrator u_illegal ();
         end
     endgenerate
