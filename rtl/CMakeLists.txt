@@ -7,10 +7,28 @@
 #                   logic cells than the UP5K has (needs yosys; ~10 s).
 #   rtl_pnr_*       nextpnr-ice40 place and route of the wrapper on the UP5K (label "pnr";
 #                   ~30 s; needs nextpnr-ice40). Exclude with  ctest -LE pnr.
+#   rtl_fusesoc_core  rtl/check_fusesoc_core.py on the FuseSoC core file rtl/decas.core: CAPI=2
+#                   header, every file named exists, every rtl/*.v and *.vh listed (needs
+#                   python3 and python3-yaml; FuseSoC itself is not needed).
 
 set(DECAS_RTL_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 file(GLOB DECAS_RTL_SOURCES CONFIGURE_DEPENDS ${DECAS_RTL_DIR}/*.v)
 set(DECAS_SYNTH_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/synth)
+
+# The FuseSoC core file is checked statically (FuseSoC is not a build dependency).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import yaml"
+                  RESULT_VARIABLE decas_python_yaml_rc OUTPUT_QUIET ERROR_QUIET)
+  if(decas_python_yaml_rc EQUAL 0)
+    add_test(NAME rtl_fusesoc_core
+      COMMAND ${Python3_EXECUTABLE} ${DECAS_RTL_DIR}/check_fusesoc_core.py ${DECAS_RTL_DIR}/decas.core)
+  else()
+    message(STATUS "rtl: python3-yaml not found, rtl_fusesoc_core test skipped")
+  endif()
+else()
+  message(STATUS "rtl: python3 not found, rtl_fusesoc_core test skipped")
+endif()
 
 # Parameter sets DEGREE:AXES:M_MAX linted in both modes.
 set(DECAS_LINT_SETS 1:2:20 3:3:20 5:2:20 7:3:20 3:6:20 1:1:1 15:6:30)
