@@ -83,6 +83,9 @@ if(DECAS_WITH_SYNTH)
               -G DEGREE=3 -G AXES=3 -G MODE=0 --max-lc 5280
               --outdir ${CMAKE_CURRENT_BINARY_DIR}/synth_core_d3_a3_exact)
     set_tests_properties(rtl_synth_core_d3_a3_exact_up5k PROPERTIES LABELS synth TIMEOUT 180)
+    # The sources joined with spaces: inside the quoted Yosys script a CMake list would be
+    # joined with ';' and read as one (missing) file name.
+    list(JOIN DECAS_RTL_SOURCES " " decas_rtl_sources_spaced)
     foreach(bad DEGREE=16 AXES=7 M_MAX=31 MODE=2)
       string(REPLACE "=" "_" bad_name "${bad}")
       string(REPLACE "=" ";" bad_kv "${bad}")
@@ -90,7 +93,7 @@ if(DECAS_WITH_SYNTH)
       list(GET bad_kv 1 bad_value)
       add_test(NAME rtl_reject_yosys_${bad_name}
         COMMAND ${DECAS_YOSYS} -q -p
-                "read_verilog -I${DECAS_RTL_DIR} ${DECAS_RTL_SOURCES}; chparam -set ${bad_param} ${bad_value} decas_core; hierarchy -check -top decas_core"
+                "read_verilog -I${DECAS_RTL_DIR} ${decas_rtl_sources_spaced}; chparam -set ${bad_param} ${bad_value} decas_core; hierarchy -check -top decas_core"
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(rtl_reject_yosys_${bad_name} PROPERTIES WILL_FAIL TRUE LABELS synth)
     endforeach()
