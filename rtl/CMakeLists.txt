@@ -7,10 +7,28 @@
 #                   logic cells than the UP5K has (needs yosys; ~10 s).
 #   rtl_pnr_*       nextpnr-ice40 place and route of the wrapper on the UP5K (label "pnr";
 #                   ~30 s; needs nextpnr-ice40). Exclude with  ctest -LE pnr.
+#   rtl_fusesoc_core  rtl/check_fusesoc_core.py on the FuseSoC core file rtl/decas.core: CAPI=2
+#                   header, every file named exists, every rtl/*.v and *.vh listed (needs
+#                   python3 and python3-yaml; FuseSoC itself is not needed).
 
 set(DECAS_RTL_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 file(GLOB DECAS_RTL_SOURCES CONFIGURE_DEPENDS ${DECAS_RTL_DIR}/*.v)
 set(DECAS_SYNTH_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/synth)
+
+# The FuseSoC core file is checked statically (FuseSoC is not a build dependency).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import yaml"
+                  RESULT_VARIABLE decas_python_yaml_rc OUTPUT_QUIET ERROR_QUIET)
+  if(decas_python_yaml_rc EQUAL 0)
+    add_test(NAME rtl_fusesoc_core
+      COMMAND ${Python3_EXECUTABLE} ${DECAS_RTL_DIR}/check_fusesoc_core.py ${DECAS_RTL_DIR}/decas.core)
+  else()
+    message(STATUS "rtl: python3-yaml not found, rtl_fusesoc_core test skipped")
+  endif()
+else()
+  message(STATUS "rtl: python3 not found, rtl_fusesoc_core test skipped")
+endif()
 
 # Parameter sets DEGREE:AXES:M_MAX linted in both modes.
 set(DECAS_LINT_SETS 1:2:20 3:3:20 5:2:20 7:3:20 3:6:20 1:1:1 15:6:30)
@@ -65,6 +83,9 @@ if(DECAS_WITH_SYNTH)
               -G DEGREE=3 -G AXES=3 -G MODE=0 --max-lc 5280
               --outdir ${CMAKE_CURRENT_BINARY_DIR}/synth_core_d3_a3_exact)
     set_tests_properties(rtl_synth_core_d3_a3_exact_up5k PROPERTIES LABELS synth TIMEOUT 180)
+    # The sources joined with spaces: inside the quoted Yosys script a CMake list would be
+    # joined with ';' and read as one (missing) file name.
+    list(JOIN DECAS_RTL_SOURCES " " decas_rtl_sources_spaced)
     foreach(bad DEGREE=16 AXES=7 M_MAX=31 MODE=2)
       string(REPLACE "=" "_" bad_name "${bad}")
       string(REPLACE "=" ";" bad_kv "${bad}")
@@ -72,7 +93,7 @@ if(DECAS_WITH_SYNTH)
       list(GET bad_kv 1 bad_value)
       add_test(NAME rtl_reject_yosys_${bad_name}
         COMMAND ${DECAS_YOSYS} -q -p
-                "read_verilog -I${DECAS_RTL_DIR} ${DECAS_RTL_SOURCES}; chparam -set ${bad_param} ${bad_value} decas_core; hierarchy -check -top decas_core"
+                "read_verilog -I${DECAS_RTL_DIR} ${decas_rtl_sources_spaced}; chparam -set ${bad_param} ${bad_value} decas_core; hierarchy -check -top decas_core"
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(rtl_reject_yosys_${bad_name} PROPERTIES WILL_FAIL TRUE LABELS synth)
     endforeach()
