@@ -10,6 +10,7 @@
 
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/plan.hpp"
+#include "decas/test/random_segments.hpp"
 
 namespace decas::tb {
 
@@ -300,7 +301,7 @@ bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
 namespace {
 
 std::int64_t uniform(std::mt19937_64& rng, std::int64_t lo, std::int64_t hi) {
-    return std::uniform_int_distribution<std::int64_t>(lo, hi)(rng);
+    return uniform_int(rng, lo, hi);
 }
 
 std::int64_t clamp_coord(std::int64_t v) { return std::clamp<std::int64_t>(v, -kCoordLimit, kCoordLimit); }

@@ -14,6 +14,7 @@
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/path.hpp"
 #include "decas/kernel/run.hpp"
+#include "decas/test/random_segments.hpp"
 
 namespace decas::tb::test {
 
@@ -27,17 +28,17 @@ inline Path random_path(std::mt19937_64& rng, int max_degree, int axes, int segm
         Path path;
         for (int a = 0; a < axes; ++a) path.axes.push_back(names[a]);
         Point at(static_cast<std::size_t>(axes));
-        for (auto& c : at) c = std::uniform_int_distribution<std::int64_t>(-100000, 100000)(rng);
+        for (auto& c : at) c = uniform_int(rng, -100000, 100000);
         const int shrink = mode == Mode::Paper ? std::min(attempt / 3, leg_log2 - 1) : 0;
         for (int s = 0; s < segments; ++s) {
-            const int d = degree > 0 ? degree : std::uniform_int_distribution<int>(1, max_degree)(rng);
+            const int d = degree > 0 ? degree : static_cast<int>(uniform_int(rng, 1, max_degree));
             const std::int64_t leg = std::max<std::int64_t>(1, (std::int64_t{1} << (leg_log2 - shrink)) / d);
             Segment seg;
             seg.points.push_back(at);
             for (int k = 1; k <= d; ++k) {
                 Point next = seg.points.back();
                 for (auto& c : next) {
-                    c = std::clamp<std::int64_t>(c + std::uniform_int_distribution<std::int64_t>(-leg, leg)(rng),
+                    c = std::clamp<std::int64_t>(c + uniform_int(rng, -leg, leg),
                                                  -kCoordLimit, kCoordLimit);
                 }
                 seg.points.push_back(next);
