@@ -5,6 +5,7 @@ add_executable(decas_model_tests
   test_exact_mode.cpp
   test_formats.cpp
   test_paper_mode.cpp
+  test_run.cpp
 )
 target_link_libraries(decas_model_tests PRIVATE decas_kernel decas_geometry decas_formats decas_analysis
                       decas_test_support GTest::gtest_main)
