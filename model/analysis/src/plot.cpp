@@ -114,31 +114,38 @@ std::string curve_layers(const Path& path, const Projector& proj) {
 
 // Stepped path: lattice points after every step; runs of equal steps collapse to one vertex.
 // Beyond kMaxVertices the path is thinned to every k-th vertex (and `thinned_note` says so), so
-// that a browser can still open the file.
+// that a browser can still open the file. The vertices are walked twice (count, then draw)
+// rather than stored: a long run has one per step record.
+template <class Visit>
+void for_each_stepped_vertex(const Path& path, const StepFile& steps, Visit&& visit) {
+    std::vector<double> position(steps.start.begin(), steps.start.end());
+    visit(position);
+    StepVector previous{};
+    bool have_previous = false;
+    for (const StepRecord& record : steps.steps) {
+        if (have_previous && record.step != previous) visit(position);
+        for (int a = 0; a < path.axis_count(); ++a) position[a] += record.step[a];
+        previous = record.step;
+        have_previous = true;
+    }
+    visit(position);
+}
+
 std::string stepped_path_layer(const Path& path, const StepFile& steps, const Projector& proj,
                                std::string& thinned_note) {
-    std::string svg;
-    {
-        constexpr std::size_t kMaxVertices = 400000;
-        std::vector<std::vector<double>> vertices;
-        std::vector<double> position(steps.start.begin(), steps.start.end());
-        vertices.push_back(position);
-        StepVector previous{};
-        bool have_previous = false;
-        for (const StepRecord& record : steps.steps) {
-            if (have_previous && record.step != previous) vertices.push_back(position);
-            for (int a = 0; a < path.axis_count(); ++a) position[a] += record.step[a];
-            previous = record.step;
-            have_previous = true;
-        }
-        vertices.push_back(position);
-        const std::size_t stride = (vertices.size() + kMaxVertices - 1) / kMaxVertices;
-        std::string line;
-        for (std::size_t i = 0; i < vertices.size(); i += stride) line += fmt(proj.x(vertices[i])) + "," + fmt(proj.y(vertices[i])) + " ";
-        line += fmt(proj.x(vertices.back())) + "," + fmt(proj.y(vertices.back()));
-        svg += "<polyline points=\"" + line + "\" stroke=\"#d62728\" stroke-width=\"" + px(1) + "\" stroke-linejoin=\"miter\" vector-effect=\"non-scaling-stroke\"/>\n";
-        if (stride > 1) thinned_note = "stepped path thinned to every " + std::to_string(stride) + "th of " + std::to_string(vertices.size()) + " vertices";
-    }
+    constexpr std::size_t kMaxVertices = 400000;
+    std::size_t count = 0;
+    for_each_stepped_vertex(path, steps, [&count](const std::vector<double>&) { ++count; });
+    const std::size_t stride = (count + kMaxVertices - 1) / kMaxVertices;
+    std::string line;
+    std::size_t index = 0;
+    for_each_stepped_vertex(path, steps, [&](const std::vector<double>& vertex) {
+        if (index % stride == 0) line += fmt(proj.x(vertex)) + "," + fmt(proj.y(vertex)) + " ";
+        if (++index == count) line += fmt(proj.x(vertex)) + "," + fmt(proj.y(vertex));  // the last vertex, always
+    });
+    std::string svg = "<polyline points=\"" + line + "\" stroke=\"#d62728\" stroke-width=\"" + px(1) +
+                      "\" stroke-linejoin=\"miter\" vector-effect=\"non-scaling-stroke\"/>\n";
+    if (stride > 1) thinned_note = "stepped path thinned to every " + std::to_string(stride) + "th of " + std::to_string(count) + " vertices";
     return svg;
 }
 
