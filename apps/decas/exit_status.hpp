@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include "decas/kernel/errors.hpp"
 
@@ -24,6 +25,9 @@ int run_guarded(Body&& body) {
         return kExitInput;
     } catch (const OutputError& error) {
         std::fprintf(stderr, "decas: cannot write: %s\n", error.what());
+        return kExitFailure;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "decas: out of memory\n");
         return kExitFailure;
     } catch (const std::exception& error) {
         std::fprintf(stderr, "decas: internal error: %s\n", error.what());

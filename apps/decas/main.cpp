@@ -2,17 +2,22 @@
 //
 // Exit status (docs/errors.md): 0 success, 2 bad input or usage, 1 an output could not be
 // written or an internal failure.
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "decas/analysis/analyse.hpp"
 #include "decas/analysis/plot.hpp"
 #include "decas/formats/io.hpp"
+#include "decas/formats/message_text.hpp"
 #include "decas/formats/report.hpp"
 #include "decas/formats/steps.hpp"
 #include "decas/kernel/errors.hpp"
@@ -28,14 +33,23 @@ namespace {
 using decas::app::kExitInput;
 using decas::app::kExitOk;
 
+// The default of --max-steps: the step records a run may make (step_record_bound). Each costs
+// about 28 bytes while the command runs (24 in the run, 4 for its contour error); 2^26 records
+// (four full-range lines) measured 1.84 GB peak (docs/performance.md, "Memory").
+constexpr std::uint64_t kDefaultMaxStepRecords = std::uint64_t{1} << 26;
+
+struct OutputName {
+    std::string value;
+    bool given = false;  // an empty name given on purpose is an error, not the default
+};
+
 struct RunArgs {
     std::string input;
     std::string mode = "exact";
     int m = 0;
     std::string backend = "model";
-    std::string steps;
-    std::string report;
-    std::string plot;
+    OutputName steps, report, plot;
+    std::uint64_t max_steps = kDefaultMaxStepRecords;
     bool quiet = false;
     decas::app::ImportOptions import;
 };
@@ -43,30 +57,68 @@ struct RunArgs {
 struct CheckArgs {
     std::string input;
     std::string steps;
-    std::string report;
+    OutputName report;
     decas::app::ImportOptions import;
 };
 
-std::string default_output(const std::string& input, const std::string& suffix) {
+std::string output_name(const OutputName& name, const std::string& input, const std::string& suffix) {
+    if (name.given) return name.value;
     return std::filesystem::path(input).stem().string() + suffix;
 }
 
-void print_summary(const decas::Report& report, const std::string& steps_file) {
+// The summary goes to stdout unless an output already does ("-"), then to stderr.
+void print_summary(std::FILE* out, const decas::Report& report, const std::string& steps_file) {
     std::int64_t total_steps = 0;
     for (auto s : report.steps) total_steps += s;
-    std::printf("%s: %zu segments, %llu iterations, %lld steps (%s mode, %s backend)\n",
-                report.command.c_str(), report.per_segment.size(),
-                static_cast<unsigned long long>(report.iterations),
-                static_cast<long long>(total_steps), report.mode.c_str(),
-                report.backend.empty() ? "-" : report.backend.c_str());
-    std::printf("closure error %.3f BLU, max contour error %.3f BLU", report.closure_error,
-                report.max_contour_error);
-    if (report.max_axis_error) std::printf(", max axis error %.3f BLU", *report.max_axis_error);
-    std::printf("\n");
-    if (!steps_file.empty()) std::printf("steps: %s\n", steps_file.c_str());
+    std::fprintf(out, "%s: %zu segments, %llu iterations, %lld steps (%s mode, %s backend)\n",
+                 report.command.c_str(), report.per_segment.size(),
+                 static_cast<unsigned long long>(report.iterations),
+                 static_cast<long long>(total_steps), report.mode.c_str(),
+                 report.backend.empty() ? "-" : report.backend.c_str());
+    std::fprintf(out, "closure error %.3f BLU, max contour error %.3f BLU", report.closure_error,
+                 report.max_contour_error);
+    if (report.max_axis_error) std::fprintf(out, ", max axis error %.3f BLU", *report.max_axis_error);
+    std::fprintf(out, "\n");
+    if (!steps_file.empty()) std::fprintf(out, "steps: %s\n", steps_file.c_str());
+}
+
+decas::OutputWriter text_writer(const std::string& text) {
+    return [&text](decas::OutputStream& out) { out.write(text); };
+}
+
+// Plans the run and refuses one whose step records could exceed `max_steps` before any of it
+// is held in memory. Returns the m of every segment and sets options.reserve_steps.
+std::vector<int> plan_within_limit(const decas::Path& path, decas::RunOptions& options, std::uint64_t max_steps) {
+    std::vector<int> ms = decas::plan_path(path, options.mode, options.m);
+    const std::uint64_t bound = decas::step_record_bound(path, options.mode, decas::segment_timings(path, ms));
+    if (bound > max_steps) {
+        throw decas::InputError("the run may make up to " + std::to_string(bound) + " step records, more than --max-steps " +
+                                std::to_string(max_steps) + " (each takes about 28 bytes of memory or more; "
+                                "raise --max-steps if the memory is there)");
+    }
+    options.reserve_steps = static_cast<std::size_t>(bound);
+    return ms;
 }
 
 int do_run(const RunArgs& args) {
+    if (args.backend != "model" && args.backend != "verilator") {
+        throw decas::InputError("--backend: unknown backend " + decas::quote_user_text(args.backend) + " (expected model or verilator)");
+    }
+#ifndef DECAS_HAVE_VERILATOR_BACKEND
+    if (args.backend == "verilator") {
+        throw decas::InputError("--backend verilator: this decas was built without Verilator "
+                                "(configure with verilator installed and DECAS_WITH_VERILATOR=ON)");
+    }
+#endif
+    // The outputs first: a bad name fails before any work, a missing folder too.
+    decas::OutputSet outputs({args.input});
+    const std::string steps_name = output_name(args.steps, args.input, ".steps.txt");
+    const std::string report_name = output_name(args.report, args.input, ".report.json");
+    const std::string plot_name = output_name(args.plot, args.input, ".plot.svg");
+    outputs.add("--steps", steps_name);
+    outputs.add("--report", report_name);
+    outputs.add("--plot", plot_name);
+
     const decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
     decas::RunOptions options;
     options.mode = decas::parse_mode(args.mode.c_str());
@@ -74,21 +126,21 @@ int do_run(const RunArgs& args) {
     options.progress = decas::app::terminal_progress("decas: running " + args.backend + ", iterations");
 
     decas::RunResult run;
-    if (args.backend == "model") {
-        run = decas::run_path(loaded.path, options);
-    } else if (args.backend == "verilator") {
+    try {  // the kernel names the segment, this names the file
+        const std::vector<int> ms = plan_within_limit(loaded.path, options, args.max_steps);
+        if (args.backend == "model") {
+            run = decas::run_planned(loaded.path, ms, options);
+        } else {
 #ifdef DECAS_HAVE_VERILATOR_BACKEND
-        run = decas::verilator_backend::run_path(loaded.path, options);
-#else
-        throw decas::InputError("--backend verilator: this decas was built without Verilator "
-                                "(configure with verilator installed and DECAS_WITH_VERILATOR=ON)");
+            run = decas::verilator_backend::run_path(loaded.path, options);  // plans again, as the RTL needs
 #endif
-    } else {
-        throw decas::InputError("--backend: unknown backend '" + args.backend +
-                                "' (expected model or verilator)");
+        }
+    } catch (const decas::InputError& error) {
+        throw decas::InputError(args.input + ": " + error.what());
     }
 
-    const decas::StepFile step_file = decas::make_step_file(loaded.path, run);
+    // The steps move from the run to the step file (the run keeps its timings for the analysis).
+    const decas::StepFile step_file = decas::make_step_file(loaded.path, std::move(run));
     decas::AnalysisOptions analysis_options;
     analysis_options.run = &run;
     analysis_options.progress = decas::app::terminal_progress("decas: measuring steps");
@@ -97,38 +149,55 @@ int do_run(const RunArgs& args) {
     report.command = "run";
     report.backend = args.backend;
 
-    // Everything is computed before anything is written, and each file is written atomically.
-    const std::string steps_name = args.steps.empty() ? default_output(args.input, ".steps.txt") : args.steps;
-    const std::string report_name = args.report.empty() ? default_output(args.input, ".report.json") : args.report;
-    const std::string plot_name = args.plot.empty() ? default_output(args.input, ".plot.svg") : args.plot;
-    const std::string steps_text = decas::format_step_file(step_file);
+    // Everything is computed before anything is written; the step file is formatted straight
+    // into its temporary, and all outputs are put in place together.
     const std::string report_text = decas::report_to_json(report);
     const std::string plot_text = decas::render_plot_svg(
         loaded.path, step_file, report,
         std::filesystem::path(args.input).filename().string() + " (" + report.mode + " mode)");
-    decas::write_file_atomic(steps_name, steps_text);
-    decas::write_file_atomic(report_name, report_text);
-    decas::write_file_atomic(plot_name, plot_text);
+    const decas::OutputWriter steps_writer = [&step_file](decas::OutputStream& out) {
+        decas::write_step_file(step_file, [&out](std::string_view piece) { out.write(piece); });
+    };
+    outputs.commit({steps_writer, text_writer(report_text), text_writer(plot_text)});
     if (!args.quiet) {
-        print_summary(report, steps_name);
-        std::printf("report: %s\nplot: %s\n", report_name.c_str(), plot_name.c_str());
+        std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
+        print_summary(out, report, steps_name);
+        std::fprintf(out, "report: %s\nplot: %s\n", report_name.c_str(), plot_name.c_str());
     }
     return kExitOk;
 }
 
 int do_check(const CheckArgs& args) {
+    decas::OutputSet outputs({args.input, args.steps});
+    if (args.report.given) outputs.add("--report", args.report.value);
     const decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
     const decas::StepFile step_file =
         decas::parse_step_file(decas::read_text_file(args.steps), args.steps);
     decas::AnalysisOptions analysis_options;
     analysis_options.progress = decas::app::terminal_progress("decas: measuring steps");
     if (!loaded.notes.empty()) analysis_options.notes = &loaded.notes;
-    decas::Report report = decas::analyse(loaded.path, step_file, analysis_options);
+    decas::Report report;
+    try {
+        report = decas::analyse(loaded.path, step_file, analysis_options);
+    } catch (const decas::InputError& error) {
+        throw decas::InputError(args.steps + ": does not fit " + args.input + ": " + error.what());
+    }
     report.command = "check";
     const std::string report_text = decas::report_to_json(report);
-    if (!args.report.empty()) decas::write_file_atomic(args.report, report_text);
-    print_summary(report, "");
+    if (args.report.given) outputs.commit({text_writer(report_text)});
+    print_summary(outputs.uses_stdout() ? stderr : stdout, report, "");
     return kExitOk;
+}
+
+// Records in `name` whether the option was given at all (an empty value is then an error).
+CLI::Option* add_output_option(CLI::App& command, const std::string& flag, OutputName& name, const std::string& help) {
+    return command.add_option_function<std::string>(
+        flag,
+        [&name](const std::string& value) {
+            name.value = value;
+            name.given = true;
+        },
+        help);
 }
 
 }  // namespace
@@ -136,6 +205,7 @@ int do_check(const CheckArgs& args) {
 int main(int argc, char** argv) {
     CLI::App app{"decas: cascaded de Casteljau DDA interpolation of Bezier toolpaths"};
     app.require_subcommand(1);
+    decas::remove_temporaries_on_signal();
     int exit_status = kExitOk;
 
     RunArgs run_args;
@@ -145,9 +215,13 @@ int main(int argc, char** argv) {
     run->add_option("--m", run_args.m, "iterations per segment = 2^M (default: smallest valid per segment)")
         ->check(CLI::Range(1, 64));
     run->add_option("--backend", run_args.backend, "model (default) or verilator");
-    run->add_option("--steps", run_args.steps, "step file to write (default: <stem>.steps.txt)");
-    run->add_option("--report", run_args.report, "JSON report to write (default: <stem>.report.json)");
-    run->add_option("--plot", run_args.plot, "SVG plot to write (default: <stem>.plot.svg)");
+    add_output_option(*run, "--steps", run_args.steps, "step file to write (default: <stem>.steps.txt; - for stdout)");
+    add_output_option(*run, "--report", run_args.report, "JSON report to write (default: <stem>.report.json; - for stdout)");
+    add_output_option(*run, "--plot", run_args.plot, "SVG plot to write (default: <stem>.plot.svg; - for stdout)");
+    run->add_option("--max-steps", run_args.max_steps,
+                    "refuse a run that may make more step records than this (default " +
+                        std::to_string(kDefaultMaxStepRecords) + ", about 1.9 GB of memory)")
+        ->check(CLI::PositiveNumber);
     run->add_flag("--quiet", run_args.quiet, "print nothing on success");
     decas::app::add_import_options(*run, run_args.import);
 
@@ -155,7 +229,7 @@ int main(int argc, char** argv) {
     CLI::App* check = app.add_subcommand("check", "measure a step file made anywhere against its toolpath");
     check->add_option("path", check_args.input, "toolpath the steps should follow")->required();
     check->add_option("steps", check_args.steps, "decas-steps/1 file")->required()->check(CLI::ExistingFile);
-    check->add_option("--report", check_args.report, "JSON report to write");
+    add_output_option(*check, "--report", check_args.report, "JSON report to write (- for stdout)");
     decas::app::add_import_options(*check, check_args.import);
 
     run->callback([&] { exit_status = decas::app::run_guarded([&] { return do_run(run_args); }); });

@@ -91,12 +91,15 @@ void register_import_commands(CLI::App& app, int& exit_status) {
     CLI::App* convert = app.add_subcommand("convert", "convert G-code, SVG or a text job to decas-path/1 JSON");
     convert->add_option("input", convert_args->input, "G-code (.ngc .nc .gcode .tap), SVG (.svg), decas-text/1 or decas-path/1 (.json)")
         ->required();
-    convert->add_option("-o,--output", convert_args->output, "decas-path/1 file to write")->required();
+    convert->add_option("-o,--output", convert_args->output, "decas-path/1 file to write (- for stdout)")->required();
     add_import_options(*convert, convert_args->import);
     convert->callback([convert_args, &exit_status] {
         exit_status = run_guarded([&] {
+            OutputSet outputs({convert_args->input});
+            outputs.add("-o", convert_args->output);
             const LoadedToolpath loaded = load_toolpath(convert_args->input, convert_args->import);
-            write_file_atomic(convert_args->output, path_to_json(loaded.path));
+            const std::string json = path_to_json(loaded.path);
+            outputs.commit({[&json](OutputStream& out) { out.write(json); }});
             return kExitOk;
         });
     });
@@ -109,9 +112,11 @@ void register_import_commands(CLI::App& app, int& exit_status) {
     text->add_option("--lift", text_args->lift, "add a Z axis: pen-up moves rise to Z = LIFT BLU");
     text->add_option("--x", text_args->x, "x of the first baseline origin, BLU (default 0)");
     text->add_option("--y", text_args->y, "y of the first baseline origin, BLU (default 0)");
-    text->add_option("-o,--output", text_args->output, "decas-path/1 file to write")->required();
+    text->add_option("-o,--output", text_args->output, "decas-path/1 file to write (- for stdout)")->required();
     text->callback([text_args, &exit_status] {
         exit_status = run_guarded([&] {
+            OutputSet outputs({text_args->font});
+            outputs.add("-o", text_args->output);
             import::TextOptions options;
             options.text = text_args->text;
             options.font = text_args->font;
@@ -120,7 +125,8 @@ void register_import_commands(CLI::App& app, int& exit_status) {
             options.x = text_args->x;
             options.y = text_args->y;
             const import::Imported imported = import::import_text(options);
-            write_file_atomic(text_args->output, path_to_json(imported.path));
+            const std::string json = path_to_json(imported.path);
+            outputs.commit({[&json](OutputStream& out) { out.write(json); }});
             return kExitOk;
         });
     });

@@ -1,6 +1,18 @@
-// decas-path/1 and decas-steps/1: round trips, and every bad-input case named in the spec.
+// decas-path/1 and decas-steps/1: round trips, and every bad-input case named in the spec;
+// outputs written all together or not at all; user text in messages.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
 #include <gtest/gtest.h>
 
+#include "decas/formats/io.hpp"
+#include "decas/formats/message_text.hpp"
 #include "decas/formats/path_json.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/path.hpp"
@@ -131,6 +143,221 @@ TEST(StepFormat, BadInputNamesTheLine) {
         EXPECT_NE(message.find(c.expected), std::string::npos) << "input: " << c.text << "\nmessage: " << message;
     }
     EXPECT_EQ(step_error(head + "# any comment\n\n3 0 -1 1\r\n"), "");
+}
+
+
+TEST(StepFormat, NumbersTimingsAndTicksOutOfRangeAreErrorsNamingTheLine) {
+    const std::string head = "# decas-steps/1 axes=2 tick=iteration\n# start=0,0\n";
+    const std::string timing0 = "# segment=0 degree=1 m=1 first_tick=0 iterations=2\n";
+    struct Case { std::string text; std::string expected; };
+    const std::vector<Case> cases = {
+        // 2^64 - 1 would wrap the iteration count (last tick + 1) to 0; 2^64 does not parse.
+        {head + "18446744073709551615 0 1 0\n", "s.txt: line 3: tick 18446744073709551615 is too large"},
+        {head + "18446744073709551616 0 1 0\n", "s.txt: line 3: tick '18446744073709551616' is out of range"},
+        {head + "0 99999999999 1 0\n", "s.txt: line 3: segment '99999999999' is out of range"},
+        {"# decas-steps/1 axes=2 tick=iteration\n# start=0,99999999999999999999\n", "line 2: start coordinate '99999999999999999999' is out of range"},
+        {head + "# segment=0 degree=1 m=99 first_tick=0 iterations=2\n", "s.txt: line 3: segment timing: m=99 is outside the model's range 1..32"},
+        {head + "# segment=0 degree=1 m=0 first_tick=0 iterations=1\n", "line 3: segment timing: m=0 is outside"},
+        {head + "# segment=0 degree=1 m=1 first_tick=0 iterations=18446744073709551615\n", "line 3: segment timing: iterations=18446744073709551615 is not 2^m = 2"},
+        {head + "# segment=0 degree=1 m=1 first_tick=0 iterations=18446744073709551616\n", "line 3: segment timing: iterations='18446744073709551616' is out of range"},
+        {head + "# segment=0 degree=1 m=1 first_tick=18446744073709551615 iterations=2\n", "line 3: segment timing: first_tick=18446744073709551615, expected 0"},
+        {head + timing0 + "# segment=1 degree=1 m=1 first_tick=5 iterations=2\n", "line 4: segment timing: first_tick=5, expected 2"},
+        {head + "# segment=0 degree=16 m=1 first_tick=0 iterations=2\n", "line 3: segment timing: degree=16 is outside 1..15"},
+        {head + "# segment=0 degree=1 m=1\n", "line 3: malformed segment timing line"},
+        {head + "# segment=0 degree=1 m=x first_tick=0 iterations=2\n", "line 3: segment timing: m='x' is not"},
+        {head + timing0 + "0 0 1 0\n# segment=1 degree=1 m=1 first_tick=2 iterations=2\n", "line 5: segment timing line after the first step line"},
+        {head + timing0 + "2 0 1 0\n", "line 4: tick 2 is outside segment 0's ticks 0..1"},
+        {head + timing0 + "1 1 1 0\n", "line 4: segment 1 has no timing line (the file times 1 segments)"},
+    };
+    for (const Case& c : cases) {
+        const std::string message = step_error(c.text);
+        EXPECT_NE(message.find(c.expected), std::string::npos) << "input: " << c.text << "\nmessage: " << message;
+    }
+    // Timings as decas writes them, across two segments, parse.
+    EXPECT_EQ(step_error(head + timing0 + "# segment=1 degree=1 m=2 first_tick=2 iterations=4\n1 0 1 0\n5 1 0 1\n"), "");
+}
+
+TEST(StepFormat, EchoedUserTextIsBoundedAndPrintable) {
+    const std::string head = "# decas-steps/1 axes=1 tick=iteration\n# start=0\n";
+    // A NUL byte inside a word: escaped, and nothing after it is lost.
+    const std::string with_nul = step_error(head + std::string("1x\0yz 0 1\n", 11));
+    EXPECT_EQ(with_nul.find('\0'), std::string::npos);
+    EXPECT_NE(with_nul.find("tick '1x\\x00yz' is not a non-negative integer"), std::string::npos) << with_nul;
+    const std::string mode = step_error(head + std::string("# mode=fa\0st\n", 14));
+    EXPECT_NE(mode.find("unknown mode 'fa\\x00st'"), std::string::npos) << mode;
+    // A megabyte word is cut to kEchoLimit bytes.
+    const std::string huge(1 << 20, '7');
+    const std::string message = step_error(head + "0 0 " + huge + "\n");
+    EXPECT_NE(message.find("step '" + std::string(kEchoLimit, '7') + "...' of axis 0"), std::string::npos) << message.substr(0, 200);
+    EXPECT_LT(message.size(), 200U);
+}
+
+TEST(MessageText, QuotesEscapesAndCuts) {
+    EXPECT_EQ(quote_user_text("fast"), "'fast'");
+    EXPECT_EQ(quote_user_text(std::string("a\0b\n\x7f\xc3", 6)), "'a\\x00b\\x0a\\x7f\\xc3'");
+    EXPECT_EQ(quote_user_text("it's a\\b"), "'it\\'s a\\\\b'");
+    EXPECT_EQ(quote_user_text("abcdef", 3), "'abc...'");
+    EXPECT_EQ(quote_user_text("abc", 3), "'abc'");
+}
+
+TEST(StepFormat, WriteStepFileStreamsPiecesOfTheSameText) {
+    const Path path = parse_path_json(with_segments(R"([{"bezier":[[0,0],[40000,-30000]]},{"bezier":[[40000,-30000],[0,0],[9,9]]}])"), "in.json");
+    RunResult run = run_path(path, RunOptions{});
+    const StepFile copied = make_step_file(path, run);
+    const std::string whole = format_step_file(copied);
+    std::string joined;
+    std::size_t pieces = 0, largest = 0;
+    write_step_file(copied, [&](std::string_view piece) {
+        joined.append(piece);
+        ++pieces;
+        largest = std::max(largest, piece.size());
+    });
+    EXPECT_EQ(joined, whole);
+    EXPECT_GT(pieces, 1U);                       // the text is not built as one string
+    EXPECT_LE(largest, (std::size_t{1} << 16) + 64);  // a piece is about 64 KiB
+    // Moving the steps out of the run gives the same file and leaves the timings.
+    const std::size_t records = run.steps.size();
+    const StepFile moved = make_step_file(path, std::move(run));
+    EXPECT_EQ(moved.steps.size(), records);
+    EXPECT_EQ(moved.steps, copied.steps);
+    EXPECT_TRUE(run.steps.empty());
+    EXPECT_EQ(run.segments.size(), 2U);
+    EXPECT_EQ(format_step_file(moved), whole);
+}
+
+// ---- OutputSet: all or nothing ----------------------------------------------------------------
+
+namespace fs = std::filesystem;
+
+class Outputs : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("decas-io-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::string put(const std::string& name, const std::string& text) {
+        std::ofstream(dir_ / name) << text;
+        return (dir_ / name).string();
+    }
+    std::string slurp(const std::string& name) {
+        std::ifstream in(dir_ / name);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+    std::vector<std::string> entries() {
+        std::vector<std::string> names;
+        for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+    fs::path dir_;
+};
+
+OutputWriter text(const std::string& content) {
+    return [content](OutputStream& out) { out.write(content); };
+}
+
+TEST_F(Outputs, AllAreReplacedTogether) {
+    const std::string a = put("a.txt", "old a"), b = (dir_ / "b.txt").string();
+    OutputSet outputs;
+    outputs.add("--a", a);
+    outputs.add("--b", b);
+    // The temporaries exist from add() on, hidden beside their targets.
+    EXPECT_EQ(entries().size(), 3U);
+    EXPECT_EQ(slurp("a.txt"), "old a");
+    outputs.commit({text("new a"), text("new b")});
+    EXPECT_EQ(slurp("a.txt"), "new a");
+    EXPECT_EQ(slurp("b.txt"), "new b");
+    EXPECT_EQ(entries(), (std::vector<std::string>{"a.txt", "b.txt"}));
+}
+
+TEST_F(Outputs, AFailingWriterLeavesEveryOldFileAndNoTemporary) {
+    const std::string a = put("a.txt", "old a"), b = put("b.txt", "old b");
+    OutputSet outputs;
+    outputs.add("--a", a);
+    outputs.add("--b", b);
+    const OutputWriter failing = [](OutputStream& out) {
+        out.write("half");
+        throw OutputError("b.txt: write failed: No space left on device");
+    };
+    EXPECT_THROW(outputs.commit({text("new a"), failing}), OutputError);
+    EXPECT_EQ(slurp("a.txt"), "old a");  // written to its temporary already, but not renamed
+    EXPECT_EQ(slurp("b.txt"), "old b");
+    EXPECT_EQ(entries(), (std::vector<std::string>{"a.txt", "b.txt"}));
+}
+
+TEST_F(Outputs, AnOutputThatCannotBePreparedFailsBeforeAnyWrite) {
+    const std::string a = put("a.txt", "old a");
+    {
+        OutputSet outputs;
+        outputs.add("--a", a);
+        EXPECT_THROW(outputs.add("--b", (dir_ / "missing" / "b.txt").string()), OutputError);
+        EXPECT_THROW(outputs.add("--c", dir_.string()), OutputError);  // a folder
+    }  // the destructor removes a's temporary
+    EXPECT_EQ(slurp("a.txt"), "old a");
+    EXPECT_EQ(entries(), (std::vector<std::string>{"a.txt"}));
+}
+
+TEST_F(Outputs, BadNamesAreInputErrors) {
+    const std::string input = put("in.json", "{}");
+    fs::create_symlink(dir_ / "in.json", dir_ / "link.json");
+    fs::create_hard_link(dir_ / "in.json", dir_ / "hard.json");
+    OutputSet outputs({input});
+    EXPECT_THROW(outputs.add("--steps", ""), InputError);
+    EXPECT_THROW(outputs.add("--steps", input), InputError);
+    EXPECT_THROW(outputs.add("--steps", (dir_ / "link.json").string()), InputError);
+    EXPECT_THROW(outputs.add("--steps", (dir_ / "hard.json").string()), InputError);
+    outputs.add("--steps", (dir_ / "x.txt").string());
+    EXPECT_THROW(outputs.add("--plot", (dir_ / "." / "x.txt").string()), InputError);
+    outputs.add("--report", "-");
+    EXPECT_THROW(outputs.add("--plot", "-"), InputError);
+    try {
+        outputs.add("--plot", (dir_ / "x.txt").string());
+        ADD_FAILURE() << "no error for a second output on one path";
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("--plot and --steps name the same file"), std::string::npos) << error.what();
+    }
+}
+
+TEST_F(Outputs, NewFilesHonourTheUmaskReplacedFilesKeepTheirMode) {
+    const std::string kept = put("kept.txt", "old");
+    ::chmod(kept.c_str(), 0600);
+    const mode_t previous = ::umask(027);
+    {
+        OutputSet outputs;
+        outputs.add("--a", kept);
+        outputs.add("--b", (dir_ / "new.txt").string());
+        outputs.commit({text("a"), text("b")});
+    }
+    ::umask(previous);
+    struct stat info {};
+    ASSERT_EQ(::stat(kept.c_str(), &info), 0);
+    EXPECT_EQ(info.st_mode & 0777, 0600U);
+    ASSERT_EQ(::stat((dir_ / "new.txt").c_str(), &info), 0);
+    EXPECT_EQ(info.st_mode & 0777, 0640U);
+}
+
+TEST_F(Outputs, SymbolicLinksAreFollowed) {
+    put("target.txt", "old");
+    fs::create_symlink("target.txt", dir_ / "link.txt");             // relative, to an existing file
+    fs::create_symlink(dir_ / "fresh.txt", dir_ / "dangling.txt");   // to a file not there yet
+    write_file_atomic((dir_ / "link.txt").string(), "new");
+    write_file_atomic((dir_ / "dangling.txt").string(), "fresh");
+    EXPECT_TRUE(fs::is_symlink(dir_ / "link.txt"));
+    EXPECT_TRUE(fs::is_symlink(dir_ / "dangling.txt"));
+    EXPECT_EQ(slurp("target.txt"), "new");
+    EXPECT_EQ(slurp("fresh.txt"), "fresh");
+    EXPECT_EQ(entries(), (std::vector<std::string>{"dangling.txt", "fresh.txt", "link.txt", "target.txt"}));
+}
+
+TEST_F(Outputs, CommitChecksItsWriters) {
+    OutputSet outputs;
+    outputs.add("--a", (dir_ / "a.txt").string());
+    EXPECT_THROW(outputs.commit({}), std::invalid_argument);
 }
 
 }  // namespace

@@ -3,33 +3,59 @@
 
 #include <charconv>
 #include <cstdio>
-#include <sstream>
+#include <limits>
+#include <system_error>
 
+#include "decas/formats/message_text.hpp"
 #include "decas/kernel/errors.hpp"
 
 namespace decas {
 
-StepFile make_step_file(const Path& path, const RunResult& run) {
+namespace {
+
+StepFile step_file_header(const Path& path, const RunResult& run) {
     StepFile file;
     file.axes = path.axis_count();
     file.start = path.start();
     file.mode = run.mode;
     file.timings = run.segments;
+    return file;
+}
+
+}  // namespace
+
+StepFile make_step_file(const Path& path, const RunResult& run) {
+    StepFile file = step_file_header(path, run);
     file.steps = run.steps;
     return file;
 }
 
-std::string format_step_file(const StepFile& file) {
+StepFile make_step_file(const Path& path, RunResult&& run) {
+    StepFile file = step_file_header(path, run);
+    file.steps = std::move(run.steps);
+    run.steps.clear();
+    return file;
+}
+
+void write_step_file(const StepFile& file, const std::function<void(std::string_view)>& sink) {
+    constexpr std::size_t kPiece = std::size_t{1} << 16;
     std::string out;
-    out.reserve(64 + file.steps.size() * (12 + 3 * static_cast<std::size_t>(file.axes)));
+    out.reserve(kPiece + 256);
     out += "# decas-steps/1 axes=" + std::to_string(file.axes) + " tick=iteration\n# start=";
-    for (int a = 0; a < file.axes; ++a) out += (a ? "," : "") + std::to_string(file.start[a]);
+    for (int a = 0; a < file.axes; ++a) {
+        if (a) out += ',';
+        out += std::to_string(file.start[a]);
+    }
     out += "\n";
     if (file.mode) out += std::string("# mode=") + mode_name(*file.mode) + "\n";
     for (std::size_t i = 0; i < file.timings.size(); ++i) {
         const SegmentTiming& t = file.timings[i];
         out += "# segment=" + std::to_string(i) + " degree=" + std::to_string(t.degree) + " m=" + std::to_string(t.m) +
                " first_tick=" + std::to_string(t.first_tick) + " iterations=" + std::to_string(t.iterations) + "\n";
+        if (out.size() >= kPiece) {
+            sink(out);
+            out.clear();
+        }
     }
     char buffer[32];
     for (const StepRecord& record : file.steps) {
@@ -43,7 +69,18 @@ std::string format_step_file(const StepFile& file) {
             out += d < 0 ? " -1" : (d > 0 ? " 1" : " 0");
         }
         out += '\n';
+        if (out.size() >= kPiece) {
+            sink(out);
+            out.clear();
+        }
     }
+    if (!out.empty()) sink(out);
+}
+
+std::string format_step_file(const StepFile& file) {
+    std::string out;
+    out.reserve(64 + file.steps.size() * (12 + 3 * static_cast<std::size_t>(file.axes)));
+    write_step_file(file, [&out](std::string_view piece) { out.append(piece); });
     return out;
 }
 
@@ -57,10 +94,27 @@ struct LineReader {
     }
 };
 
+enum class Parsed { Ok, NotANumber, OutOfRange };
+
 template <class T>
-bool parse_number(std::string_view text, T& value) {
-    const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
-    return r.ec == std::errc() && r.ptr == text.data() + text.size();
+Parsed parse_number(std::string_view text, T& value) {
+    const char* end = text.data() + text.size();
+    const auto r = std::from_chars(text.data(), end, value);
+    if (text.empty() || r.ptr != end) return Parsed::NotANumber;
+    if (r.ec == std::errc::result_out_of_range) return Parsed::OutOfRange;
+    return r.ec == std::errc() ? Parsed::Ok : Parsed::NotANumber;
+}
+
+// A number that must parse: `what` ("tick ", "m=") and the echoed text name it in the message.
+template <class T>
+T required_number(const LineReader& reader, std::string_view text, const std::string& what, const char* expected) {
+    T value{};
+    switch (parse_number(text, value)) {
+        case Parsed::Ok: return value;
+        case Parsed::OutOfRange: reader.fail(what + quote_user_text(text) + " is out of range");
+        case Parsed::NotANumber: break;
+    }
+    reader.fail(what + quote_user_text(text) + " is not " + expected);
 }
 
 std::vector<std::string_view> split_words(std::string_view line, char separator) {
@@ -84,6 +138,52 @@ bool header_value(std::string_view word, std::string_view key, std::string_view&
     return true;
 }
 
+constexpr std::uint64_t kMaxTick = std::numeric_limits<std::uint64_t>::max();
+
+// "# segment=K degree=D m=M first_tick=T iterations=I": the timing of the next segment.
+SegmentTiming parse_timing(const LineReader& reader, const std::vector<std::string_view>& words,
+                           const std::vector<SegmentTiming>& earlier) {
+    static const char* const kKeys[] = {"segment", "degree", "m", "first_tick", "iterations"};
+    std::string_view values[5];
+    if (words.size() != 5) {
+        reader.fail("malformed segment timing line (expected '# segment=K degree=D m=M first_tick=T iterations=I')");
+    }
+    for (int k = 0; k < 5; ++k) {
+        if (!header_value(words[k], kKeys[k], values[k])) {
+            reader.fail(std::string("malformed segment timing line: expected ") + kKeys[k] + "=, got " + quote_user_text(words[k]));
+        }
+    }
+    const char* const kCount = "a non-negative integer";
+    const auto index = required_number<std::uint64_t>(reader, values[0], "segment timing: segment=", kCount);
+    SegmentTiming t;
+    t.degree = required_number<int>(reader, values[1], "segment timing: degree=", kCount);
+    t.m = required_number<int>(reader, values[2], "segment timing: m=", kCount);
+    t.first_tick = required_number<std::uint64_t>(reader, values[3], "segment timing: first_tick=", kCount);
+    t.iterations = required_number<std::uint64_t>(reader, values[4], "segment timing: iterations=", kCount);
+    if (index != earlier.size()) {
+        reader.fail("malformed segment timing line: segment=" + std::to_string(index) + " out of order, expected segment=" +
+                    std::to_string(earlier.size()));
+    }
+    if (t.degree < 1 || t.degree > kMaxDegree) {
+        reader.fail("segment timing: degree=" + std::to_string(t.degree) + " is outside 1.." + std::to_string(kMaxDegree));
+    }
+    if (t.m < kMinM || t.m > kModelMaxM) {
+        reader.fail("segment timing: m=" + std::to_string(t.m) + " is outside the model's range " + std::to_string(kMinM) +
+                    ".." + std::to_string(kModelMaxM));
+    }
+    if (t.iterations != std::uint64_t{1} << t.m) {
+        reader.fail("segment timing: iterations=" + std::to_string(t.iterations) + " is not 2^m = " +
+                    std::to_string(std::uint64_t{1} << t.m));
+    }
+    const std::uint64_t expected_first = earlier.empty() ? 0 : earlier.back().first_tick + earlier.back().iterations;
+    if (t.first_tick != expected_first) {
+        reader.fail("segment timing: first_tick=" + std::to_string(t.first_tick) + ", expected " +
+                    std::to_string(expected_first) + " (ticks count every iteration from 0)");
+    }
+    if (t.iterations > kMaxTick - t.first_tick) reader.fail("segment timing: first_tick + iterations overflows 64 bits");
+    return t;
+}
+
 }  // namespace
 
 StepFile parse_step_file(const std::string& text, const std::string& source) {
@@ -103,7 +203,8 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
             const auto words = split_words(line, ' ');
             std::string_view value;
             if (words.size() != 4 || words[0] != "#" || words[1] != "decas-steps/1" ||
-                !header_value(words[2], "axes", value) || !parse_number(value, file.axes) || words[3] != "tick=iteration") {
+                !header_value(words[2], "axes", value) || parse_number(value, file.axes) != Parsed::Ok ||
+                words[3] != "tick=iteration") {
                 reader.fail("expected the header '# decas-steps/1 axes=N tick=iteration'");
             }
             if (file.axes < 1 || file.axes > kMaxAxes) reader.fail("axes must be 1.." + std::to_string(kMaxAxes));
@@ -113,9 +214,7 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
             const std::string_view prefix = "# start=";
             if (line.substr(0, prefix.size()) != prefix) reader.fail("expected '# start=X,Y,...'");
             for (auto word : split_words(line.substr(prefix.size()), ',')) {
-                std::int64_t c = 0;
-                if (!parse_number(word, c)) reader.fail("start coordinate '" + std::string(word) + "' is not an integer");
-                file.start.push_back(c);
+                file.start.push_back(required_number<std::int64_t>(reader, word, "start coordinate ", "an integer"));
             }
             if (static_cast<int>(file.start.size()) != file.axes) {
                 reader.fail("start has " + std::to_string(file.start.size()) + " coordinates, axes=" +
@@ -128,22 +227,16 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
             const auto words = split_words(line.substr(1), ' ');
             std::string_view value;
             if (words.size() == 1 && header_value(words[0], "mode", value)) {
-                try {
-                    file.mode = parse_mode(std::string(value).c_str());
-                } catch (const InputError& error) {
-                    reader.fail(error.what());
+                if (value == mode_name(Mode::Exact)) {
+                    file.mode = Mode::Exact;
+                } else if (value == mode_name(Mode::Paper)) {
+                    file.mode = Mode::Paper;
+                } else {
+                    reader.fail("unknown mode " + quote_user_text(value) + " (expected exact or paper)");
                 }
-            } else if (words.size() == 5 && header_value(words[0], "segment", value)) {
-                SegmentTiming t;
-                std::size_t index = 0;
-                std::string_view v1, v2, v3, v4;
-                if (!parse_number(value, index) || index != file.timings.size() || !header_value(words[1], "degree", v1) ||
-                    !parse_number(v1, t.degree) || !header_value(words[2], "m", v2) || !parse_number(v2, t.m) ||
-                    !header_value(words[3], "first_tick", v3) || !parse_number(v3, t.first_tick) ||
-                    !header_value(words[4], "iterations", v4) || !parse_number(v4, t.iterations)) {
-                    reader.fail("malformed segment timing line");
-                }
-                file.timings.push_back(t);
+            } else if (!words.empty() && header_value(words[0], "segment", value)) {
+                if (!file.steps.empty()) reader.fail("segment timing line after the first step line");
+                file.timings.push_back(parse_timing(reader, words, file.timings));
             }
             continue;  // other comment lines are allowed and ignored
         }
@@ -153,22 +246,35 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
                         std::to_string(words.size()) + " fields");
         }
         StepRecord record;
-        if (!parse_number(words[0], record.tick)) reader.fail("tick '" + std::string(words[0]) + "' is not a non-negative integer");
-        if (!parse_number(words[1], record.segment) || record.segment < 0) {
-            reader.fail("segment '" + std::string(words[1]) + "' is not a non-negative integer");
-        }
+        record.tick = required_number<std::uint64_t>(reader, words[0], "tick ", "a non-negative integer");
+        record.segment = required_number<int>(reader, words[1], "segment ", "a non-negative integer");
+        if (record.segment < 0) reader.fail("segment " + quote_user_text(words[1]) + " is not a non-negative integer");
         for (int a = 0; a < file.axes; ++a) {
             int d = 0;
-            if (!parse_number(words[2 + a], d) || d < -1 || d > 1) {
-                reader.fail("step '" + std::string(words[2 + a]) + "' of axis " + std::to_string(a) + " is not -1, 0 or 1");
+            if (parse_number(words[2 + a], d) != Parsed::Ok || d < -1 || d > 1) {
+                reader.fail("step " + quote_user_text(words[2 + a]) + " of axis " + std::to_string(a) + " is not -1, 0 or 1");
             }
             record.step[a] = static_cast<std::int8_t>(d);
+        }
+        if (record.tick == kMaxTick) {
+            reader.fail("tick " + std::to_string(record.tick) + " is too large: the iteration count would overflow 64 bits");
         }
         if (have_tick && record.tick <= last_tick) {
             reader.fail("tick " + std::to_string(record.tick) + " does not increase (previous " + std::to_string(last_tick) + ")");
         }
         if (!file.steps.empty() && record.segment < file.steps.back().segment) {
             reader.fail("segment index " + std::to_string(record.segment) + " goes back");
+        }
+        if (!file.timings.empty()) {
+            if (static_cast<std::size_t>(record.segment) >= file.timings.size()) {
+                reader.fail("segment " + std::to_string(record.segment) + " has no timing line (the file times " +
+                            std::to_string(file.timings.size()) + " segments)");
+            }
+            const SegmentTiming& t = file.timings[static_cast<std::size_t>(record.segment)];
+            if (record.tick < t.first_tick || record.tick - t.first_tick >= t.iterations) {
+                reader.fail("tick " + std::to_string(record.tick) + " is outside segment " + std::to_string(record.segment) +
+                            "'s ticks " + std::to_string(t.first_tick) + ".." + std::to_string(t.first_tick + t.iterations - 1));
+            }
         }
         have_tick = true;
         last_tick = record.tick;

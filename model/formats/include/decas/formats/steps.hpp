@@ -5,10 +5,15 @@
 //   # mode=exact                       (optional comment lines, written by `decas run`)
 //   # segment=K degree=D m=M first_tick=T iterations=I
 //   <tick> <segment> <d_0> ... <d_{N-1}>
+//
+// Errors: parse_step_file throws InputError naming the source and the line; the writers throw
+// what their sink throws (OutputError for a file) and nothing else, barring std::bad_alloc.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "decas/kernel/path.hpp"
@@ -26,8 +31,20 @@ struct StepFile {
 
 // The step file of a model or RTL run: header with start, mode and segment timings, then steps.
 StepFile make_step_file(const Path& path, const RunResult& run);
+// The same, taking the run's steps instead of copying them (a long run's steps are most of the
+// memory it needs): afterwards run.steps is empty, its timings and counts are still there.
+StepFile make_step_file(const Path& path, RunResult&& run);
+
+// The text of the step file, handed to `sink` in pieces of about 64 KiB as it is formatted, so
+// that a long run is never held as one string.
+void write_step_file(const StepFile& file, const std::function<void(std::string_view)>& sink);
+// The whole text at once (write_step_file into a string).
 std::string format_step_file(const StepFile& file);
-// Parses a step file; throws InputError naming `source`, the line and the problem.
+
+// Parses a step file; throws InputError naming `source`, the line and the problem: a malformed
+// line, a number out of range, ticks that do not increase or overflow 64 bits, segment timings
+// that are out of order, not contiguous from tick 0, or have an m outside kMinM..kModelMaxM
+// or iterations other than 2^m, a step outside its segment's ticks.
 StepFile parse_step_file(const std::string& text, const std::string& source);
 
 }  // namespace decas
