@@ -6,4 +6,5 @@ decas_library(formats SOURCES
   src/report.cpp
   src/steps.cpp
   src/text_position.cpp
+  src/user_text.cpp
   PUBLIC decas_kernel PRIVATE nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@ add_executable(decas_model_tests
   test_core_config.cpp
   test_exact_mode.cpp
   test_formats.cpp
+  test_path_json_limits.cpp
   test_paper_mode.cpp
 )
 target_link_libraries(decas_model_tests PRIVATE decas_kernel decas_geometry decas_formats decas_analysis

@@ -3,12 +3,14 @@
 #include "decas/formats/path_json.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "decas/formats/io.hpp"
 #include "decas/formats/text_position.hpp"
+#include "decas/formats/user_text.hpp"
 #include "decas/kernel/defs.hpp"
 #include "decas/kernel/errors.hpp"
 
@@ -19,6 +21,48 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kFormatTag = "decas-path/1";
+// The parser's messages end with the token it read, which can be the rest of the file.
+constexpr std::size_t kParserMessageBytes = 200;
+
+[[noreturn]] void fail_at(const std::string& text, std::size_t offset, const std::string& source,
+                          const std::string& message) {
+    const TextPosition at = LineIndex(text).at(static_cast<std::ptrdiff_t>(offset));
+    throw InputError(source + ": line " + std::to_string(at.line) + ", column " + std::to_string(at.column) + ": " +
+                     message);
+}
+
+// True when a JSON number that std::from_chars found out of range is too large (rather than
+// too small, which the parser reads as 0 or a subnormal): the decimal exponent of its first
+// significant digit is positive.
+bool json_number_overflows(std::string_view number) {
+    std::size_t i = number.empty() || number[0] != '-' ? 0 : 1;
+    long long first_digit_exponent = 0;
+    bool significant = false;
+    long long integer_digits = 0;
+    for (; i < number.size() && number[i] >= '0' && number[i] <= '9'; ++i) {
+        if (number[i] != '0' && !significant) significant = true, first_digit_exponent = -integer_digits;
+        ++integer_digits;
+    }
+    if (significant) first_digit_exponent += integer_digits - 1;
+    if (i < number.size() && number[i] == '.') {
+        for (long long k = 1; ++i < number.size() && number[i] >= '0' && number[i] <= '9'; ++k)
+            if (number[i] != '0' && !significant) significant = true, first_digit_exponent = -k;
+    }
+    if (!significant) return false;
+    long long exponent = 0;
+    if (i < number.size() && (number[i] == 'e' || number[i] == 'E')) {
+        ++i;
+        const bool negative = i < number.size() && number[i] == '-';
+        if (i < number.size() && (number[i] == '-' || number[i] == '+')) ++i;
+        for (; i < number.size() && number[i] >= '0' && number[i] <= '9'; ++i)
+            exponent = std::min(exponent * 10 + (number[i] - '0'), 1'000'000'000LL);  // saturates
+        if (negative) exponent = -exponent;
+    }
+    return first_digit_exponent + exponent > 0;
+}
+
+// The value, bounded for a message.
+std::string shown(const json& value) { return excerpt(value.dump()); }
 
 std::string segment_prefix(const std::string& source, std::size_t index) {
     return source + ": segment " + std::to_string(index) + ": ";
@@ -27,7 +71,7 @@ std::string segment_prefix(const std::string& source, std::size_t index) {
 void require_known_keys(const json& object, std::initializer_list<const char*> keys, const std::string& where) {
     for (const auto& item : object.items()) {
         if (std::none_of(keys.begin(), keys.end(), [&](const char* key) { return item.key() == key; })) {
-            throw InputError(where + "unknown key '" + item.key() + "'");
+            throw InputError(where + "unknown key '" + excerpt(item.key()) + "'");
         }
     }
 }
@@ -44,33 +88,61 @@ std::int64_t read_coordinate(const json& value, const std::string& where) {
         }
         return value.get<std::int64_t>();
     }
-    if (value.is_number_float()) throw InputError(where + "coordinate " + value.dump() + " is not an integer");
-    throw InputError(where + "coordinate " + value.dump() + " is not a number");
+    if (value.is_number_float()) throw InputError(where + "coordinate " + shown(value) + " is not an integer");
+    throw InputError(where + "coordinate " + shown(value) + " is not a number");
 }
 
 }  // namespace
 
+void check_json_limits(const std::string& text, const std::string& source) {
+    int depth = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '"') {  // strings may hold any bracket: skipped, with their escapes
+            for (++i; i < text.size() && text[i] != '"'; ++i)
+                if (text[i] == '\\') ++i;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonNesting)
+                fail_at(text, i, source, "arrays and objects nested deeper than " + std::to_string(kMaxJsonNesting) +
+                                             " levels (decas formats need at most 5)");
+        } else if (c == ']' || c == '}') {
+            if (depth > 0) --depth;
+        } else if (c == '-' || (c >= '0' && c <= '9')) {
+            std::size_t end = i;
+            while (end < text.size() && std::string_view("0123456789+-.eE").find(text[end]) != std::string_view::npos)
+                ++end;
+            const std::string_view number(text.data() + i, end - i);
+            double value = 0;
+            const auto parsed = std::from_chars(number.data(), number.data() + number.size(), value);
+            if (parsed.ec == std::errc::result_out_of_range && json_number_overflows(number))
+                fail_at(text, i, source, "number " + excerpt(number) + " is out of range (beyond a double, about 1.8e308)");
+            i = end - 1;
+        }
+    }
+}
+
 Path parse_path_json(const std::string& text, const std::string& source) {
+    check_json_limits(text, source);
     json document;
     try {
         document = json::parse(text);
     } catch (const json::parse_error& error) {
-        const TextPosition at = LineIndex(text).at(static_cast<std::ptrdiff_t>(error.byte > 0 ? error.byte - 1 : 0));
-        throw InputError(source + ": line " + std::to_string(at.line) + ", column " + std::to_string(at.column) +
-                         ": malformed JSON: " + error.what());
+        fail_at(text, error.byte > 0 ? error.byte - 1 : 0, source, "malformed JSON: " + excerpt(error.what(), kParserMessageBytes));
+    } catch (const json::exception& error) {  // what check_json_limits let through, without a position
+        throw InputError(source + ": malformed JSON: " + excerpt(error.what(), kParserMessageBytes));
     }
     if (!document.is_object()) throw InputError(source + ": the top level must be a JSON object");
     require_known_keys(document, {"format", "axes", "segments"}, source + ": ");
     if (!document.contains("format") || !document["format"].is_string() || document["format"] != kFormatTag) {
         throw InputError(source + ": format: expected \"" + kFormatTag + "\", got " +
-                         (document.contains("format") ? document["format"].dump() : std::string("nothing")));
+                         (document.contains("format") ? shown(document["format"]) : std::string("nothing")));
     }
     Path path;
     if (!document.contains("axes") || !document["axes"].is_array()) {
         throw InputError(source + ": axes: expected an array of axis names");
     }
     for (const auto& name : document["axes"]) {
-        if (!name.is_string()) throw InputError(source + ": axes: axis names must be strings, got " + name.dump());
+        if (!name.is_string()) throw InputError(source + ": axes: axis names must be strings, got " + shown(name));
         path.axes.push_back(name.get<std::string>());
     }
     if (!document.contains("segments") || !document["segments"].is_array()) {
