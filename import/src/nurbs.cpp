@@ -1,4 +1,5 @@
-// nurbs.cpp -- NURBS (LinuxCNC G5.2 blocks) to Bezier pieces by knot insertion.
+// nurbs.cpp -- NURBS (LinuxCNC G5.2 blocks) to Bezier pieces by knot insertion, in linear time.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,55 +20,61 @@ std::vector<double> linuxcnc_knots(int control_points, int order) {
 
 std::vector<RationalBezier> nurbs_to_bezier(const std::vector<DPoint>& points,
                                             const std::vector<double>& weights,
-                                            const std::vector<double>& knots_in, int degree) {
-    const int p = degree;
-    if (points.size() != weights.size() || static_cast<int>(points.size()) < p + 1 ||
-        knots_in.size() != points.size() + p + 1)
+                                            const std::vector<double>& knots, int degree) {
+    if (degree < 1 || points.size() != weights.size() || points.size() < static_cast<std::size_t>(degree) + 1 ||
+        knots.size() != points.size() + static_cast<std::size_t>(degree) + 1)
         throw std::invalid_argument("nurbs_to_bezier: inconsistent sizes");
+    if (!std::is_sorted(knots.begin(), knots.end())) throw std::invalid_argument("nurbs_to_bezier: knots decrease");
+    const std::size_t p = static_cast<std::size_t>(degree);
     const std::size_t dims = points.front().size();
     // Homogeneous control points.
-    std::vector<DPoint> cw;
+    std::vector<DPoint> original;
+    original.reserve(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
         DPoint h(dims + 1);
         for (std::size_t a = 0; a < dims; ++a) h[a] = points[i][a] * weights[i];
         h[dims] = weights[i];
-        cw.push_back(std::move(h));
+        original.push_back(std::move(h));
     }
-    std::vector<double> knots = knots_in;
+    // Knots are inserted from left to right, so an insertion never touches the points left of
+    // its window again, and everything right of it is the original polygon shifted by the
+    // insertions made so far. `cw` and `current_knots` hold the control points and knots up to
+    // the knot being inserted; beyond them, the original ones stand in (shifted by `inserted`).
+    std::vector<DPoint> cw;
+    std::vector<double> current_knots;
+    std::size_t inserted = 0;
+    const auto knot = [&](std::size_t index) {
+        return index < current_knots.size() ? current_knots[index] : knots[index - inserted];
+    };
     const double lo = knots[p], hi = knots[knots.size() - 1 - p];
-    // Insert every interior knot until its multiplicity is p.
-    for (;;) {
-        bool inserted = false;
-        for (std::size_t i = p + 1; i + p + 1 < knots.size(); ++i) {
-            const double u = knots[i];
-            if (u <= lo || u >= hi) continue;
-            int mult = 0;
-            while (i + mult < knots.size() && knots[i + mult] == u) ++mult;
-            if (mult >= p) { i += mult - 1; continue; }
-            // Span index k with knots[k] <= u < knots[k+1]: the last index holding u.
-            const std::size_t k = i + mult - 1;
-            std::vector<DPoint> next;
-            for (std::size_t j = 0; j <= cw.size(); ++j) {
-                if (j + p <= k) next.push_back(cw[j]);
-                else if (j > k) next.push_back(cw[j - 1]);
-                else {
-                    const double alpha = (u - knots[j]) / (knots[j + p] - knots[j]);
-                    DPoint q(dims + 1);
-                    for (std::size_t a = 0; a <= dims; ++a) q[a] = (1 - alpha) * cw[j - 1][a] + alpha * cw[j][a];
-                    next.push_back(std::move(q));
-                }
+    for (std::size_t i = p + 1; i + p + 1 < knots.size();) {
+        const double u = knots[i];
+        std::size_t multiplicity = 1;
+        while (i + multiplicity < knots.size() && knots[i + multiplicity] == u) ++multiplicity;
+        const std::size_t last = i + multiplicity - 1;  // original index of the last copy of u
+        i += multiplicity;
+        if (u <= lo || u >= hi || multiplicity >= p) continue;
+        const std::size_t first_span = last + inserted;
+        while (current_knots.size() <= first_span) current_knots.push_back(knots[current_knots.size() - inserted]);
+        while (cw.size() <= first_span) cw.push_back(original[cw.size() - inserted]);
+        // Boehm: inserting u in span k (knots[k] <= u < knots[k+1]) replaces the points k-p+1..k
+        // by blends of their neighbours and shifts the rest by one.
+        for (std::size_t k = first_span; k < first_span + p - multiplicity; ++k) {
+            DPoint shifted = cw[k];
+            cw.push_back(std::move(shifted));
+            for (std::size_t j = k; j + p > k; --j) {  // downwards: cw[j - 1] is still the old point
+                const double alpha = (u - knot(j)) / (knot(j + p) - knot(j));
+                for (std::size_t a = 0; a <= dims; ++a) cw[j][a] = (1 - alpha) * cw[j - 1][a] + alpha * cw[j][a];
             }
-            cw = std::move(next);
-            knots.insert(knots.begin() + static_cast<std::ptrdiff_t>(k) + 1, u);
-            inserted = true;
-            break;
+            current_knots.push_back(u);
+            ++inserted;
         }
-        if (!inserted) break;
     }
+    while (cw.size() < original.size() + inserted) cw.push_back(original[cw.size() - inserted]);
     std::vector<RationalBezier> pieces;
     for (std::size_t start = 0; start + p < cw.size(); start += p) {
         RationalBezier piece;
-        for (int j = 0; j <= p; ++j) {
+        for (std::size_t j = 0; j <= p; ++j) {
             const DPoint& h = cw[start + j];
             DPoint c(dims);
             for (std::size_t a = 0; a < dims; ++a) c[a] = h[a] / h[dims];
@@ -80,17 +87,20 @@ std::vector<RationalBezier> nurbs_to_bezier(const std::vector<DPoint>& points,
 }
 
 DPoint rational_point(const RationalBezier& piece, double t) {
-    std::vector<DPoint> h;
+    // De Casteljau on the homogeneous points, one axis at a time (the same arithmetic as
+    // bezier_point on all axes at once, without a vector per point: this runs for every sample
+    // of the cubic approximation).
     const std::size_t dims = piece.points.front().size();
-    for (std::size_t i = 0; i < piece.points.size(); ++i) {
-        DPoint q(dims + 1);
-        for (std::size_t a = 0; a < dims; ++a) q[a] = piece.points[i][a] * piece.weights[i];
-        q[dims] = piece.weights[i];
-        h.push_back(std::move(q));
-    }
-    const DPoint r = bezier_point(h, t);
+    const std::size_t count = piece.points.size();
+    std::vector<double> work(count);
+    const auto evaluate = [&](std::size_t axis) {
+        for (std::size_t i = 0; i < count; ++i)
+            work[i] = axis < dims ? piece.points[i][axis] * piece.weights[i] : piece.weights[i];
+        return de_casteljau_in_place(work.data(), static_cast<int>(count) - 1, t);
+    };
+    const double w = evaluate(dims);
     DPoint out(dims);
-    for (std::size_t a = 0; a < dims; ++a) out[a] = r[a] / r[dims];
+    for (std::size_t a = 0; a < dims; ++a) out[a] = evaluate(a) / w;
     return out;
 }
 

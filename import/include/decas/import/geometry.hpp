@@ -82,7 +82,10 @@ struct RationalBezier {
 };
 
 // Decomposes a NURBS (Cartesian control points, weights, knots, degree) into Bezier pieces by
-// knot insertion (Boehm) until every interior knot has multiplicity `degree`.
+// knot insertion (Boehm) until every interior knot has multiplicity `degree`: knots from left to
+// right, each insertion touching only its window of `degree` + 1 points, so the work is
+// O(points * degree^2). Throws std::invalid_argument for inconsistent sizes or knots that
+// decrease.
 std::vector<RationalBezier> nurbs_to_bezier(const std::vector<DPoint>& points,
                                             const std::vector<double>& weights,
                                             const std::vector<double>& knots, int degree);
