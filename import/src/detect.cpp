@@ -8,6 +8,7 @@
 #include "decas/formats/path_json.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/formats/io.hpp"
+#include "decas/formats/user_text.hpp"
 #include "decas/import/import.hpp"
 
 namespace decas::import {
@@ -20,26 +21,30 @@ InputKind detect_input_kind(const std::string& filename, const std::string& cont
     if (ext == ".ngc" || ext == ".nc" || ext == ".gcode" || ext == ".tap") return InputKind::Gcode;
     if (ext == ".svg") return InputKind::Svg;
     if (ext == ".json") {
+        check_json_limits(content, filename);  // before a document is built
         const nlohmann::json j = nlohmann::json::parse(content, nullptr, false);
         if (j.is_discarded() || !j.is_object()) return InputKind::PathJson;  // its reader reports why
         const auto it = j.find("format");
         if (it != j.end() && *it == "decas-text/1") return InputKind::TextJob;
         return InputKind::PathJson;  // decas-path/1, or the path reader names what is wrong
     }
-    throw InputError(filename + ": unknown file type '" + ext +
+    throw InputError(filename + ": unknown file type '" + excerpt(ext) +
                      "' (expected .json decas-path/1 or decas-text/1, .ngc/.nc/.gcode/.tap G-code, .svg)");
 }
 
 TextOptions parse_text_job(const std::string& json_text, const std::string& source) {
+    check_json_limits(json_text, source);
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(json_text);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(source + ": not valid JSON: " + e.what());
+    } catch (const nlohmann::json::exception& e) {
+        // The parser's message ends with the token it read, which can be the rest of the file.
+        throw InputError(source + ": not valid JSON: " + excerpt(e.what(), 200));
     }
     if (!j.is_object() || j.value("format", std::string()) != "decas-text/1")
         throw InputError(source + ": not a decas-text/1 job (\"format\": \"decas-text/1\" missing)");
     TextOptions options;
+    options.source = source;
     for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string& key = it.key();
         const nlohmann::json& v = it.value();
@@ -65,7 +70,7 @@ TextOptions parse_text_job(const std::string& json_text, const std::string& sour
         } else if (key == "line_spacing") {
             options.line_spacing = number();
         } else {
-            throw InputError(source + ": unknown key \"" + key +
+            throw InputError(source + ": unknown key \"" + excerpt(key) +
                              "\" (decas-text/1 has format, text, font, height, lift, x, y, line_spacing)");
         }
     }
@@ -77,7 +82,7 @@ TextOptions parse_text_job(const std::string& json_text, const std::string& sour
     if (font.is_relative()) font = fs::path(source).parent_path() / font;
     std::error_code ec;
     if (!fs::is_regular_file(font, ec))
-        throw InputError(source + ": font file not found: " + font.string());
+        throw InputError(source + ": font file not found: " + excerpt(font.string(), 200));
     options.font = font.string();
     return options;
 }

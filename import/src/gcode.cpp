@@ -2,11 +2,14 @@
 // F, N, comments, M2 M30) to decas-path/1. See docs/import.md for the semantics followed.
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
+#include "decas/formats/number_format.hpp"
 #include "decas/formats/text_position.hpp"
+#include "decas/formats/user_text.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/import/geometry.hpp"
 
@@ -34,6 +37,21 @@ std::string where(const std::string& file, int line, int column) {
 
 [[noreturn]] void fail(const std::string& file, int line, int column, const std::string& message) {
     throw InputError(where(file, line, column) + ": " + message);
+}
+
+// A word's number (`[+-]digits[.digits]`, as the tokenizer collected it), checked: a value that
+// does not fit in a double, or beyond kMaxGcodeNumber, is an error at its column.
+double word_number(const std::string& number, char letter, const std::string& file, int line, int column) {
+    const char* begin = number.data();
+    const char* end = number.data() + number.size();
+    if (begin != end && *begin == '+') ++begin;  // from_chars takes '-' only
+    double value = 0;
+    const auto parsed = std::from_chars(begin, end, value);
+    if (parsed.ec != std::errc() || parsed.ptr != end || !(std::fabs(value) <= kMaxGcodeNumber)) {
+        fail(file, line, column, std::string("number ") + excerpt(number) + " after '" + letter +
+                                     "' is out of range (|value| <= " + format_number(kMaxGcodeNumber, 6) + ")");
+    }
+    return value;
 }
 
 Block tokenize(const std::string& text, int line, const std::string& file) {
@@ -67,7 +85,7 @@ Block tokenize(const std::string& text, int line, const std::string& file) {
         const auto [raw, column] = chars[k];
         if (k == 0 && raw == '/') fail(file, line, column, "block delete '/' is not supported");
         if (!std::isalpha(static_cast<unsigned char>(raw))) {
-            fail(file, line, column, std::string("unexpected character '") + raw + "' (expected a word letter)");
+            fail(file, line, column, "unexpected character '" + excerpt(std::string(1, raw)) + "' (expected a word letter)");
         }
         const char letter = static_cast<char>(std::toupper(static_cast<unsigned char>(raw)));
         ++k;
@@ -86,7 +104,7 @@ Block tokenize(const std::string& text, int line, const std::string& file) {
             ++k;
         }
         if (!digits) fail(file, line, number_column, std::string("bad number after '") + letter + "'");
-        Word word{letter, std::stod(number), column};
+        Word word{letter, word_number(number, letter, file, line, number_column), column};
         for (const Word& other : block.words)
             if (other.letter == letter && letter != 'G' && letter != 'M')
                 fail(file, line, column, std::string("word '") + letter + "' appears twice in one line");
@@ -103,6 +121,7 @@ struct Nurbs {
     std::vector<double> weights;
     int order = 3;
     int line = 0;
+    int column = 0;  // of G5.2
 };
 
 class Interpreter {
@@ -159,11 +178,20 @@ private:
         builder_.add(std::move(blu), false, feed, "line " + std::to_string(line));
     }
 
-    void emit_smooth(const SmoothCurve& curve, int line, const char* what) {
-        const CubicApproximation approx = approximate_by_cubics(curve, kApproximationTolerance);
+    void emit_smooth(const SmoothCurve& curve, int line, int column, const std::string& what) {
+        const CubicApproximation approx = approximate(curve, line, column, what);
         for (const auto& piece : approx.pieces) {
             builder_.add(piece, false, feed_for(piece),
                          "line " + std::to_string(line) + " (" + what + ")", approx.error);
+        }
+    }
+
+    // approximate_by_cubics, its refusal placed at the line.
+    CubicApproximation approximate(const SmoothCurve& curve, int line, int column, const std::string& what) const {
+        try {
+            return approximate_by_cubics(curve, kApproximationTolerance);
+        } catch (const InputError& e) {
+            fail(file_, line, column, what + ": " + e.what());
         }
     }
 
@@ -212,6 +240,7 @@ private:
     void cubic(const Block& b);
     void quadratic(const Block& b);
     void nurbs_point(const Block& b);
+    double nurbs_weight(const Block& b, const Word& p) const;
     void nurbs_end(const Block& b);
 
     std::string file_;
@@ -271,9 +300,9 @@ Interpreter::LineCodes Interpreter::read_words(const Block& b) {
 }
 
 void Interpreter::read_g_word(const Block& b, const Word& w, LineCodes& codes) {
+    if (!(w.value >= 0 && w.value < 1000)) fail(file_, b.line, w.column, "bad G code");
     const long code = std::lround(w.value * 10);  // tenths: G5.2 is 52
-    if (std::fabs(w.value * 10 - static_cast<double>(code)) > 1e-6 || w.value < 0)
-        fail(file_, b.line, w.column, "bad G code");
+    if (std::fabs(w.value * 10 - static_cast<double>(code)) > 1e-6) fail(file_, b.line, w.column, "bad G code");
     if (!read_motion_code(b, w, code, codes)) apply_modal_g_code(b, w, code, codes);
 }
 
@@ -368,6 +397,7 @@ void Interpreter::start_nurbs_block(const Block& b, const LineCodes& codes) {
     reject_unused(b, "PL", "with G5.2");
     Nurbs n;
     n.line = b.line;
+    n.column = codes.motion_column;
     if (const Word* l = find(b, 'L')) {
         if (l->value != std::floor(l->value) || l->value < 2 || l->value > 16)
             fail(file_, b.line, l->column, "NURBS order L must be an integer from 2 to 16");
@@ -382,8 +412,7 @@ void Interpreter::start_nurbs_block(const Block& b, const LineCodes& codes) {
     if (codes.has_axis) {
         nurbs_point(b);  // the G5.2 line's X Y P give the second control point
     } else if (const Word* p = find(b, 'P')) {
-        if (p->value <= 0) fail(file_, b.line, p->column, "NURBS weight P must be positive");
-        nurbs_->weights.front() = p->value;  // weight of the current point
+        nurbs_->weights.front() = nurbs_weight(b, *p);  // weight of the current point
     }
 }
 
@@ -448,8 +477,9 @@ void Interpreter::arc(const Block& b, bool clockwise) {
     const P3 end = target(b);
     int turns = 1;
     if (wp) {
-        if (wp->value != std::floor(wp->value) || wp->value < 1)
-            fail(file_, b.line, wp->column, "P (number of turns) must be a positive integer");
+        if (wp->value != std::floor(wp->value) || wp->value < 1 || wp->value > kMaxArcTurns)
+            fail(file_, b.line, wp->column, "P (number of turns) must be an integer from 1 to " +
+                                                std::to_string(kMaxArcTurns));
         turns = static_cast<int>(wp->value);
     }
     double cx, cy;
@@ -523,7 +553,7 @@ void Interpreter::arc(const Block& b, bool clockwise) {
     };
     curve.at = [this, mm_at](double t) { return to_blu(mm_at(t)); };
     curve.derivative = [this, mm_d](double t) { return to_blu(mm_d(t)); };
-    emit_smooth(curve, b.line, clockwise ? "G2 arc" : "G3 arc");
+    emit_smooth(curve, b.line, b.words.front().column, clockwise ? "G2 arc" : "G3 arc");
     pos_ = end;
 }
 
@@ -584,12 +614,24 @@ void Interpreter::nurbs_point(const Block& b) {
     if (const Word* x = find(b, 'X')) p[0] = x->value * unit_;
     if (const Word* y = find(b, 'Y')) p[1] = y->value * unit_;
     double weight = 1.0;
-    if (const Word* w = find(b, 'P')) {
-        if (w->value <= 0) fail(file_, b.line, w->column, "NURBS weight P must be positive");
-        weight = w->value;
-    }
+    if (const Word* w = find(b, 'P')) weight = nurbs_weight(b, *w);
+    if (nurbs_->points.size() >= static_cast<std::size_t>(kMaxNurbsControlPoints))
+        fail(file_, b.line, b.words.front().column, "NURBS block with more than " +
+                                                        std::to_string(kMaxNurbsControlPoints) +
+                                                        " control points (end it with G5.3 and start another)");
     nurbs_->points.push_back(p);
     nurbs_->weights.push_back(weight);
+}
+
+// A control point's weight P, in the range that keeps rational pieces approximable in bounded
+// time (docs/import.md, "Limits").
+double Interpreter::nurbs_weight(const Block& b, const Word& p) const {
+    if (p.value <= 0) fail(file_, b.line, p.column, "NURBS weight P must be positive");
+    if (!(p.value >= kMinNurbsWeight && p.value <= kMaxNurbsWeight)) {
+        fail(file_, b.line, p.column, "NURBS weight P must be from " + format_number(kMinNurbsWeight, 6) + " to " +
+                                          format_number(kMaxNurbsWeight, 6));
+    }
+    return p.value;
 }
 
 void Interpreter::nurbs_end(const Block& b) {
@@ -619,6 +661,7 @@ void Interpreter::nurbs_end(const Block& b) {
             continue;
         }
         SmoothCurve curve;
+        curve.max_pieces = kRationalPieceBudget / n.order;
         curve.at = [piece](double t) { return rational_point(piece, t); };
         curve.derivative = [piece](double t) {
             const double h = 1e-6;
@@ -627,7 +670,7 @@ void Interpreter::nurbs_end(const Block& b) {
             for (std::size_t k = 0; k < a.size(); ++k) a[k] = (c[k] - a[k]) / (hi - lo);
             return a;
         };
-        const CubicApproximation approx = approximate_by_cubics(curve, kApproximationTolerance);
+        const CubicApproximation approx = approximate(curve, n.line, n.column, "G5.2 NURBS");
         for (const auto& cubic_piece : approx.pieces)
             builder_.add(cubic_piece, false, feed_for(cubic_piece), note + " rational", approx.error);
     }

@@ -13,6 +13,7 @@
 
 #include "decas/formats/number_format.hpp"
 #include "decas/formats/text_position.hpp"
+#include "decas/formats/user_text.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/import/geometry.hpp"
 
@@ -154,7 +155,7 @@ private:
     [[noreturn]] void fail(const pugi::xml_node& node, const std::string& message) const {
         const auto [line, column] = lines_.at(node.offset_debug());
         throw InputError(file_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": <" +
-                         node.name() + ">: " + message);
+                         excerpt(node.name()) + ">: " + message);
     }
     std::string note(const pugi::xml_node& node, char command = 0) const {
         const auto [line, column] = lines_.at(node.offset_debug());
@@ -170,7 +171,8 @@ private:
     }
     double length(const pugi::xml_node& node, const char* name, double fallback, bool required = false) const;
     Affine parse_transform(const pugi::xml_node& node) const;
-    void walk(const pugi::xml_node& node, const Affine& ctm);
+    // Draws the children of `node`, which is `depth` elements below the root.
+    void walk(const pugi::xml_node& node, const Affine& ctm, int depth);
     void draw_path(const pugi::xml_node& node, const std::string& d, const Affine& ctm);
     void begin_path_command(PathCursor& path) const;
     void draw_path_command(PathCursor& path, char upper);
@@ -214,7 +216,7 @@ double SvgImporter::length(const pugi::xml_node& node, const char* name, double 
     NumberScanner scan(v);
     const auto n = scan.number();
     if (!n || !scan.at_end())
-        fail(node, std::string("attribute ") + name + "=\"" + attr.value() +
+        fail(node, std::string("attribute ") + name + "=\"" + excerpt(attr.value()) +
                        "\": expected a number in user units (units such as mm or % are not supported)");
     return *n;
 }
@@ -223,7 +225,7 @@ Affine SvgImporter::parse_transform(const pugi::xml_node& node) const {
     Affine m;
     const std::string t = node.attribute("transform").value();
     std::size_t i = 0;
-    auto bad = [&](const std::string& why) { fail(node, "transform=\"" + t + "\": " + why); };
+    auto bad = [&](const std::string& why) { fail(node, "transform=\"" + excerpt(t) + "\": " + why); };
     while (true) {
         while (i < t.size() && (std::isspace(static_cast<unsigned char>(t[i])) || t[i] == ',')) ++i;
         if (i >= t.size()) break;
@@ -277,7 +279,7 @@ Affine SvgImporter::parse_transform(const pugi::xml_node& node) const {
             need({1});
             f.b = std::tan(args[0] * kPi / 180);
         } else {
-            bad("unknown transform function '" + name + "'");
+            bad("unknown transform function '" + excerpt(name) + "'");
         }
         m = m * f;
         i = close + 1;
@@ -444,12 +446,17 @@ void SvgImporter::add_elliptical_arc(const PathCursor& path, const ArcCenter& ar
         const double ux = -rx * std::sin(t), uy = ry * std::cos(t);
         return total.linear(cp * ux - sp * uy, sp * ux + cp * uy);
     };
-    const CubicApproximation approx = approximate_by_cubics(curve, kApproximationTolerance);
+    CubicApproximation approx;
+    try {
+        approx = approximate_by_cubics(curve, kApproximationTolerance);
+    } catch (const InputError& e) {
+        path_error(path, std::string("arc: ") + e.what());
+    }
     for (const auto& piece : approx.pieces)
         builder_.add(piece, false, std::nullopt, note(path.node, path.command), approx.error);
 }
 
-void SvgImporter::walk(const pugi::xml_node& node, const Affine& parent) {
+void SvgImporter::walk(const pugi::xml_node& node, const Affine& parent, int depth) {
     static const std::set<std::string> kNotDrawn = {
         "defs", "title", "desc", "metadata", "style", "symbol", "clipPath", "mask", "marker",
         "pattern", "linearGradient", "radialGradient", "filter", "script"};
@@ -459,9 +466,12 @@ void SvgImporter::walk(const pugi::xml_node& node, const Affine& parent) {
         if (raw.find(':') != std::string::npos && raw.rfind("svg:", 0) != 0) continue;  // other namespaces (editor data)
         const std::string name = local_name(child);
         if (kNotDrawn.count(name)) continue;
+        // The walk recurses per level: bounded so that a hostile file cannot exhaust the stack.
+        if (depth + 1 > kMaxSvgDepth)
+            fail(child, "elements nested deeper than " + std::to_string(kMaxSvgDepth) + " levels");
         const Affine ctm = parent * parse_transform(child);
         if (name == "g" || name == "a") {
-            walk(child, ctm);
+            walk(child, ctm, depth + 1);
         } else if (name == "path") {
             if (!child.attribute("d")) fail(child, "missing attribute 'd'");
             draw_path(child, child.attribute("d").value(), ctm);
@@ -474,7 +484,7 @@ void SvgImporter::walk(const pugi::xml_node& node, const Affine& parent) {
             std::vector<double> v;
             while (!scan.at_end()) {
                 const auto n = scan.number();
-                if (!n) fail(child, "bad number in points=\"" + pts + "\"");
+                if (!n) fail(child, "bad number in points=\"" + excerpt(pts) + "\"");
                 v.push_back(*n);
             }
             if (v.size() % 2) fail(child, "points has an odd number of coordinates");
@@ -544,11 +554,11 @@ Imported SvgImporter::run() {
         std::vector<double> v;
         while (!scan.at_end()) {
             const auto n = scan.number();
-            if (!n) fail(svg, std::string("bad viewBox \"") + vb.value() + "\"");
+            if (!n) fail(svg, "bad viewBox \"" + excerpt(vb.value()) + "\"");
             v.push_back(*n);
         }
         if (v.size() != 4 || v[2] <= 0 || v[3] <= 0)
-            fail(svg, std::string("viewBox must be 4 numbers with positive width and height, got \"") + vb.value() + "\"");
+            fail(svg, "viewBox must be 4 numbers with positive width and height, got \"" + excerpt(vb.value()) + "\"");
         view.e = -v[0];
         view.f = -v[1];
         height = v[3];
@@ -558,7 +568,7 @@ Imported SvgImporter::run() {
     Affine output{options_.scale, 0, 0, options_.scale, 0, 0};
     if (options_.flip_y) output = output * Affine{1, 0, 0, -1, 0, height};
     root_ = output * view;
-    walk(svg, parse_transform(svg));
+    walk(svg, parse_transform(svg), 0);
     if (builder_.segment_count() == 0)
         throw InputError(file_ + ": the drawing has nothing to draw (no path or shape with length)");
     return builder_.finish();

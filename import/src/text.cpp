@@ -7,30 +7,32 @@
 #include FT_FREETYPE_H
 #include FT_OUTLINE_H
 
+#include "decas/formats/user_text.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/import/geometry.hpp"
 
 namespace decas::import {
 namespace {
 
-std::vector<char32_t> decode_utf8(const std::string& s) {
+// Strict UTF-8 (RFC 3629): overlong forms, surrogates and code points above U+10FFFF are
+// errors, not characters. `origin` starts the message ("text: " or "JOB.json: text: ").
+std::vector<char32_t> decode_utf8(const std::string& s, const std::string& origin) {
     std::vector<char32_t> out;
     for (std::size_t i = 0; i < s.size();) {
-        const unsigned char c = static_cast<unsigned char>(s[i]);
-        int extra = 0;
-        char32_t cp = 0;
-        if (c < 0x80) cp = c;
-        else if ((c >> 5) == 0x6) cp = c & 0x1f, extra = 1;
-        else if ((c >> 4) == 0xe) cp = c & 0x0f, extra = 2;
-        else if ((c >> 3) == 0x1e) cp = c & 0x07, extra = 3;
-        else throw InputError("text: invalid UTF-8 at byte " + std::to_string(i + 1));
-        for (int k = 1; k <= extra; ++k) {
-            if (i + k >= s.size() || (static_cast<unsigned char>(s[i + k]) >> 6) != 0x2)
-                throw InputError("text: invalid UTF-8 at byte " + std::to_string(i + 1));
-            cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3f);
+        const auto character = decode_utf8_at(s, i);
+        if (!character) {
+            std::string bytes;
+            for (std::size_t k = i; k < s.size() && k < i + 4; ++k) {
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "%s%02x", k == i ? "" : " ", static_cast<unsigned char>(s[k]));
+                bytes += hex;
+            }
+            throw InputError(origin + "invalid UTF-8 at byte " + std::to_string(i + 1) + " (bytes " + bytes + ")");
         }
-        out.push_back(cp);
-        i += 1 + extra;
+        if (out.size() == kMaxTextLength)
+            throw InputError(origin + "longer than " + std::to_string(kMaxTextLength) + " characters");
+        out.push_back(character->code_point);
+        i += character->length;
     }
     return out;
 }
@@ -119,32 +121,34 @@ struct FreeType {
 }  // namespace
 
 Imported import_text(const TextOptions& options) {
+    // Every message names the job file when the text comes from one.
+    const std::string job = options.source.empty() ? std::string() : options.source + ": ";
     if (!(options.height > 0) || !std::isfinite(options.height))
-        throw InputError("text: --height must be a positive number (BLU per em)");
-    if (options.lift && !(*options.lift > 0)) throw InputError("text: --lift must be a positive number of BLU");
-    if (options.text.empty()) throw InputError("text: the text is empty");
+        throw InputError(job + "text: --height must be a positive number (BLU per em)");
+    if (options.lift && !(*options.lift > 0)) throw InputError(job + "text: --lift must be a positive number of BLU");
+    if (options.text.empty()) throw InputError(job + "text: the text is empty");
+    const auto text = decode_utf8(options.text, job + "text: ");
     FreeType ft;
     if (FT_Init_FreeType(&ft.library)) throw InternalError("FreeType could not be initialised");
     if (const FT_Error e = FT_New_Face(ft.library, options.font.c_str(), 0, &ft.face)) {
         ft.face = nullptr;
-        throw InputError(options.font + ": cannot open font (" +
+        throw InputError(job + options.font + ": cannot open font (" +
                          (e == FT_Err_Cannot_Open_Resource ? std::string("missing or unreadable file")
                                                            : "not a font FreeType can read, error " + std::to_string(e)) +
                          ")");
     }
     FT_Face face = ft.face;
-    if (!FT_IS_SCALABLE(face)) throw InputError(options.font + ": not an outline font");
+    if (!FT_IS_SCALABLE(face)) throw InputError(job + options.font + ": not an outline font");
     const double scale = options.height / face->units_per_EM;
     std::vector<std::string> axes{"X", "Y"};
     if (options.lift) axes.push_back("Z");
-    PathBuilder builder(axes, options.font);
+    PathBuilder builder(axes, job + options.font);
     Decomposer d{&builder, &options, scale, 0, 0, "", 0, {}, false};
     FT_Outline_Funcs funcs{};
     funcs.move_to = ft_move;
     funcs.line_to = ft_line;
     funcs.conic_to = ft_conic;
     funcs.cubic_to = ft_cubic;
-    const auto text = decode_utf8(options.text);
     FT_UInt previous = 0;
     double line = 0;
     std::size_t done = 0;
@@ -158,24 +162,24 @@ Imported import_text(const TextOptions& options) {
             continue;
         }
         const FT_UInt index = FT_Get_Char_Index(face, cp);
-        if (index == 0) throw InputError(options.font + ": the font has no glyph for " + describe(cp));
+        if (index == 0) throw InputError(job + options.font + ": the font has no glyph for " + describe(cp));
         if (previous && FT_HAS_KERNING(face)) {
             FT_Vector kern;
             if (!FT_Get_Kerning(face, previous, index, FT_KERNING_UNSCALED, &kern)) d.pen_x += kern.x;
         }
         if (FT_Load_Glyph(face, index, FT_LOAD_NO_SCALE | FT_LOAD_NO_BITMAP | FT_LOAD_NO_HINTING))
-            throw InputError(options.font + ": cannot load the glyph for " + describe(cp));
+            throw InputError(job + options.font + ": cannot load the glyph for " + describe(cp));
         if (face->glyph->format != FT_GLYPH_FORMAT_OUTLINE)
-            throw InputError(options.font + ": the glyph for " + describe(cp) + " is not an outline");
+            throw InputError(job + options.font + ": the glyph for " + describe(cp) + " is not an outline");
         d.glyph = describe(cp);
         d.contour = 0;
         if (FT_Outline_Decompose(&face->glyph->outline, &funcs, &d))
-            throw InputError(options.font + ": cannot decompose the glyph for " + describe(cp));
+            throw InputError(job + options.font + ": cannot decompose the glyph for " + describe(cp));
         d.close();
         d.pen_x += face->glyph->metrics.horiAdvance;
         previous = index;
     }
-    if (builder.segment_count() == 0) throw InputError("text: nothing to draw (only blanks?)");
+    if (builder.segment_count() == 0) throw InputError(job + "text: nothing to draw (only blanks?)");
     return builder.finish();
 }
 

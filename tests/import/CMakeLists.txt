@@ -7,6 +7,7 @@ add_executable(decas_import_tests
   test_svg.cpp
   test_text.cpp
   test_nurbs.cpp
+  test_limits.cpp
 )
 target_link_libraries(decas_import_tests PRIVATE decas_import decas_analysis decas_formats GTest::gtest_main)
 target_compile_definitions(decas_import_tests PRIVATE
@@ -61,3 +62,42 @@ add_test(NAME import.cli.error_missing_font
 add_test(NAME import.cli.error_run_bad_gcode
   COMMAND sh -c "rm -f \"$2\"; \"$0\" run \"$1\" --quiet --steps \"$2\" --report \"$2.r\" --plot \"$2.p\"; test $? -eq 2 && test ! -e \"$2\""
     $<TARGET_FILE:decas> ${cli_dir}/bad.ngc ${cli_dir}/bad.steps.txt)
+
+# Hostile inputs of issue #12 (docs/import.md, "Limits"), through the command: each is refused
+# with exit status 2, a message at its place, and no output. Before the fixes they crashed (deep
+# JSON and SVG: status 139), escaped as internal errors (status 1) or dropped an arc (status 0).
+string(REPEAT "[" 100000 deep_open)
+string(REPEAT "]" 100000 deep_close)
+string(REPEAT "<g>" 5000 svg_open)
+string(REPEAT "</g>" 5000 svg_close)
+string(REPEAT "9" 400 long_number)
+file(WRITE ${cli_dir}/deep_coord.json
+  "{\"format\":\"decas-path/1\",\"axes\":[\"X\"],\"segments\":[{\"bezier\":[[0],[${deep_open}${deep_close}]]}]}")
+file(WRITE ${cli_dir}/deep_text.json "{\"format\":\"decas-text/1\",\"text\":${deep_open}${deep_close}}")
+file(WRITE ${cli_dir}/deep.svg "<svg>${svg_open}<path d=\"M0 0 L10 10\"/>${svg_close}</svg>\n")
+file(WRITE ${cli_dir}/huge_turns.ngc "G1 X10\nG3 X10 Y0 I1 J0 P2147483648\n")
+file(WRITE ${cli_dir}/long_feed.ngc "G1 X10 F${long_number}\n")
+file(WRITE ${cli_dir}/overflow.json "{\"format\":\"decas-path/1\",\"axes\":[\"X\"],\"segments\":[{\"bezier\":[[0],[1e999]]}]}")
+file(WRITE ${cli_dir}/overflow_text.json
+  "{\"format\":\"decas-text/1\",\"text\":\"a\",\"font\":\"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf\",\"height\":1e999}")
+set(hostile_cases
+  "deep_coord.json|deep_coord.json: line 1, column 94: arrays and objects nested deeper than 32"
+  "deep_text.json|deep_text.json: line 1, column 64: arrays and objects nested deeper than 32"
+  "deep.svg|deep.svg:1:775: <g>: elements nested deeper than 256"
+  "huge_turns.ngc|huge_turns.ngc:2:17: P (number of turns) must be an integer from 1 to 1000"
+  "long_feed.ngc|long_feed.ngc:1:9: number 9*\\.\\.\\. after 'F' is out of range"
+  "overflow.json|overflow.json: line 1, column 67: number 1e999 is out of range"
+  "overflow_text.json|overflow_text.json: line 1, column 103: number 1e999 is out of range")
+foreach(hostile IN LISTS hostile_cases)
+  string(REPLACE "|" ";" hostile "${hostile}")
+  list(GET hostile 0 hostile_file)
+  list(GET hostile 1 hostile_message)
+  string(MAKE_C_IDENTIFIER "${hostile_file}" hostile_id)
+  add_test(NAME import.cli.hostile_${hostile_id}
+    COMMAND sh -c "rm -f \"$2\"; \"$0\" convert \"$1\" -o \"$2\" 2>\"$2.err\"; s=$?; cat \"$2.err\"; test $s -eq 2 && test ! -e \"$2\" && grep -q \"^decas: error: .*$3\" \"$2.err\""
+      $<TARGET_FILE:decas> ${cli_dir}/${hostile_file} ${cli_dir}/${hostile_id}.out.json "${hostile_message}")
+endforeach()
+# `decas text` with an overlong '/' (C0 AF): it drew "a/b".
+add_test(NAME import.cli.text_overlong_utf8
+  COMMAND sh -c "rm -f \"$1\"; \"$0\" text \"$(printf 'a\\300\\257b')\" --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --height 1000 -o \"$1\" 2>\"$1.err\"; s=$?; cat \"$1.err\"; test $s -eq 2 && test ! -e \"$1\" && grep -q '^decas: error: text: invalid UTF-8 at byte 2 (bytes c0 af 62)' \"$1.err\""
+    $<TARGET_FILE:decas> ${cli_dir}/overlong.json)

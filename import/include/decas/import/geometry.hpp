@@ -59,6 +59,7 @@ struct SmoothCurve {
     // extra axis): legs use the 4/3 tan(h/4) rule instead of Hermite's h/3.
     bool angular = false;
     double max_piece = 0;  // optional upper bound on the parameter span of one piece (0: none)
+    int max_pieces = kMaxCurvePieces;  // more pieces than this are refused
 };
 
 struct CubicApproximation {
@@ -67,7 +68,9 @@ struct CubicApproximation {
 };
 
 // Splits c into pieces (doubling) until every cubic is within `tolerance` of c (measured by
-// dense sampling and nearest-point search on the true curve, with a safety margin).
+// dense sampling and nearest-point search on the true curve, with a safety margin). Throws
+// InputError (without a place: the caller adds it) when that takes more than curve.max_pieces
+// pieces, before computing them where the span and max_piece already say so.
 CubicApproximation approximate_by_cubics(const SmoothCurve& curve, double tolerance);
 
 // ---- NURBS ---------------------------------------------------------------------------------

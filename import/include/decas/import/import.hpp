@@ -6,6 +6,7 @@
 // docs/import.md for the bounds. All input errors are decas::InputError naming file:line:column.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <optional>
@@ -25,6 +26,23 @@ struct Imported {
 
 // Largest distance (BLU, before rounding) between an approximating Bezier and the true curve.
 constexpr double kApproximationTolerance = 0.1;
+
+// ---- Limits (docs/import.md, "Limits") ------------------------------------------------------
+// What one line, element or text may ask for, so that every accepted input converts in a time
+// and memory that grow with its size, a second or so per line at most; beyond them the input is
+// refused at its place (InputError). The JSON readers' nesting limit is kMaxJsonNesting
+// (decas/formats/path_json.hpp).
+constexpr int kMaxCurvePieces = 8192;       // cubic pieces approximating one arc or ellipse
+// Cubic pieces times order (degree + 1) for one span of a rational NURBS: its evaluation costs
+// about the order, so order 3 may take 5461 pieces, order 16 1024.
+constexpr int kRationalPieceBudget = 16384;
+constexpr int kMaxArcTurns = 1000;          // G2/G3 P
+constexpr double kMaxGcodeNumber = 1e12;    // |value| of any G-code word
+constexpr int kMaxNurbsControlPoints = 100000;  // one G5.2 ... G5.3 block, counting the start point
+constexpr double kMinNurbsWeight = 1e-3;    // G5.2 control point weights P
+constexpr double kMaxNurbsWeight = 1e3;
+constexpr int kMaxSvgDepth = 256;           // SVG elements nested below the root
+constexpr std::size_t kMaxTextLength = 10000;  // characters (code points) of one text
 
 
 // ---- G-code (LinuxCNC dialect) --------------------------------------------------------------
@@ -57,9 +75,12 @@ struct TextOptions {
     std::optional<double> lift;     // when set: a Z axis, 0 while drawing, +lift for pen-up moves
     double x = 0, y = 0;            // BLU position of the first baseline origin
     double line_spacing = 1.0;      // multiple of the font's line height
+    std::string source;             // the job file the text comes from, named in messages ("": none)
     Progress progress;
 };
 
+// Throws InputError for invalid UTF-8 (with the byte offset), text beyond kMaxTextLength, a font
+// FreeType cannot read or that lacks a glyph, and coordinates out of range.
 Imported import_text(const TextOptions& options);
 
 // decas-text/1 job file (JSON): {"format":"decas-text/1","text":"...","font":"...","height":H,
