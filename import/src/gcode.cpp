@@ -39,14 +39,17 @@ std::string where(const std::string& file, int line, int column) {
     throw InputError(where(file, line, column) + ": " + message);
 }
 
-// A word's number (`[+-]digits[.digits]`, as the tokenizer collected it), checked: a value that
-// does not fit in a double, or beyond kMaxGcodeNumber, is an error at its column.
+// A word's number (`[+-]digits[.digits]`, as the tokenizer collected it), checked: a value
+// beyond kMaxGcodeNumber (or a double) is an error at its column; one below the smallest double
+// (0.000...1 with 400 zeros) is 0.
 double word_number(const std::string& number, char letter, const std::string& file, int line, int column) {
     const char* begin = number.data();
     const char* end = number.data() + number.size();
     if (begin != end && *begin == '+') ++begin;  // from_chars takes '-' only
     double value = 0;
-    const auto parsed = std::from_chars(begin, end, value);
+    auto parsed = std::from_chars(begin, end, value);
+    const bool below_one = number.find_first_of("123456789") > number.find('.');
+    if (parsed.ec == std::errc::result_out_of_range && below_one) parsed.ec = std::errc(), value = 0;
     if (parsed.ec != std::errc() || parsed.ptr != end || !(std::fabs(value) <= kMaxGcodeNumber)) {
         fail(file, line, column, std::string("number ") + excerpt(number) + " after '" + letter +
                                      "' is out of range (|value| <= " + format_number(kMaxGcodeNumber, 6) + ")");

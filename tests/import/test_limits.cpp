@@ -118,6 +118,9 @@ TEST(GcodeLimits, NumbersOutOfRangeAreInputErrorsAtTheirColumn) {
     EXPECT_TRUE(contains(message, "t.ngc:1:2: number 111")) << message;
     EXPECT_TRUE(contains(gcode_error("G1 X1000000000001\n"), "t.ngc:1:5: number 1000000000001 after 'X' is out of range"));
     EXPECT_TRUE(contains(gcode_error("G1 X1\nG2 X1 Y0 I0.5 P" + std::string(320, '7') + "\n"), "is out of range"));
+    // Below the smallest double is 0, as a double reads it.
+    const Imported tiny = gcode("G1 X1 Y0." + std::string(400, '0') + "1\n");
+    EXPECT_EQ(tiny.path.segments.back().points.back(), (Point{100, 0}));
     // Huge G and M codes are refused before they are rounded to an integer.
     EXPECT_TRUE(contains(gcode_error("G999999999999\n"), "bad G code"));
     EXPECT_TRUE(contains(gcode_error("M999999999999\n"), "unsupported M code"));
