@@ -690,10 +690,10 @@ std::map<char, double> parse_steps_per_mm(const std::string& text) {
     while (std::getline(list, item, ',')) {
         const auto eq = item.find('=');
         if (eq != 1 || item.size() < 3)
-            throw InputError("--steps-per-mm: expected AXIS=NUMBER items like X=800,Y=800,Z=400, got '" + item + "'");
+            throw InputError("--steps-per-mm: expected AXIS=NUMBER items like X=800,Y=800,Z=400, got '" + excerpt(item) + "'");
         const char axis = static_cast<char>(std::toupper(static_cast<unsigned char>(item[0])));
         if (axis != 'X' && axis != 'Y' && axis != 'Z')
-            throw InputError(std::string("--steps-per-mm: unknown axis '") + item[0] + "' (X, Y or Z)");
+            throw InputError("--steps-per-mm: unknown axis '" + excerpt(item.substr(0, 1)) + "' (X, Y or Z)");
         std::size_t used = 0;
         double value = 0;
         try {
@@ -702,7 +702,7 @@ std::map<char, double> parse_steps_per_mm(const std::string& text) {
             used = 0;
         }
         if (used != item.size() - 2 || !(value > 0) || !std::isfinite(value))
-            throw InputError("--steps-per-mm: bad number in '" + item + "' (expected a positive number)");
+            throw InputError("--steps-per-mm: bad number in '" + excerpt(item) + "' (expected a positive number)");
         if (result.count(axis)) throw InputError(std::string("--steps-per-mm: axis ") + axis + " given twice");
         result[axis] = value;
     }

@@ -134,6 +134,14 @@ TEST(GcodeLimits, EchoedCharactersArePrintable) {
     EXPECT_TRUE(contains(message, "t.ngc:1:7: unexpected character '\\x00' (expected a word letter)")) << message;
 }
 
+TEST(GcodeLimits, StepsPerMmItemsAreEchoedBounded) {
+    std::string message = input_error([] { parse_steps_per_mm("X=" + std::string(100000, '8') + "q"); });
+    EXPECT_TRUE(contains(message, "bad number in 'X=888")) << message.substr(0, 200);
+    EXPECT_LT(message.size(), 200u);
+    message = input_error([] { parse_steps_per_mm(std::string("\0=8", 3)); });
+    EXPECT_EQ(message, "--steps-per-mm: unknown axis '\\x00' (X, Y or Z)");
+}
+
 // ---- G-code: NURBS blocks ------------------------------------------------------------------------
 
 TEST(GcodeLimits, NurbsWeightsOutsideTheRangeAreRefused) {
