@@ -59,6 +59,7 @@ struct SmoothCurve {
     // extra axis): legs use the 4/3 tan(h/4) rule instead of Hermite's h/3.
     bool angular = false;
     double max_piece = 0;  // optional upper bound on the parameter span of one piece (0: none)
+    int max_pieces = kMaxCurvePieces;  // more pieces than this are refused
 };
 
 struct CubicApproximation {
@@ -67,7 +68,9 @@ struct CubicApproximation {
 };
 
 // Splits c into pieces (doubling) until every cubic is within `tolerance` of c (measured by
-// dense sampling and nearest-point search on the true curve, with a safety margin).
+// dense sampling and nearest-point search on the true curve, with a safety margin). Throws
+// InputError (without a place: the caller adds it) when that takes more than curve.max_pieces
+// pieces, before computing them where the span and max_piece already say so.
 CubicApproximation approximate_by_cubics(const SmoothCurve& curve, double tolerance);
 
 // ---- NURBS ---------------------------------------------------------------------------------
@@ -82,7 +85,10 @@ struct RationalBezier {
 };
 
 // Decomposes a NURBS (Cartesian control points, weights, knots, degree) into Bezier pieces by
-// knot insertion (Boehm) until every interior knot has multiplicity `degree`.
+// knot insertion (Boehm) until every interior knot has multiplicity `degree`: knots from left to
+// right, each insertion touching only its window of `degree` + 1 points, so the work is
+// O(points * degree^2). Throws std::invalid_argument for inconsistent sizes or knots that
+// decrease.
 std::vector<RationalBezier> nurbs_to_bezier(const std::vector<DPoint>& points,
                                             const std::vector<double>& weights,
                                             const std::vector<double>& knots, int degree);
