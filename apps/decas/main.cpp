@@ -17,7 +17,7 @@
 #include "decas/analysis/analyse.hpp"
 #include "decas/analysis/plot.hpp"
 #include "decas/formats/io.hpp"
-#include "decas/formats/message_text.hpp"
+#include "decas/formats/user_text.hpp"
 #include "decas/formats/report.hpp"
 #include "decas/formats/steps.hpp"
 #include "decas/kernel/errors.hpp"
@@ -102,7 +102,7 @@ std::vector<int> plan_within_limit(const decas::Path& path, decas::RunOptions& o
 
 int do_run(const RunArgs& args) {
     if (args.backend != "model" && args.backend != "verilator") {
-        throw decas::InputError("--backend: unknown backend " + decas::quote_user_text(args.backend) + " (expected model or verilator)");
+        throw decas::InputError("--backend: unknown backend " + decas::quoted_excerpt(args.backend) + " (expected model or verilator)");
     }
 #ifndef DECAS_HAVE_VERILATOR_BACKEND
     if (args.backend == "verilator") {

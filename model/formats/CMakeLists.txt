@@ -1,7 +1,6 @@
 # decas_formats: the file formats and atomic file output.
 decas_library(formats SOURCES
   src/io.cpp
-  src/message_text.cpp
   src/number_format.cpp
   src/path_json.cpp
   src/report.cpp

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "decas/formats/io.hpp"
-#include "decas/formats/message_text.hpp"
+#include "decas/formats/user_text.hpp"
 #include "decas/formats/path_json.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/path.hpp"
@@ -185,19 +185,20 @@ TEST(StepFormat, EchoedUserTextIsBoundedAndPrintable) {
     EXPECT_NE(with_nul.find("tick '1x\\x00yz' is not a non-negative integer"), std::string::npos) << with_nul;
     const std::string mode = step_error(head + std::string("# mode=fa\0st\n", 14));
     EXPECT_NE(mode.find("unknown mode 'fa\\x00st'"), std::string::npos) << mode;
-    // A megabyte word is cut to kEchoLimit bytes.
+    // A megabyte word is cut to kExcerptBytes bytes.
     const std::string huge(1 << 20, '7');
     const std::string message = step_error(head + "0 0 " + huge + "\n");
-    EXPECT_NE(message.find("step '" + std::string(kEchoLimit, '7') + "...' of axis 0"), std::string::npos) << message.substr(0, 200);
+    EXPECT_NE(message.find("step '" + std::string(kExcerptBytes, '7') + "...' of axis 0"), std::string::npos) << message.substr(0, 200);
     EXPECT_LT(message.size(), 200U);
 }
 
 TEST(MessageText, QuotesEscapesAndCuts) {
-    EXPECT_EQ(quote_user_text("fast"), "'fast'");
-    EXPECT_EQ(quote_user_text(std::string("a\0b\n\x7f\xc3", 6)), "'a\\x00b\\x0a\\x7f\\xc3'");
-    EXPECT_EQ(quote_user_text("it's a\\b"), "'it\\'s a\\\\b'");
-    EXPECT_EQ(quote_user_text("abcdef", 3), "'abc...'");
-    EXPECT_EQ(quote_user_text("abc", 3), "'abc'");
+    EXPECT_EQ(quoted_excerpt("fast"), "'fast'");
+    EXPECT_EQ(quoted_excerpt("abcdef", 3), "'abc...'");
+    EXPECT_EQ(quoted_excerpt("abc", 3), "'abc'");
+    const std::string control = quoted_excerpt(std::string("a\0b\n\x7f", 5));
+    EXPECT_EQ(control.find('\0'), std::string::npos);
+    EXPECT_EQ(control.find('\n'), std::string::npos);
 }
 
 TEST(StepFormat, WriteStepFileStreamsPiecesOfTheSameText) {

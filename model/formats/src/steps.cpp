@@ -6,7 +6,7 @@
 #include <limits>
 #include <system_error>
 
-#include "decas/formats/message_text.hpp"
+#include "decas/formats/user_text.hpp"
 #include "decas/kernel/errors.hpp"
 
 namespace decas {
@@ -111,10 +111,10 @@ T required_number(const LineReader& reader, std::string_view text, const std::st
     T value{};
     switch (parse_number(text, value)) {
         case Parsed::Ok: return value;
-        case Parsed::OutOfRange: reader.fail(what + quote_user_text(text) + " is out of range");
+        case Parsed::OutOfRange: reader.fail(what + quoted_excerpt(text) + " is out of range");
         case Parsed::NotANumber: break;
     }
-    reader.fail(what + quote_user_text(text) + " is not " + expected);
+    reader.fail(what + quoted_excerpt(text) + " is not " + expected);
 }
 
 std::vector<std::string_view> split_words(std::string_view line, char separator) {
@@ -150,7 +150,7 @@ SegmentTiming parse_timing(const LineReader& reader, const std::vector<std::stri
     }
     for (int k = 0; k < 5; ++k) {
         if (!header_value(words[k], kKeys[k], values[k])) {
-            reader.fail(std::string("malformed segment timing line: expected ") + kKeys[k] + "=, got " + quote_user_text(words[k]));
+            reader.fail(std::string("malformed segment timing line: expected ") + kKeys[k] + "=, got " + quoted_excerpt(words[k]));
         }
     }
     const char* const kCount = "a non-negative integer";
@@ -232,7 +232,7 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
                 } else if (value == mode_name(Mode::Paper)) {
                     file.mode = Mode::Paper;
                 } else {
-                    reader.fail("unknown mode " + quote_user_text(value) + " (expected exact or paper)");
+                    reader.fail("unknown mode " + quoted_excerpt(value) + " (expected exact or paper)");
                 }
             } else if (!words.empty() && header_value(words[0], "segment", value)) {
                 if (!file.steps.empty()) reader.fail("segment timing line after the first step line");
@@ -248,11 +248,11 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
         StepRecord record;
         record.tick = required_number<std::uint64_t>(reader, words[0], "tick ", "a non-negative integer");
         record.segment = required_number<int>(reader, words[1], "segment ", "a non-negative integer");
-        if (record.segment < 0) reader.fail("segment " + quote_user_text(words[1]) + " is not a non-negative integer");
+        if (record.segment < 0) reader.fail("segment " + quoted_excerpt(words[1]) + " is not a non-negative integer");
         for (int a = 0; a < file.axes; ++a) {
             int d = 0;
             if (parse_number(words[2 + a], d) != Parsed::Ok || d < -1 || d > 1) {
-                reader.fail("step " + quote_user_text(words[2 + a]) + " of axis " + std::to_string(a) + " is not -1, 0 or 1");
+                reader.fail("step " + quoted_excerpt(words[2 + a]) + " of axis " + std::to_string(a) + " is not -1, 0 or 1");
             }
             record.step[a] = static_cast<std::int8_t>(d);
         }

@@ -18,6 +18,11 @@ constexpr std::size_t kExcerptBytes = 60;
 // written as \xNN and a backslash as \\, other UTF-8 characters are kept as they are.
 std::string excerpt(std::string_view text, std::size_t limit = kExcerptBytes);
 
+// The excerpt in single quotes, as messages quote a word of the input.
+inline std::string quoted_excerpt(std::string_view text, std::size_t limit = kExcerptBytes) {
+    return "'" + excerpt(text, limit) + "'";
+}
+
 // One character decoded from UTF-8.
 struct Utf8Character {
     char32_t code_point = 0;
