@@ -7,6 +7,10 @@
 #                   logic cells than the UP5K has (needs yosys; ~10 s).
 #   rtl_pnr_*       nextpnr-ice40 place and route of the wrapper on the UP5K (label "pnr";
 #                   ~30 s; needs nextpnr-ice40). Exclude with  ctest -LE pnr.
+#   rtl_formal_*    scripts/formal, one test per job (label "formal"): the `ifdef FORMAL
+#                   properties of the RTL, BMC + k-induction + covers with yosys-smtbmc and z3
+#                   (docs/formal.md; ~2 min in all). Needs yosys, yosys-smtbmc and z3.
+#                   Run only these:  ctest -L formal
 #   rtl_fusesoc_core  rtl/check_fusesoc_core.py on the FuseSoC core file rtl/decas.core: CAPI=2
 #                   header, every file named exists, every rtl/*.v and *.vh listed (needs
 #                   python3 and python3-yaml; FuseSoC itself is not needed).
@@ -28,6 +32,29 @@ if(Python3_Interpreter_FOUND)
   endif()
 else()
   message(STATUS "rtl: python3 not found, rtl_fusesoc_core test skipped")
+endif()
+
+# Formal property checks: one CTest per enabled job of scripts/formal.
+set(DECAS_FORMAL_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/formal)
+find_program(DECAS_FORMAL_YOSYS yosys)
+find_program(DECAS_YOSYS_SMTBMC yosys-smtbmc)
+find_program(DECAS_Z3 z3)
+if(DECAS_FORMAL_YOSYS AND DECAS_YOSYS_SMTBMC AND DECAS_Z3)
+  execute_process(COMMAND ${DECAS_FORMAL_SCRIPT} --names
+                  OUTPUT_VARIABLE decas_formal_jobs RESULT_VARIABLE decas_formal_rc
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT decas_formal_rc EQUAL 0 OR decas_formal_jobs STREQUAL "")
+    message(FATAL_ERROR "rtl: scripts/formal --names failed")
+  endif()
+  string(REPLACE "\n" ";" decas_formal_jobs "${decas_formal_jobs}")
+  foreach(job IN LISTS decas_formal_jobs)
+    add_test(NAME rtl_formal_${job}
+      COMMAND ${DECAS_FORMAL_SCRIPT} --workdir ${CMAKE_CURRENT_BINARY_DIR}/formal ${job})
+    set_tests_properties(rtl_formal_${job} PROPERTIES LABELS formal TIMEOUT 120)
+  endforeach()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DECAS_FORMAL_SCRIPT})
+else()
+  message(STATUS "rtl: yosys, yosys-smtbmc or z3 not found, formal tests (rtl_formal_*) skipped")
 endif()
 
 # Parameter sets DEGREE:AXES:M_MAX linted in both modes.

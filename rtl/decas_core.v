@@ -84,6 +84,9 @@ module decas_core #(
     endgenerate
 
     // ---------------------------------------------------------------- shadow buffer
+`ifdef FORMAL
+    wire [$clog2(WORDS_PER_SEGMENT)-1:0] f_ld_count;  // words of the image being loaded (formal)
+`endif
     wire                       activate;
     wire                       pending;
     /* verilator lint_off UNUSEDSIGNAL */ // header spare bits and the words' bits above each register width are ignored
@@ -99,6 +102,10 @@ module decas_core #(
         .i_take   (activate),
         .o_pending(pending),
         .o_image  (image)
+`ifdef FORMAL
+        ,
+        .f_count  (f_ld_count)
+`endif
     );
     assign o_pending = pending;
 
@@ -249,6 +256,126 @@ module decas_core #(
             if (|over) o_fault <= 1'b1;
         end
     end
+
+`ifdef FORMAL
+    // ------------------------------------------------------------------------------------------
+    // Formal properties (docs/formal.md). DECAS_FORMAL_CORE: decas_core is the top under test;
+    // the input assumptions (reset first, legal headers) hold only then, and so do the
+    // properties that need them. The submodules' input assumptions are asserts here.
+    reg f_past_valid = 1'b0;
+    always @(posedge i_clk) f_past_valid <= 1'b1;
+
+    // A header the core supports (docs/rtl.md): 1 <= m <= M_MAX, 1 <= d <= DEGREE.
+    function f_legal_header;
+        input [WB-1:0] w;
+        reg [IB-1:0] fm, fd;
+        begin
+            fm = {{(IB-`DECAS_HDR_M_BITS){1'b0}}, w[`DECAS_HDR_M_LSB +: `DECAS_HDR_M_BITS]};
+            fd = {{(IB-`DECAS_HDR_DEGREE_BITS){1'b0}}, w[`DECAS_HDR_DEGREE_LSB +: `DECAS_HDR_DEGREE_BITS]};
+            f_legal_header = fm >= 1 && fm <= M_MAX && fd >= 1 && fd <= DEGREE;
+        end
+    endfunction
+
+    localparam integer F_CW = $clog2(WORDS_PER_SEGMENT);
+    wire f_ld_accept = i_ld_valid && o_ld_ready;
+
+`ifdef DECAS_FORMAL_CORE
+    always @(*) if (!f_past_valid) assume(i_reset);
+    // The host sends supported headers (the word accepted at position 0 of an image).
+    always @(*) if (f_ld_accept && f_ld_count == {F_CW{1'b0}}) assume(f_legal_header(i_ld_data));
+`endif
+
+    // ---- outputs (any image, any m): hold for every header
+    always @(*) if (f_past_valid) begin
+        assert((o_dir & ~o_step) == {AXES{1'b0}});   // o_dir only with the matching o_step
+        if (!o_tick) assert(o_step == {AXES{1'b0}}); // no step without a tick
+        if (o_seg_last) assert(o_tick);              // o_seg_last only with o_tick
+        if (MODE == `DECAS_MODE_EXACT) assert(!o_fault);
+        assert(o_busy == r_active);
+        assert(!activate || pending);
+        if (activate && r_active) assert(iterate && last);  // activation while busy: last edge only
+        // the one-hot decodes are never more than one-hot (whatever the header)
+        assert($onehot0(r_m_onehot));
+        assert($onehot0(r_deg_onehot));
+    end
+    always @(posedge i_clk) if (f_past_valid) begin
+        if ($past(i_reset)) begin
+            assert(!o_tick && o_step == {AXES{1'b0}} && !o_seg_last && !o_fault && !r_active);
+        end else begin
+            assert(o_tick == $past(iterate));
+            assert(o_seg_last == $past(iterate && last));
+            if ($past(iterate)) assert(o_tag == $past(r_tag));
+            else                assert(o_tag == $past(o_tag));
+            // a segment ends only at its last iteration, and then unless the next is pending
+            if ($past(r_active) && !r_active) assert($past(iterate && last && !pending));
+            if ($past(iterate && last && !pending)) assert(!r_active);
+            if ($past(o_fault)) assert(o_fault);   // sticky
+        end
+    end
+
+    // ---- segment control, with legal headers
+    // f_iter: iterations (i_ce edges) of the active segment since its activation.
+    reg [M_MAX:0]                    f_iter;
+    reg [`DECAS_HDR_M_BITS-1:0]      f_m;
+    reg [`DECAS_HDR_DEGREE_BITS-1:0] f_d;
+    always @(posedge i_clk) begin
+        if (i_reset) f_iter <= {(M_MAX+1){1'b0}};
+        else if (activate) begin
+            f_iter <= {(M_MAX+1){1'b0}};
+            f_m    <= hdr_m;
+            f_d    <= hdr_deg;
+        end else if (iterate) f_iter <= f_iter + 1'b1;
+    end
+    wire [M_MAX+1:0] f_len = {{(M_MAX+1){1'b0}}, 1'b1} << f_m;  // 2^m iterations per segment
+    wire [M_MAX+1:0] f_iter_w = {1'b0, f_iter};
+    wire [M_MAX+1:0] f_cnt_w = f_len - 2'd2 - f_iter_w;          // expected counter value
+    wire [DEGREE:0]  f_d_pow = {{DEGREE{1'b0}}, 1'b1} << f_d;      // 2^d
+
+`ifdef DECAS_FORMAL_CORE
+    always @(*) if (f_past_valid) begin
+        // the image being loaded or pending starts with a legal header
+        if (pending) assert(f_legal_header(image[0 +: WB]));
+        else if (f_ld_count != {F_CW{1'b0}})
+            assert(f_legal_header(image[WB * (WORDS_PER_SEGMENT - f_ld_count) +: WB]));
+        if (r_active) begin
+            assert(f_m >= 1 && f_m <= M_MAX);
+            assert(f_d >= 1 && f_d <= DEGREE);
+            // one-hot registers are one-hot: bit m, bit d; the mask and thermometer agree
+            assert(r_m_onehot == f_len[M_MAX:0]);
+            assert(r_mask == f_len - 1'b1);
+            assert(r_deg_onehot == f_d_pow[DEGREE:1]);
+            assert(r_deg_therm == f_d_pow[DEGREE-1:0] - 1'b1);
+            // the down counter holds 2^m - 2 - (iterations so far)
+            assert(f_iter_w < f_len);
+            assert(r_cnt == f_cnt_w[M_MAX:0]);
+            // the last iteration is exactly the 2^m-th of the segment
+            assert(last == (f_iter_w == f_len - 1'b1));
+        end
+    end
+    always @(posedge i_clk) if (f_past_valid && !$past(i_reset)) begin
+        // o_seg_last comes with the 2^m-th iteration after the activation, never another one
+        if (o_seg_last) assert($past(f_iter_w) == $past(f_len) - 1'b1);
+        if ($past(iterate) && $past(f_iter_w) == $past(f_len) - 1'b1) assert(o_seg_last);
+    end
+`endif
+
+`ifdef DECAS_FORMAL_FAULT_SAFE
+    // Disabled: the current RTL keeps stepping after a paper-mode fault (docs/rtl.md: the
+    // outputs are meaningless until reset). The fix that stops the steps after a fault enables
+    // this property (scripts/formal job core_paper_fault_safe).
+    always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && $past(o_fault))
+        assert(o_step == {AXES{1'b0}});
+`endif
+
+    // ---- covers
+    always @(*) if (f_past_valid && !i_reset) begin
+        cover(o_seg_last);                                  // a segment ends
+        cover(activate && r_active);                        // next image activated on a last edge
+        if (MODE == `DECAS_MODE_PAPER) cover(o_fault);      // a paper-mode fault
+    end
+    always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && !i_reset)
+        cover($past(o_seg_last) && o_tick);                 // back to back: zero idle clocks
+`endif
 endmodule
 
 `default_nettype wire

@@ -70,6 +70,190 @@ module decas_exact_axis #(
         .o_bit   (o_step)
     );
     assign o_dir = r_d[1][DW-1];
+
+`ifdef FORMAL
+    // ------------------------------------------------------------------------------------------
+    // Formal properties (docs/formal.md). DECAS_FORMAL_EXACT_AXIS: this axis is the top under
+    // test (N = 1 or 2, small M_MAX) and its environment is the host's set-up (docs/algorithm.md
+    // 4.6) of an arbitrary segment that obeys the velocity rule. Inside decas_core the interface
+    // assumptions on i_m_onehot become asserts; the image and iteration-count assumptions are
+    // dropped there (the core proves the matching iteration count itself: exactly 2^m
+    // iterations between activations, DECAS_FORMAL_CORE).
+`ifdef DECAS_FORMAL_EXACT_AXIS
+`define DECAS_XA_ASSUME assume
+`else
+`define DECAS_XA_ASSUME assert
+`endif
+    reg f_past_valid = 1'b0;
+    always @(posedge i_clk) f_past_valid <= 1'b1;
+
+    // m is one-hot (or nothing) and changes only with a load (it is the active segment's m).
+    always @(*) if (f_past_valid) `DECAS_XA_ASSUME($onehot0(i_m_onehot));
+    always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && !$past(i_load))
+        `DECAS_XA_ASSUME(i_m_onehot == $past(i_m_onehot));
+
+`ifdef DECAS_FORMAL_EXACT_AXIS
+    generate
+        if (N > 2) begin : g_formal_n
+            $error("decas_exact_axis: the formal harness covers N = 1 and 2 only");
+            decas_formal_exact_axis_n_unsupported u_illegal ();
+        end
+    endgenerate
+    always @(*) if (!f_past_valid) assume(i_reset);
+
+    // The segment: degree d (1..N), m (1..M_MAX), legs L1 = P1 - P0, L2 = P2 - P1 (0 if d = 1);
+    // P0 enters only through X(0), whose bits at and above s are arbitrary (P0 mod 2^(XW-s)).
+    // Wide arithmetic (QW bits, signed) never wraps for these parameters.
+    localparam integer LW = M_MAX + 2;           // a leg, |L| <= 2^m
+    localparam integer QW = XW + M_MAX + 4;      // X(j) - X(0), D_1(j), positions
+    localparam integer JW = M_MAX + 2;           // iteration index 0 .. 2^m
+    (* anyseq *) wire [3:0]           f_in_m;
+    (* anyseq *) wire [3:0]           f_in_d;
+    (* anyseq *) wire signed [LW-1:0] f_in_l1;
+    (* anyseq *) wire signed [LW-1:0] f_in_l2;
+
+    reg                  f_loaded;   // a segment was loaded since reset
+    reg [3:0]            f_m, f_d;
+    reg signed [LW-1:0]  f_l1, f_l2;
+    reg [XW-1:0]         f_x0;       // X(0) as loaded
+    reg [JW-1:0]         f_j;        // iterations since the load
+    reg signed [QW-1:0]  f_pos;      // sum of the signed steps since the load
+
+    // 2^(N-d)m * (2^dm B(j/2^m) - 2^dm P0) = X(j) - X(0), as a function of j (section 4):
+    //   d = 1: L1 j;   d = 2: 2^(m+1) L1 j + (L2 - L1) j^2
+    function signed [QW-1:0] f_q;
+        input [3:0] m, d;
+        input signed [LW-1:0] l1, l2;
+        input [JW-1:0] j;
+        reg signed [QW-1:0] wl1, wl2, wj;
+        begin
+            wl1 = l1;
+            wl2 = l2;
+            wj  = $signed({{(QW-JW){1'b0}}, j});
+            if (d == 4'd1) f_q = (wl1 * wj) <<< ((N - 1) * m);
+            else           f_q = (((wl1 * wj) <<< (m + 1)) + (wl2 - wl1) * wj * wj) <<< ((N - 2) * m);
+        end
+    endfunction
+    // D_2 = 2^(N-2)m * 2 (L2 - L1) for d = 2, 0 for d = 1 (constant)
+    function signed [QW-1:0] f_dd;
+        input [3:0] m, d;
+        input signed [LW-1:0] l1, l2;
+        reg signed [QW-1:0] wl1, wl2;
+        begin
+            wl1 = l1;
+            wl2 = l2;
+            if (d == 4'd1) f_dd = {QW{1'b0}};
+            else           f_dd = (wl2 - wl1) <<< ((N - 2) * m + 1);
+        end
+    endfunction
+    // floor((X(j) - X(0) + 2^(s-1)) / 2^s) = floor(B(u_j) + 1/2) - P0: the lattice position
+    function signed [QW-1:0] f_lattice;
+        input [3:0] m;
+        input signed [QW-1:0] q;
+        reg signed [QW-1:0] half;
+        begin
+            half = $signed({{(QW-1){1'b0}}, 1'b1}) <<< (N * m - 1);
+            f_lattice = (q + half) >>> (N * m);
+        end
+    endfunction
+
+    wire [4:0]           f_s       = N * f_m;                              // binary point
+    wire [JW-1:0]        f_len     = {{(JW-1){1'b0}}, 1'b1} << f_m;        // 2^m
+    wire signed [QW-1:0] f_q_j     = f_q(f_m, f_d, f_l1, f_l2, f_j);
+    wire signed [QW-1:0] f_q_next  = f_q(f_m, f_d, f_l1, f_l2, f_j + 1'b1);
+    wire signed [QW-1:0] f_d1_j    = f_q_next - f_q_j;                     // D_1(j)
+    wire signed [QW-1:0] f_d2      = f_dd(f_m, f_d, f_l1, f_l2);          // D_2
+    wire signed [QW-1:0] f_unit    = $signed({{(QW-1){1'b0}}, 1'b1}) <<< f_s;  // 2^s
+    wire signed [QW-1:0] f_delta   = f_lattice(f_m, f_q_next) - f_lattice(f_m, f_q_j);
+    wire signed [QW-1:0] f_end     = (f_d == 4'd1) ? f_l1 : f_l1 + f_l2;   // P_d - P_0
+    wire signed [QW-1:0] f_step_v  = o_step ? (o_dir ? -1 : 1) : 0;
+    wire signed [QW-1:0] f_a1      = f_l1 < 0 ? -f_l1 : f_l1;
+    wire signed [QW-1:0] f_a2      = f_l2 < 0 ? -f_l2 : f_l2;
+    wire signed [QW-1:0] f_2m      = $signed({{(QW-1){1'b0}}, 1'b1}) <<< f_m;
+    wire [XW-1:0]        f_low     = ({{(XW-1){1'b0}}, 1'b1} << f_s) - 1'b1;
+
+    // Values of the segment being loaded (i_init must be their set-up, section 4.6).
+    wire [4:0]           f_in_s    = N * f_in_m;
+    wire [XW-1:0]        f_in_low  = ({{(XW-1){1'b0}}, 1'b1} << f_in_s) - 1'b1;  // bits below s
+    wire signed [QW-1:0] f_in_q1   = f_q(f_in_m, f_in_d, f_in_l1, f_in_l2, {{(JW-1){1'b0}}, 1'b1});
+    wire signed [QW-1:0] f_in_d2   = f_dd(f_in_m, f_in_d, f_in_l1, f_in_l2);
+    wire signed [QW-1:0] f_in_a1   = f_in_l1 < 0 ? -f_in_l1 : f_in_l1;
+    wire signed [QW-1:0] f_in_a2   = f_in_l2 < 0 ? -f_in_l2 : f_in_l2;
+    wire signed [QW-1:0] f_in_2m   = $signed({{(QW-1){1'b0}}, 1'b1}) <<< f_in_m;
+    always @(*) if (i_load && !i_reset) begin
+        assume(f_in_m >= 1 && f_in_m <= M_MAX);
+        assume(f_in_d >= 1 && f_in_d <= N);
+        if (f_in_d == 4'd1) assume(f_in_l2 == 0);
+        // velocity rule (section 4.3): d * max |P_{k+1} - P_k| <= 2^m
+        assume(f_in_a1 * $signed({1'b0, f_in_d}) <= f_in_2m);
+        assume(f_in_a2 * $signed({1'b0, f_in_d}) <= f_in_2m);
+        // the image: X(0) = 2^s P0 + 2^(s-1), D_1(0), D_2 (mod the register widths)
+        assume((i_init[XW-1:0] & f_in_low) == ({{(XW-1){1'b0}}, 1'b1} << (f_in_s - 1'b1)));
+        assume(i_init[XW +: DW] == f_in_q1[DW-1:0]);
+    end
+    generate
+        if (N >= 2) begin : g_formal_d2_init
+            always @(*) if (i_load && !i_reset) assume(i_init[XW + DW +: DW] == f_in_d2[DW-1:0]);
+        end
+    endgenerate
+    // After the load: the active segment's m on i_m_onehot; at most 2^m iterations.
+    always @(*) if (f_loaded && !i_reset) begin
+        assume(i_m_onehot == f_len[M_MAX:0]);
+        if (i_iter && !i_load) assume(f_j < f_len);
+    end
+
+    always @(posedge i_clk) begin
+        if (i_reset) f_loaded <= 1'b0;
+        else if (i_load) begin
+            f_loaded <= 1'b1;
+            f_m  <= f_in_m;
+            f_d  <= f_in_d;
+            f_l1 <= f_in_l1;
+            f_l2 <= f_in_l2;
+            f_x0 <= i_init[XW-1:0];
+            f_j  <= {JW{1'b0}};
+            f_pos <= {QW{1'b0}};
+        end else if (i_iter && f_loaded) begin
+            f_j   <= f_j + 1'b1;
+            f_pos <= f_pos + f_step_v;
+        end
+    end
+
+    always @(*) if (f_past_valid && f_loaded && !i_reset) begin
+        // the captured segment still is what was assumed at its load
+        assert(f_m >= 1 && f_m <= M_MAX && f_d >= 1 && f_d <= N);
+        if (f_d == 4'd1) assert(f_l2 == 0);
+        assert(f_a1 * $signed({1'b0, f_d}) <= f_2m && f_a2 * $signed({1'b0, f_d}) <= f_2m);
+        assert((f_x0 & f_low) == ({{(XW-1){1'b0}}, 1'b1} << (f_s - 1'b1)));
+        assert(f_j <= f_len);
+        // the registers hold the exact forward differences of the segment (mod their widths)
+        assert(r_x == f_x0 + f_q_j[XW-1:0]);
+        assert(r_d[1] == f_d1_j[DW-1:0]);
+        // the step counter is the lattice position floor(B(u_j) + 1/2) - P0
+        assert(f_pos == f_lattice(f_m, f_q_j));
+        if (f_j < f_len) begin
+            // velocity rule => |D_1| <= 2^s => the lattice position moves by at most one unit
+            assert(f_d1_j <= f_unit && -f_d1_j <= f_unit);
+            assert(f_delta >= -1 && f_delta <= 1);
+            // and the step outputs are exactly that move (bit s of X toggles, sign of D_1)
+            assert(f_step_v == f_delta);
+        end
+        // exact landing: after the 2^m iterations the steps add up to P_d - P_0
+        if (f_j == f_len) assert(f_pos == f_end);
+    end
+    generate
+        if (N >= 2) begin : g_formal_d2
+            always @(*) if (f_past_valid && f_loaded && !i_reset) assert(r_d[2] == f_d2[DW-1:0]);
+        end
+    endgenerate
+
+    always @(*) if (f_past_valid && f_loaded && !i_reset) begin
+        cover(f_j == f_len && f_end != 0);                 // a segment that moves lands
+        if (N >= 2) cover(f_j == f_len && f_d == 4'd2 && f_l1 != f_l2); // a curved one
+    end
+`endif
+`undef DECAS_XA_ASSUME
+`endif
 endmodule
 
 `default_nettype wire

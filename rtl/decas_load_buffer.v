@@ -25,6 +25,10 @@ module decas_load_buffer #(
     input  wire                       i_take,     // the pending image is taken at this edge
     output reg                        o_pending,  // a complete image is held
     output wire [WORD_BITS*WORDS-1:0] o_image     // the image, word i at [WORD_BITS*i +: WORD_BITS]
+`ifdef FORMAL
+    ,
+    output wire [$clog2(WORDS)-1:0]   f_count     // formal only: words of the image received so far
+`endif
 );
     generate
         if (WORDS < 2) begin : g_bad_words
@@ -71,6 +75,96 @@ module decas_load_buffer #(
             end
         end
     end
+
+`ifdef FORMAL
+    // ------------------------------------------------------------------------------------------
+    // Formal properties (docs/formal.md). With DECAS_FORMAL_LOAD_BUFFER this module is the top
+    // under test: its input assumptions are `assume`s; inside decas_core they are `assert`s
+    // (the core must drive the buffer that way).
+`ifdef DECAS_FORMAL_LOAD_BUFFER
+`define DECAS_LB_ASSUME assume
+`else
+`define DECAS_LB_ASSUME assert
+`endif
+    assign f_count = r_count;
+
+    reg f_past_valid = 1'b0;
+    always @(posedge i_clk) f_past_valid <= 1'b1;
+
+`ifdef DECAS_FORMAL_LOAD_BUFFER
+    always @(*) if (!f_past_valid) assume(i_reset);
+`endif
+    // The image is taken only while one is pending.
+    always @(*) `DECAS_LB_ASSUME(!i_take || o_pending);
+
+    // f_words: words of the current image accepted since reset or the last take (0 .. WORDS).
+    reg [CW:0] f_words;
+    always @(posedge i_clk) begin
+        if (i_reset)     f_words <= {(CW+1){1'b0}};
+        else if (accept) f_words <= f_words + 1'b1;
+        else if (i_take) f_words <= {(CW+1){1'b0}};
+    end
+
+    always @(*) begin
+        // ready and pending exclusive; ready low in reset
+        assert(!(o_ready && o_pending));
+        if (i_reset) assert(!o_ready);
+        // a word is accepted only with valid && ready (accept is that), never with a take
+        assert(!(accept && i_take));
+        if (f_past_valid) begin
+            // word counter in range and equal to the words accepted
+            assert(r_count <= WORDS - 1);
+            assert(f_words <= WORDS);
+            assert(o_pending == (f_words == WORDS));
+            if (o_pending) assert(r_count == {CW{1'b0}});
+            else           assert({1'b0, r_count} == f_words);
+        end
+    end
+
+    always @(posedge i_clk) if (f_past_valid && !$past(i_reset)) begin
+        // the image moves only when a word is accepted (valid && ready at that edge)
+        if (!$past(i_valid && o_ready)) assert(r_image == $past(r_image));
+        else                            assert(r_image == {$past(i_data), $past(r_image[WB*WORDS-1:WB])});
+        // the counter moves only on an accepted word
+        if (!$past(i_valid && o_ready)) assert(r_count == $past(r_count));
+        // a pending image stays, unchanged, until it is taken
+        if ($past(o_pending) && !$past(i_take)) assert(o_pending);
+        // pending rises only with the image's last word
+        if (!$past(o_pending) && o_pending) assert($past(accept) && $past(f_words) == WORDS - 1);
+    end
+
+    // No word is lost, duplicated or reordered: an arbitrary word position f_idx of the image
+    // is followed from its acceptance; while the image fills it sits WORDS - f_words words
+    // above its final place, and when the image is pending it is word f_idx of o_image.
+    (* anyconst *) wire [CW-1:0] f_idx;
+    reg [WB-1:0] f_word;   // the word accepted at position f_idx
+    reg          f_have;   // it has been accepted (for the current image)
+    always @(*) assume({1'b0, f_idx} < WORDS);
+    always @(posedge i_clk) begin
+        if (i_reset) f_have <= 1'b0;
+        else if (accept && f_words == {1'b0, f_idx}) begin
+            f_have <= 1'b1;
+            f_word <= i_data;
+        end else if (i_take) f_have <= 1'b0;
+    end
+    wire [CW:0] f_pos = WORDS[CW:0] - f_words + {1'b0, f_idx};  // where word f_idx sits now
+    always @(*) if (f_past_valid) begin
+        assert(f_have == (f_words > {1'b0, f_idx}));
+        if (f_have) assert(r_image[WB*f_pos +: WB] == f_word);
+        if (o_pending) assert(o_image[WB*f_idx +: WB] == f_word);
+    end
+
+    // Covers: an image completes; a second image completes after a take.
+    reg [1:0] f_images;
+    always @(posedge i_clk)
+        if (i_reset) f_images <= 2'd0;
+        else if (accept && f_words == WORDS - 1 && f_images != 2'd3) f_images <= f_images + 2'd1;
+    always @(*) if (f_past_valid) begin
+        cover(o_pending);
+        cover(o_pending && f_images == 2'd2);
+    end
+`undef DECAS_LB_ASSUME
+`endif
 endmodule
 
 `default_nettype wire
