@@ -359,6 +359,98 @@ module decas_core #(
     end
 `endif
 
+`ifdef DECAS_FORMAL_CORE_LANDING
+    // End to end, exact mode, AXES = 1, DEGREE <= 2, one word per register: every image the
+    // host sends is the set-up (docs/algorithm.md 4.6) of a segment of degree d <= DEGREE with
+    // legs L1 = P1 - P0, L2 = P2 - P1 obeying the velocity rule (P0 arbitrary: the bits of X(0)
+    // at and above s are free). Then the signed o_step of each segment's o_ticks add up to
+    // P_d - P_0 at its o_seg_last. Bounded (BMC), see docs/formal.md.
+    generate
+        if (MODE != `DECAS_MODE_EXACT || AXES != 1 || DEGREE > 2 || WORDS_PER_DIFF != 1) begin : g_formal_landing
+            $error("decas_core: DECAS_FORMAL_CORE_LANDING needs exact mode, AXES = 1, DEGREE <= 2, S + 2 <= 32");
+            decas_formal_core_landing_unsupported u_illegal ();
+        end
+    endgenerate
+    localparam integer F_LW = M_MAX + 2;          // a leg
+    localparam integer F_QW = X_WIDTH + M_MAX + 4; // wide arithmetic
+    // 2^s B(h) - 2^s P0 with s = DEGREE*m (X(1) - X(0) = D_1(0)), and D_2 (section 4)
+    function signed [F_QW-1:0] f_d1_0;
+        input [`DECAS_HDR_M_BITS-1:0] m;
+        input [`DECAS_HDR_DEGREE_BITS-1:0] d;
+        input signed [F_LW-1:0] l1, l2;
+        reg signed [F_QW-1:0] w1, w2;
+        begin
+            w1 = l1;
+            w2 = l2;
+            if (d == 1) f_d1_0 = w1 <<< ((DEGREE - 1) * m);
+            else        f_d1_0 = ((w1 <<< (m + 1)) + (w2 - w1)) <<< ((DEGREE - 2) * m);
+        end
+    endfunction
+    function signed [F_QW-1:0] f_d2_0;
+        input [`DECAS_HDR_M_BITS-1:0] m;
+        input [`DECAS_HDR_DEGREE_BITS-1:0] d;
+        input signed [F_LW-1:0] l1, l2;
+        reg signed [F_QW-1:0] w1, w2;
+        begin
+            w1 = l1;
+            w2 = l2;
+            if (d == 1) f_d2_0 = {F_QW{1'b0}};
+            else        f_d2_0 = (w2 - w1) <<< ((DEGREE - 2) * m + 1);
+        end
+    endfunction
+
+    (* anyseq *) wire signed [F_LW-1:0] f_in_l1;
+    (* anyseq *) wire signed [F_LW-1:0] f_in_l2;
+    wire [`DECAS_HDR_M_BITS-1:0]      f_in_m = i_ld_data[`DECAS_HDR_M_LSB +: `DECAS_HDR_M_BITS];
+    wire [`DECAS_HDR_DEGREE_BITS-1:0] f_in_d = i_ld_data[`DECAS_HDR_DEGREE_LSB +: `DECAS_HDR_DEGREE_BITS];
+    wire signed [F_QW-1:0] f_in_a1 = f_in_l1 < 0 ? -f_in_l1 : f_in_l1;
+    wire signed [F_QW-1:0] f_in_a2 = f_in_l2 < 0 ? -f_in_l2 : f_in_l2;
+    wire signed [F_QW-1:0] f_in_2m = $signed({{(F_QW-1){1'b0}}, 1'b1}) <<< f_in_m;
+
+    // the segment of the image being loaded (from its header on), of the active segment, and
+    // the end point of the segment of the last iteration
+    reg [`DECAS_HDR_M_BITS-1:0]      f_ld_m;
+    reg [`DECAS_HDR_DEGREE_BITS-1:0] f_ld_d;
+    reg signed [F_LW-1:0]            f_ld_l1, f_ld_l2;
+    reg signed [F_QW-1:0]            f_act_end, f_tick_end, f_opos;
+    wire [7:0]       f_ld_s    = DEGREE * f_ld_m;
+    wire [X_WIDTH-1:0] f_ld_low  = ({{(X_WIDTH-1){1'b0}}, 1'b1} << f_ld_s) - 1'b1;
+    wire [X_WIDTH-1:0] f_ld_half = {{(X_WIDTH-1){1'b0}}, 1'b1} << (f_ld_s - 1'b1);
+    wire signed [F_QW-1:0] f_ld_d1 = f_d1_0(f_ld_m, f_ld_d, f_ld_l1, f_ld_l2);
+    wire signed [F_QW-1:0] f_ld_d2 = f_d2_0(f_ld_m, f_ld_d, f_ld_l1, f_ld_l2);
+    wire signed [F_QW-1:0] f_ld_end = (f_ld_d == 1) ? f_ld_l1 : f_ld_l1 + f_ld_l2;
+    wire signed [F_QW-1:0] f_ostep = o_step[0] ? (o_dir[0] ? -1 : 1) : 0;
+
+    always @(*) if (f_ld_accept) begin
+        if (f_ld_count == 0) begin
+            if (f_in_d == 1) assume(f_in_l2 == 0);
+            assume(f_in_a1 * $signed({1'b0, f_in_d}) <= f_in_2m);   // velocity rule
+            assume(f_in_a2 * $signed({1'b0, f_in_d}) <= f_in_2m);
+        end
+        if (f_ld_count == 1) assume((i_ld_data[X_WIDTH-1:0] & f_ld_low) == f_ld_half);  // X(0)
+        if (f_ld_count == 2) assume(i_ld_data[DIFF_WIDTH-1:0] == f_ld_d1[DIFF_WIDTH-1:0]);  // D_1(0)
+        if (f_ld_count == 3) assume(i_ld_data[DIFF_WIDTH-1:0] == f_ld_d2[DIFF_WIDTH-1:0]);  // D_2
+    end
+    always @(posedge i_clk) begin
+        if (f_ld_accept && f_ld_count == 0) begin
+            f_ld_m  <= f_in_m;
+            f_ld_d  <= f_in_d;
+            f_ld_l1 <= f_in_l1;
+            f_ld_l2 <= f_in_l2;
+        end
+        if (activate) f_act_end <= f_ld_end;
+        if (iterate)  f_tick_end <= f_act_end;
+        // signed steps of the ticks of the segment being output
+        if (i_reset || (o_tick && o_seg_last)) f_opos <= {F_QW{1'b0}};
+        else if (o_tick)                      f_opos <= f_opos + f_ostep;
+    end
+    always @(*) if (f_past_valid && !i_reset && o_seg_last) begin
+        assert(f_opos + f_ostep == f_tick_end);   // exact landing at the segment's last tick
+        cover(f_tick_end != 0);
+        if (DEGREE == 2) cover(f_tick_end != 0 && f_ld_d == 2);
+    end
+`endif
+
 `ifdef DECAS_FORMAL_FAULT_SAFE
     // Disabled: the current RTL keeps stepping after a paper-mode fault (docs/rtl.md: the
     // outputs are meaningless until reset). The fix that stops the steps after a fault enables
@@ -373,8 +465,14 @@ module decas_core #(
         cover(activate && r_active);                        // next image activated on a last edge
         if (MODE == `DECAS_MODE_PAPER) cover(o_fault);      // a paper-mode fault
     end
-    always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && !i_reset)
-        cover($past(o_seg_last) && o_tick);                 // back to back: zero idle clocks
+    // back to back, zero idle clocks: the next image must load during the 2^m iterations, so
+    // this needs 2^M_MAX > WORDS_PER_SEGMENT (not the case for every small formal configuration)
+    generate
+        if ((1 << M_MAX) > WORDS_PER_SEGMENT) begin : g_cover_back_to_back
+            always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && !i_reset)
+                cover($past(o_seg_last) && o_tick);
+        end
+    endgenerate
 `endif
 endmodule
 
