@@ -84,6 +84,9 @@ module decas_core #(
     endgenerate
 
     // ---------------------------------------------------------------- shadow buffer
+`ifdef FORMAL
+    wire [$clog2(WORDS_PER_SEGMENT)-1:0] f_ld_count;  // words of the image being loaded (formal)
+`endif
     wire                       activate;
     wire                       pending;
     /* verilator lint_off UNUSEDSIGNAL */ // header spare bits and the words' bits above each register width are ignored
@@ -99,6 +102,10 @@ module decas_core #(
         .i_take   (activate),
         .o_pending(pending),
         .o_image  (image)
+`ifdef FORMAL
+        ,
+        .f_count  (f_ld_count)
+`endif
     );
     assign o_pending = pending;
 
@@ -249,6 +256,224 @@ module decas_core #(
             if (|over) o_fault <= 1'b1;
         end
     end
+
+`ifdef FORMAL
+    // ------------------------------------------------------------------------------------------
+    // Formal properties (docs/formal.md). DECAS_FORMAL_CORE: decas_core is the top under test;
+    // the input assumptions (reset first, legal headers) hold only then, and so do the
+    // properties that need them. The submodules' input assumptions are asserts here.
+    reg f_past_valid = 1'b0;
+    always @(posedge i_clk) f_past_valid <= 1'b1;
+
+    // A header the core supports (docs/rtl.md): 1 <= m <= M_MAX, 1 <= d <= DEGREE.
+    function f_legal_header;
+        input [WB-1:0] w;
+        reg [IB-1:0] fm, fd;
+        begin
+            fm = {{(IB-`DECAS_HDR_M_BITS){1'b0}}, w[`DECAS_HDR_M_LSB +: `DECAS_HDR_M_BITS]};
+            fd = {{(IB-`DECAS_HDR_DEGREE_BITS){1'b0}}, w[`DECAS_HDR_DEGREE_LSB +: `DECAS_HDR_DEGREE_BITS]};
+            f_legal_header = fm >= 1 && fm <= M_MAX && fd >= 1 && fd <= DEGREE;
+        end
+    endfunction
+
+    localparam integer F_CW = $clog2(WORDS_PER_SEGMENT);
+    wire f_ld_accept = i_ld_valid && o_ld_ready;
+
+`ifdef DECAS_FORMAL_CORE
+    always @(*) if (!f_past_valid) assume(i_reset);
+    // The host sends supported headers (the word accepted at position 0 of an image).
+    always @(*) if (f_ld_accept && f_ld_count == {F_CW{1'b0}}) assume(f_legal_header(i_ld_data));
+`endif
+
+    // ---- outputs (any image, any m): hold for every header
+    always @(*) if (f_past_valid) begin
+        assert((o_dir & ~o_step) == {AXES{1'b0}});   // o_dir only with the matching o_step
+        if (!o_tick) assert(o_step == {AXES{1'b0}}); // no step without a tick
+        if (o_seg_last) assert(o_tick);              // o_seg_last only with o_tick
+        if (MODE == `DECAS_MODE_EXACT) assert(!o_fault);
+        assert(o_busy == r_active);
+        assert(!activate || pending);
+        if (activate && r_active) assert(iterate && last);  // activation while busy: last edge only
+        // the one-hot decodes are never more than one-hot (whatever the header)
+        assert($onehot0(r_m_onehot));
+        assert($onehot0(r_deg_onehot));
+    end
+    always @(posedge i_clk) if (f_past_valid) begin
+        if ($past(i_reset)) begin
+            assert(!o_tick && o_step == {AXES{1'b0}} && !o_seg_last && !o_fault && !r_active);
+        end else begin
+            assert(o_tick == $past(iterate));
+            assert(o_seg_last == $past(iterate && last));
+            if ($past(iterate)) assert(o_tag == $past(r_tag));
+            else                assert(o_tag == $past(o_tag));
+            // a segment ends only at its last iteration, and then unless the next is pending
+            if ($past(r_active) && !r_active) assert($past(iterate && last && !pending));
+            if ($past(iterate && last && !pending)) assert(!r_active);
+            if ($past(o_fault)) assert(o_fault);   // sticky
+        end
+    end
+
+    // ---- segment control, with legal headers
+    // f_iter: iterations (i_ce edges) of the active segment since its activation.
+    reg [M_MAX:0]                    f_iter;
+    reg [`DECAS_HDR_M_BITS-1:0]      f_m;
+    reg [`DECAS_HDR_DEGREE_BITS-1:0] f_d;
+    always @(posedge i_clk) begin
+        if (i_reset) f_iter <= {(M_MAX+1){1'b0}};
+        else if (activate) begin
+            f_iter <= {(M_MAX+1){1'b0}};
+            f_m    <= hdr_m;
+            f_d    <= hdr_deg;
+        end else if (iterate) f_iter <= f_iter + 1'b1;
+    end
+    wire [M_MAX+1:0] f_len = {{(M_MAX+1){1'b0}}, 1'b1} << f_m;  // 2^m iterations per segment
+    wire [M_MAX+1:0] f_iter_w = {1'b0, f_iter};
+    wire [M_MAX+1:0] f_cnt_w = f_len - 2'd2 - f_iter_w;          // expected counter value
+    wire [DEGREE:0]  f_d_pow = {{DEGREE{1'b0}}, 1'b1} << f_d;      // 2^d
+
+`ifdef DECAS_FORMAL_CORE
+    always @(*) if (f_past_valid) begin
+        // the image being loaded or pending starts with a legal header
+        if (pending) assert(f_legal_header(image[0 +: WB]));
+        else if (f_ld_count != {F_CW{1'b0}})
+            assert(f_legal_header(image[WB * (WORDS_PER_SEGMENT - f_ld_count) +: WB]));
+        if (r_active) begin
+            assert(f_m >= 1 && f_m <= M_MAX);
+            assert(f_d >= 1 && f_d <= DEGREE);
+            // one-hot registers are one-hot: bit m, bit d; the mask and thermometer agree
+            assert(r_m_onehot == f_len[M_MAX:0]);
+            assert(r_mask == f_len - 1'b1);
+            assert(r_deg_onehot == f_d_pow[DEGREE:1]);
+            assert(r_deg_therm == f_d_pow[DEGREE-1:0] - 1'b1);
+            // the down counter holds 2^m - 2 - (iterations so far)
+            assert(f_iter_w < f_len);
+            assert(r_cnt == f_cnt_w[M_MAX:0]);
+            // the last iteration is exactly the 2^m-th of the segment
+            assert(last == (f_iter_w == f_len - 1'b1));
+        end
+    end
+    always @(posedge i_clk) if (f_past_valid && !$past(i_reset)) begin
+        // o_seg_last comes with the 2^m-th iteration after the activation, never another one
+        if (o_seg_last) assert($past(f_iter_w) == $past(f_len) - 1'b1);
+        if ($past(iterate) && $past(f_iter_w) == $past(f_len) - 1'b1) assert(o_seg_last);
+    end
+`endif
+
+`ifdef DECAS_FORMAL_CORE_LANDING
+    // End to end, exact mode, AXES = 1, DEGREE <= 2, one word per register: every image the
+    // host sends is the set-up (docs/algorithm.md 4.6) of a segment of degree d <= DEGREE with
+    // legs L1 = P1 - P0, L2 = P2 - P1 obeying the velocity rule (P0 arbitrary: the bits of X(0)
+    // at and above s are free). Then the signed o_step of each segment's o_ticks add up to
+    // P_d - P_0 at its o_seg_last. Bounded (BMC), see docs/formal.md.
+    generate
+        if (MODE != `DECAS_MODE_EXACT || AXES != 1 || DEGREE > 2 || WORDS_PER_DIFF != 1) begin : g_formal_landing
+            $error("decas_core: DECAS_FORMAL_CORE_LANDING needs exact mode, AXES = 1, DEGREE <= 2, S + 2 <= 32");
+            decas_formal_core_landing_unsupported u_illegal ();
+        end
+    endgenerate
+    localparam integer F_LW = M_MAX + 2;          // a leg
+    localparam integer F_QW = X_WIDTH + M_MAX + 4; // wide arithmetic
+    // 2^s B(h) - 2^s P0 with s = DEGREE*m (X(1) - X(0) = D_1(0)), and D_2 (section 4)
+    function signed [F_QW-1:0] f_d1_0;
+        input [`DECAS_HDR_M_BITS-1:0] m;
+        input [`DECAS_HDR_DEGREE_BITS-1:0] d;
+        input signed [F_LW-1:0] l1, l2;
+        reg signed [F_QW-1:0] w1, w2;
+        begin
+            w1 = l1;
+            w2 = l2;
+            if (d == 1) f_d1_0 = w1 <<< ((DEGREE - 1) * m);
+            else        f_d1_0 = ((w1 <<< (m + 1)) + (w2 - w1)) <<< ((DEGREE - 2) * m);
+        end
+    endfunction
+    function signed [F_QW-1:0] f_d2_0;
+        input [`DECAS_HDR_M_BITS-1:0] m;
+        input [`DECAS_HDR_DEGREE_BITS-1:0] d;
+        input signed [F_LW-1:0] l1, l2;
+        reg signed [F_QW-1:0] w1, w2;
+        begin
+            w1 = l1;
+            w2 = l2;
+            if (d == 1) f_d2_0 = {F_QW{1'b0}};
+            else        f_d2_0 = (w2 - w1) <<< ((DEGREE - 2) * m + 1);
+        end
+    endfunction
+
+    (* anyseq *) wire signed [F_LW-1:0] f_in_l1;
+    (* anyseq *) wire signed [F_LW-1:0] f_in_l2;
+    wire [`DECAS_HDR_M_BITS-1:0]      f_in_m = i_ld_data[`DECAS_HDR_M_LSB +: `DECAS_HDR_M_BITS];
+    wire [`DECAS_HDR_DEGREE_BITS-1:0] f_in_d = i_ld_data[`DECAS_HDR_DEGREE_LSB +: `DECAS_HDR_DEGREE_BITS];
+    wire signed [F_QW-1:0] f_in_a1 = f_in_l1 < 0 ? -f_in_l1 : f_in_l1;
+    wire signed [F_QW-1:0] f_in_a2 = f_in_l2 < 0 ? -f_in_l2 : f_in_l2;
+    wire signed [F_QW-1:0] f_in_2m = $signed({{(F_QW-1){1'b0}}, 1'b1}) <<< f_in_m;
+
+    // the segment of the image being loaded (from its header on), of the active segment, and
+    // the end point of the segment of the last iteration
+    reg [`DECAS_HDR_M_BITS-1:0]      f_ld_m;
+    reg [`DECAS_HDR_DEGREE_BITS-1:0] f_ld_d;
+    reg signed [F_LW-1:0]            f_ld_l1, f_ld_l2;
+    reg signed [F_QW-1:0]            f_act_end, f_tick_end, f_opos;
+    wire [7:0]       f_ld_s    = DEGREE * f_ld_m;
+    wire [X_WIDTH-1:0] f_ld_low  = ({{(X_WIDTH-1){1'b0}}, 1'b1} << f_ld_s) - 1'b1;
+    wire [X_WIDTH-1:0] f_ld_half = {{(X_WIDTH-1){1'b0}}, 1'b1} << (f_ld_s - 1'b1);
+    wire signed [F_QW-1:0] f_ld_d1 = f_d1_0(f_ld_m, f_ld_d, f_ld_l1, f_ld_l2);
+    wire signed [F_QW-1:0] f_ld_d2 = f_d2_0(f_ld_m, f_ld_d, f_ld_l1, f_ld_l2);
+    wire signed [F_QW-1:0] f_ld_end = (f_ld_d == 1) ? f_ld_l1 : f_ld_l1 + f_ld_l2;
+    wire signed [F_QW-1:0] f_ostep = o_step[0] ? (o_dir[0] ? -1 : 1) : 0;
+
+    always @(*) if (f_ld_accept) begin
+        if (f_ld_count == 0) begin
+            if (f_in_d == 1) assume(f_in_l2 == 0);
+            assume(f_in_a1 * $signed({1'b0, f_in_d}) <= f_in_2m);   // velocity rule
+            assume(f_in_a2 * $signed({1'b0, f_in_d}) <= f_in_2m);
+        end
+        if (f_ld_count == 1) assume((i_ld_data[X_WIDTH-1:0] & f_ld_low) == f_ld_half);  // X(0)
+        if (f_ld_count == 2) assume(i_ld_data[DIFF_WIDTH-1:0] == f_ld_d1[DIFF_WIDTH-1:0]);  // D_1(0)
+        if (f_ld_count == 3) assume(i_ld_data[DIFF_WIDTH-1:0] == f_ld_d2[DIFF_WIDTH-1:0]);  // D_2
+    end
+    always @(posedge i_clk) begin
+        if (f_ld_accept && f_ld_count == 0) begin
+            f_ld_m  <= f_in_m;
+            f_ld_d  <= f_in_d;
+            f_ld_l1 <= f_in_l1;
+            f_ld_l2 <= f_in_l2;
+        end
+        if (activate) f_act_end <= f_ld_end;
+        if (iterate)  f_tick_end <= f_act_end;
+        // signed steps of the ticks of the segment being output
+        if (i_reset || (o_tick && o_seg_last)) f_opos <= {F_QW{1'b0}};
+        else if (o_tick)                      f_opos <= f_opos + f_ostep;
+    end
+    always @(*) if (f_past_valid && !i_reset && o_seg_last) begin
+        assert(f_opos + f_ostep == f_tick_end);   // exact landing at the segment's last tick
+        cover(f_tick_end != 0);
+        if (DEGREE == 2) cover(f_tick_end != 0 && f_ld_d == 2);
+    end
+`endif
+
+`ifdef DECAS_FORMAL_FAULT_SAFE
+    // Disabled: the current RTL keeps stepping after a paper-mode fault (docs/rtl.md: the
+    // outputs are meaningless until reset). The fix that stops the steps after a fault enables
+    // this property (scripts/formal job core_paper_fault_safe).
+    always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && $past(o_fault))
+        assert(o_step == {AXES{1'b0}});
+`endif
+
+    // ---- covers
+    always @(*) if (f_past_valid && !i_reset) begin
+        cover(o_seg_last);                                  // a segment ends
+        cover(activate && r_active);                        // next image activated on a last edge
+        if (MODE == `DECAS_MODE_PAPER) cover(o_fault);      // a paper-mode fault
+    end
+    // back to back, zero idle clocks: the next image must load during the 2^m iterations, so
+    // this needs 2^M_MAX > WORDS_PER_SEGMENT (not the case for every small formal configuration)
+    generate
+        if ((1 << M_MAX) > WORDS_PER_SEGMENT) begin : g_cover_back_to_back
+            always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && !i_reset)
+                cover($past(o_seg_last) && o_tick);
+        end
+    endgenerate
+`endif
 endmodule
 
 `default_nettype wire
