@@ -16,9 +16,24 @@ option(BUILD_TESTING "Build the tests (needs GoogleTest); the command and librar
 option(DECAS_WITH_VERILATOR "Build the simulation layer (verilated cores, verilator backend) and its testbenches (needs verilator)" ON)
 option(DECAS_WITH_SYSTEMC "Build the SystemC lockstep testbench (needs libsystemc-dev)" ON)
 option(DECAS_WITH_SYNTH "Add the Yosys synthesis tests (needs yosys)" ON)
+option(DECAS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer, no recovery (docs/verification.md)" OFF)
+option(DECAS_FUZZ "Build the libFuzzer targets of tests/fuzz and their CTest smoke runs (needs clang)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/DecasDefs.cmake)
+
+# Sanitizers and fuzzing apply to every target of the tree (the libraries the tests and the fuzz
+# targets link included), so they are set before the first add_subdirectory.
+if(DECAS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(DECAS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DECAS_FUZZ needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback from the libraries too
+endif()
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)

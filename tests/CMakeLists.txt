@@ -4,6 +4,7 @@
 #   import/    the importers, and the command on the import examples
 #   cli/       the decas command end to end, and the layering checks
 #   lockstep/  the Verilator and SystemC lockstep benches, the soak, the verilator backend
+#   fuzz/      libFuzzer targets of the parsers and the kernel, CTest smoke runs (DECAS_FUZZ=ON)
 # RTL lint, formal and synthesis tests are declared in rtl/CMakeLists.txt beside the RTL.
 include(GoogleTest)
 
@@ -17,4 +18,7 @@ add_subdirectory(import)
 add_subdirectory(cli)
 if(TARGET decas_sim)
   add_subdirectory(lockstep)
+endif()
+if(DECAS_FUZZ)
+  add_subdirectory(fuzz)
 endif()

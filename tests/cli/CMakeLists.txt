@@ -14,8 +14,11 @@ add_test(NAME layering.includes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_includes ${PROJECT_SOURCE_DIR})
 
 # Installation: `cmake --install` into a temporary prefix, then a separate project builds
-# against it with find_package(decas) (tests/cli/consumer).
-add_test(NAME install.find_package_consumer
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/install_check)
-set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 300)
+# against it with find_package(decas) (tests/cli/consumer). Not in a sanitizer tree: the
+# consumer is built without the sanitizer runtime the installed libraries need.
+if(NOT DECAS_SANITIZE)
+  add_test(NAME install.find_package_consumer
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/install_check)
+  set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 300)
+endif()
