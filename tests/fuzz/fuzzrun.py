@@ -10,8 +10,9 @@ target's binary, seed folder, dictionary and input size limit, the source tree a
 known open findings (tests/fuzz/found/<target>/).
 
 Every crashing input is replayed once and given a signature: the escaped exception or failed
-check with numbers and quoted text blanked, the sanitizer's error and source line, or the first
-frame in decas' own code of a timeout, out-of-memory or leak. Inputs with the signature of a
+check with numbers and quoted text blanked; the sanitizer's error and the innermost source line
+in decas' code (for a leak: where the memory was allocated); for a timeout, out-of-memory or
+stack overflow, the outer part of the call chain in decas' code (where the input stops varies). Inputs with the signature of a
 file in found/<target>/ are known open defects; any other signature is a new finding.
 
 smoke (the CTest test fuzz.smoke.<target>): a bounded run from the seeds (libFuzzer's fork mode
@@ -24,12 +25,14 @@ import argparse
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
 from pathlib import Path
 
 REPLAY_TIMEOUT_S = 10  # libFuzzer -timeout: an input running longer is a timeout finding
+KNOWN_TIMEOUT_S = 3    # replaying the known findings of found/
 RSS_LIMIT_MB = 2048
 
 
@@ -45,12 +48,12 @@ def libfuzzer_options(target, timeout=REPLAY_TIMEOUT_S):
     return options
 
 
-def replay(binary, path):
+def replay(binary, path, timeout=REPLAY_TIMEOUT_S):
     """Runs one input once; returns (exit status, output)."""
-    command = [binary, f"-timeout={REPLAY_TIMEOUT_S}", f"-rss_limit_mb={RSS_LIMIT_MB}", str(path)]
+    command = [binary, f"-timeout={timeout}", f"-rss_limit_mb={RSS_LIMIT_MB}", str(path)]
     try:
         done = subprocess.run(command, capture_output=True, text=True, errors="replace",
-                              timeout=REPLAY_TIMEOUT_S * 3 + 30)
+                              timeout=timeout * 3 + 30)
     except subprocess.TimeoutExpired:
         return -1, "ERROR: libFuzzer: timeout (the replay itself hung)"
     return done.returncode, done.stdout + done.stderr
@@ -70,16 +73,43 @@ def relative(path, source_root):
 
 
 FRAME = re.compile(r"#\d+ 0x[0-9a-f]+ in (.+?) (/\S+?):(\d+)(?::\d+)?$")
+TIMEOUT_CHAIN_DEPTH = 6
+
+
+def short_function(name):
+    name = name.replace("(anonymous namespace)::", "").replace("decas::", "")
+    return re.sub(r"\(.*$", "", name)
+
+
+def project_frames(lines, start, source_root):
+    """(file:line, function) of the stack frames at or after lines[start] in decas' code (not
+    the fuzz harness), innermost first, up to the end of that stack."""
+    frames = []
+    for line in lines[start:]:
+        line = line.strip()
+        if frames and not line.startswith("#"):
+            break
+        m = FRAME.search(line)
+        if m and m.group(2).startswith(source_root + "/") and "/tests/fuzz/" not in m.group(2):
+            frames.append((f"{relative(m.group(2), source_root)}:{m.group(3)}", short_function(m.group(1))))
+    return frames
 
 
 def project_frame(lines, start, source_root):
-    """The first stack frame at or after lines[start] in decas' code (not the fuzz harness)."""
-    for line in lines[start:]:
-        m = FRAME.search(line.strip())
-        if m and m.group(2).startswith(source_root + "/") and "/tests/fuzz/" not in m.group(2):
-            function = re.sub(r"\(.*$", "", m.group(1))
-            return f"{relative(m.group(2), source_root)}:{m.group(3)} ({function})"
-    return "no frame in decas code"
+    """The innermost frame in decas' code: where an allocation or bad access happened."""
+    frames = project_frames(lines, start, source_root)
+    return f"{frames[0][0]} ({frames[0][1]})" if frames else "no frame in decas code"
+
+
+def call_chain(lines, start, source_root):
+    """A timeout, out-of-memory or stack overflow stops the input anywhere inside the loop or
+    recursion that runs away: its signature is the outer, stable part of the call chain, from
+    the entry point inwards (a recursion counts once)."""
+    names = []
+    for _, function in reversed(project_frames(lines, start, source_root)):
+        if not names or names[-1] != function:
+            names.append(function)
+    return " > ".join(names[:TIMEOUT_CHAIN_DEPTH]) if names else "no frame in decas code"
 
 
 def signature(status, output, source_root):
@@ -94,13 +124,17 @@ def signature(status, output, source_root):
             return f"ubsan: {relative(m.group(1), source_root)}:{m.group(2)}: {blank(m.group(3))}"
     for i, line in enumerate(lines):
         m = re.search(r"ERROR: AddressSanitizer: ([\w-]+)", line)
+        if m and m.group(1) == "stack-overflow":  # deep recursion: it may stop in any callee
+            return f"asan stack-overflow in {call_chain(lines, i, source_root)}"
         if m:
             return f"asan {m.group(1)} at {project_frame(lines, i, source_root)}"
         if "ERROR: LeakSanitizer: detected memory leaks" in line:
             return f"leak allocated at {project_frame(lines, i, source_root)}"
-        for kind in ("timeout", "out-of-memory", "deadly signal"):
+        for kind in ("timeout", "out-of-memory"):
             if f"ERROR: libFuzzer: {kind}" in line:
-                return f"{kind} in {project_frame(lines, i, source_root)}"
+                return f"{kind} in {call_chain(lines, i, source_root)}"
+        if "ERROR: libFuzzer: deadly signal" in line:
+            return f"deadly signal at {project_frame(lines, i, source_root)}"
     if status == 0:
         return None
     return f"failure with exit status {status}"
@@ -112,7 +146,8 @@ def known_findings(manifest, name):
     folder = Path(manifest["found"]) / name
     binary = manifest["targets"][name]["binary"]
     for path in sorted(folder.glob("*")) if folder.is_dir() else []:
-        sig = signature(*replay(binary, path), manifest["source_root"])
+        # A short timeout: a known slow input needs only to be seen running away.
+        sig = signature(*replay(binary, path, KNOWN_TIMEOUT_S), manifest["source_root"])
         if sig is None:
             print(f"  note: {path} runs clean now: fixed? move it to regressions/{name}/")
         else:
@@ -277,7 +312,18 @@ def triage_command(args):
     return 0
 
 
+def use_symbolizer():
+    """The sanitizers need llvm-symbolizer for file:line in their reports (the signatures);
+    Debian installs it as llvm-symbolizer-14."""
+    if "ASAN_SYMBOLIZER_PATH" not in os.environ:
+        found = shutil.which("llvm-symbolizer-14") or shutil.which("llvm-symbolizer")
+        if found:
+            os.environ["ASAN_SYMBOLIZER_PATH"] = found
+            os.environ.setdefault("UBSAN_SYMBOLIZER_PATH", found)
+
+
 def main():
+    use_symbolizer()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     s = sub.add_parser("smoke")
