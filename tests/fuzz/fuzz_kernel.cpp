@@ -1,6 +1,7 @@
 // fuzz_kernel.cpp -- structure-aware libFuzzer target of the kernel: the input bytes choose a
-// small path (1..6 axes, 1..3 segments of degree 1..15 anywhere in |c| <= 2^23, short legs so
-// that m <= kMaxRunM), a mode, an m and a scale degree, and run_path runs it. In exact mode
+// small path (1..6 axes, 1..3 segments of degree 1..15 anywhere in |c| <= 2^23, legs short
+// enough for the velocity rule's m <= kMaxVelocityM), a mode, an m up to kMaxRunM and a scale
+// degree, and run_path runs it. In exact mode
 // every segment must land exactly on its end point, and after every iteration i of 2^m the
 // position must be within 0.5 BLU per axis of the curve point at u = (i + 1) / 2^m (README;
 // docs/algorithm.md), measured here in long double, not with analyse() (too slow per input).
@@ -18,7 +19,10 @@
 
 namespace {
 
-constexpr int kMaxRunM = 10;  // 1024 iterations per segment keep an input within milliseconds
+constexpr int kMaxVelocityM = 10;  // 1024 iterations per segment keep most inputs within milliseconds
+// A requested m up to 13 with scale degree 15: binary points up to 195 bits, registers of 1 to 4
+// 64-bit limbs (cascade_exact.cpp picks the width from the binary point).
+constexpr int kMaxRunM = 13;
 // The curve point in long double at |c| <= 2^23 is good to ~1e-12 BLU.
 constexpr long double kAxisErrorSlack = 1e-9L;
 
@@ -39,7 +43,7 @@ Job make_job(FuzzedDataProvider& in) {
     for (int s = 0; s < segments; ++s) {
         decas::Segment segment;
         const int degree = in.ConsumeIntegralInRange(1, decas::kMaxDegree);
-        const std::int64_t max_leg = (std::int64_t{1} << kMaxRunM) / degree;
+        const std::int64_t max_leg = (std::int64_t{1} << kMaxVelocityM) / degree;
         segment.points.push_back(position);
         for (int k = 0; k < degree; ++k) {
             decas::Point next = segment.points.back();
@@ -53,7 +57,7 @@ Job make_job(FuzzedDataProvider& in) {
         job.path.segments.push_back(std::move(segment));
     }
     // Paper mode always runs a requested m: choosing one searches up to 2^32 iterations.
-    const int extra_m = in.ConsumeIntegralInRange(0, 2);
+    const int extra_m = in.ConsumeIntegralInRange(0, kMaxRunM - kMaxVelocityM);
     if (job.options.mode == decas::Mode::Paper || extra_m > 0) job.options.m = std::min(velocity + extra_m, kMaxRunM);
     // Exact mode: the core runs every segment with its own DEGREE as the scale degree (>= the
     // segment's); 0 means the segment's degree.

@@ -19,7 +19,8 @@ smoke (the CTest test fuzz.smoke.<target>): a bounded run from the seeds (libFuz
 with one worker, so that it keeps going after a crash); fails on any new signature, or when the
 fuzzer itself fails. Known open findings are listed and do not fail the test.
 campaign (scripts/fuzz): a long run per target into a persistent corpus; prints the statistics
-and every signature found, new or known, with its smallest input (minimised with --minimize).
+and every signature found, new or known, with its smallest input (--minimize: the smallest
+input of each new signature shrunk with -minimize_crash).
 """
 import argparse
 import json
@@ -289,8 +290,8 @@ def campaign(args):
         print(f"  {len(added)} new crash input(s) this run, {len(artifacts)} in {crashes}; "
               f"{len(clean)} no longer fail")
         new = print_groups(groups, known)
-        if args.minimize:
-            for sig, paths in sorted(groups.items()):
+        if args.minimize:  # the known findings have their small inputs in found/ already
+            for sig, paths in sorted((sig, paths) for sig, paths in groups.items() if sig not in known):
                 small = minimize(target["binary"], paths[0], sig, manifest["source_root"])
                 if small:
                     print(f"  minimised: {small} ({small.stat().st_size} bytes): {preview(small)}")
