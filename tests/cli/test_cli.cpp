@@ -437,6 +437,9 @@ TEST_F(Cli, AFullRangeLineNeedsAboutTwentyEightBytesPerStepRecord) {
 }
 
 TEST_F(Cli, RunningOutOfMemoryIsSaidSoAndLeavesNoTemporary) {
+#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
+    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: ulimit -v cannot model memory here";
+#endif
     // 2^24 records need about 470 MB; give the process 300 MB of address space.
     const fs::path input = write("line.json", kLongLine);
     const Result r = run("run " + quote(input) + " " + outputs("o"), "2>&1", "ulimit -v 300000 && ");
