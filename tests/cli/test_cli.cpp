@@ -26,6 +26,20 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+// GCC says __SANITIZE_ADDRESS__, Clang __has_feature (which GCC 12 lacks: test it apart).
+#if defined(__SANITIZE_ADDRESS__)
+#define DECAS_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DECAS_TEST_ASAN 1
+#endif
+#endif
+#ifdef DECAS_TEST_ASAN
+constexpr bool kBuiltWithAddressSanitizer = true;
+#else
+constexpr bool kBuiltWithAddressSanitizer = false;
+#endif
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -437,9 +451,9 @@ TEST_F(Cli, AFullRangeLineNeedsAboutTwentyEightBytesPerStepRecord) {
 }
 
 TEST_F(Cli, RunningOutOfMemoryIsSaidSoAndLeavesNoTemporary) {
-#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
-    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: ulimit -v cannot model memory here";
-#endif
+    if (kBuiltWithAddressSanitizer) {
+        GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: ulimit -v cannot model memory here";
+    }
     // 2^24 records need about 470 MB; give the process 300 MB of address space.
     const fs::path input = write("line.json", kLongLine);
     const Result r = run("run " + quote(input) + " " + outputs("o"), "2>&1", "ulimit -v 300000 && ");
