@@ -41,7 +41,9 @@ TextOptions parse_text_job(const std::string& json_text, const std::string& sour
         // The parser's message ends with the token it read, which can be the rest of the file.
         throw InputError(source + ": not valid JSON: " + excerpt(e.what(), 200));
     }
-    if (!j.is_object() || j.value("format", std::string()) != "decas-text/1")
+    // find, not value(): value() throws a type_error when "format" is not a string.
+    const auto format = j.is_object() ? j.find("format") : j.end();
+    if (!j.is_object() || format == j.end() || !format->is_string() || *format != "decas-text/1")
         throw InputError(source + ": not a decas-text/1 job (\"format\": \"decas-text/1\" missing)");
     TextOptions options;
     options.source = source;

@@ -435,6 +435,9 @@ TEST_F(Cli, ARunThatMayMakeTooManyStepRecordsIsRefusedBeforeItStarts) {
 }
 
 TEST_F(Cli, AFullRangeLineNeedsAboutTwentyEightBytesPerStepRecord) {
+    if (kBuiltWithAddressSanitizer) {
+        GTEST_SKIP() << "AddressSanitizer's shadow memory and redzones make peak RSS meaningless here";
+    }
     // 2^24 step records. Before: the steps twice (run and step file, 24 bytes each) and the step
     // file as one string (12), 1.06 GB peak; now 24 + 4 (its contour error), 0.46 GB.
     const fs::path input = write("line.json", kLongLine);
