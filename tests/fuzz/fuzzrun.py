@@ -15,9 +15,9 @@ in decas' code (for a leak: where the memory was allocated); for a timeout, out-
 stack overflow, the outer part of the call chain in decas' code (where the input stops varies). Inputs with the signature of a
 file in found/<target>/ are known open defects; any other signature is a new finding.
 
-smoke (the CTest test fuzz.smoke.<target>): a bounded run from the seeds (libFuzzer's fork mode
-with one worker, so that it keeps going after a crash); fails on any new signature, or when the
-fuzzer itself fails. Known open findings are listed and do not fail the test.
+smoke (the CTest test fuzz.smoke.<target>): a bounded, reproducible run from the seeds (one
+process, seed 1, a fresh corpus; it stops at the first crash); fails on any new signature, or when
+the fuzzer itself fails. Known open findings are listed and do not fail the test.
 campaign (scripts/fuzz): a long run per target into a persistent corpus; prints the statistics
 and every signature found, new or known, with its smallest input (--minimize: the smallest
 input of each new signature shrunk with -minimize_crash).
@@ -222,7 +222,11 @@ def smoke(args):
     (work / "corpus").mkdir(parents=True)
     (work / "artifacts").mkdir()
     known = known_findings(manifest, name)
-    status, elapsed, log = run_fuzzer(target, ["-fork=1", f"-runs={args.runs}", "-seed=1"], work / "corpus",
+    # One process, a fixed seed, a fresh corpus: the same inputs on every run of the same build,
+    # so CI does not pass or fail by chance (fork mode's scheduling made it vary).
+    shutil.rmtree(work / "corpus", ignore_errors=True)
+    (work / "corpus").mkdir(parents=True)
+    status, elapsed, log = run_fuzzer(target, [f"-runs={args.runs}", "-seed=1"], work / "corpus",
                                       work / "artifacts", work / "log", args.seconds)
     stats = last_stats(log, elapsed)
     seeds = len(list(Path(target["seeds"]).glob("*")))
