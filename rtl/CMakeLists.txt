@@ -31,7 +31,8 @@ else()
 endif()
 
 # Parameter sets DEGREE:AXES:M_MAX linted in both modes.
-set(DECAS_LINT_SETS 1:2:20 3:3:20 5:2:20 7:3:20 3:6:20 1:1:1 15:6:30)
+# 5:1:2, 8:2:3, 15:1:1: paper corrections 2r >= 2^M_MAX (a wider integrand register).
+set(DECAS_LINT_SETS 1:2:20 3:3:20 5:2:20 7:3:20 3:6:20 1:1:1 15:6:30 5:1:2 8:2:3 15:1:1)
 
 if(DECAS_WITH_VERILATOR)
   find_program(DECAS_VERILATOR verilator)

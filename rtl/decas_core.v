@@ -15,7 +15,8 @@
 //   MODE    DECAS_MODE_EXACT (0, default) or DECAS_MODE_PAPER (1).
 // Derived (docs/algorithm.md 4.5; same formulas as decas::CoreConfig in the model):
 //   S = DEGREE*M_MAX, X_WIDTH = S+1, DIFF_WIDTH = S+2, paper accumulator M_MAX bits and
-//   integrand M_MAX+2 bits, WORDS_PER_SEGMENT = 1 + AXES*(DEGREE+1)*ceil((S+2)/WB) (exact)
+//   integrand M_MAX+2 bits in the image (its register: PAPER_INTEGRAND_REG_WIDTH, wider when
+//   2*DEGREE >= 2^M_MAX), WORDS_PER_SEGMENT = 1 + AXES*(DEGREE+1)*ceil((S+2)/WB) (exact)
 //   or 1 + AXES*DEGREE*(DEGREE+1)/2*ceil((M_MAX+2)/WB) (paper), WB = DECAS_LOAD_WORD_BITS (32).
 `default_nettype none
 `include "decas_defs.vh"
@@ -49,7 +50,13 @@ module decas_core #(
     localparam integer X_WIDTH /*verilator public*/ = S + 1;    // X register
     localparam integer DIFF_WIDTH /*verilator public*/ = S + 2; // D_1 .. D_N registers
     localparam integer PAPER_ACC_WIDTH /*verilator public*/ = M_MAX;        // accumulator
-    localparam integer PAPER_INTEGRAND_WIDTH /*verilator public*/ = M_MAX + 2;  // integrand
+    localparam integer PAPER_INTEGRAND_WIDTH /*verilator public*/ = M_MAX + 2;  // integrand (image)
+    // Integrand register: wide enough that an update of a checked value, |Y| <= 2^M_MAX plus a
+    // correction of at most 2*DEGREE, cannot wrap before the overflow check sees it.
+    localparam integer PAPER_INTEGRAND_REG_BOUND = (1 << M_MAX) + 2 * DEGREE;  // M_MAX <= 30
+    localparam integer PAPER_INTEGRAND_REG_WIDTH /*verilator public*/ =
+        ($clog2(PAPER_INTEGRAND_REG_BOUND + 1) + 1 > M_MAX + 2) ? $clog2(PAPER_INTEGRAND_REG_BOUND + 1) + 1
+                                                                : M_MAX + 2;
     localparam integer INTEGRATORS_PER_AXIS /*verilator public*/ = DEGREE * (DEGREE + 1) / 2;
     localparam integer WORDS_PER_DIFF = (DIFF_WIDTH + WB - 1) / WB;             // exact register
     localparam integer WORDS_PER_INTEGRAND = (PAPER_INTEGRAND_WIDTH + WB - 1) / WB;
@@ -186,7 +193,7 @@ module decas_core #(
                 for (t = 0; t < NI; t = t + 1) begin : g_item
                     assign y_init[t*YW +: YW] = image[WB * (1 + (a*NI + t) * WORDS_PER_INTEGRAND) +: YW];
                 end
-                decas_paper_axis #(.N(DEGREE), .M_MAX(M_MAX)) u_axis (
+                decas_paper_axis #(.N(DEGREE), .M_MAX(M_MAX), .YRW(PAPER_INTEGRAND_REG_WIDTH)) u_axis (
                     .i_clk       (i_clk),
                     .i_reset     (i_reset),
                     .i_load      (activate),

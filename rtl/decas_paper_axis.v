@@ -13,12 +13,14 @@
 //
 // Parameters:
 //   N      the core's DEGREE
-//   M_MAX  largest m (accumulator M_MAX bits, integrand M_MAX+2 bits)
+//   M_MAX  largest m (accumulator M_MAX bits, integrand M_MAX+2 bits in the image)
+//   YRW    integrand register width (>= M_MAX+2; decas_core's PAPER_INTEGRAND_REG_WIDTH)
 `default_nettype none
 
 module decas_paper_axis #(
     parameter integer N     = 3,   // DEGREE
-    parameter integer M_MAX = 20   // largest m
+    parameter integer M_MAX = 20,  // largest m
+    parameter integer YRW   = 22   // integrand register width
 ) (
     input  wire                           i_clk,
     input  wire                           i_reset,       // synchronous: clears the registers
@@ -63,7 +65,7 @@ module decas_paper_axis #(
                     assign hi_pos = 1'b0;
                     assign hi_neg = 1'b0;
                 end
-                decas_paper_integrator #(.R(r), .M_MAX(M_MAX)) u_int (
+                decas_paper_integrator #(.R(r), .M_MAX(M_MAX), .YRW(YRW)) u_int (
                     .i_clk     (i_clk),
                     .i_reset   (i_reset),
                     .i_load    (i_load),

@@ -16,9 +16,11 @@ if(NOT verilator_FOUND)  # found by the top-level CMakeLists.txt
   return()
 endif()
 
-set(DECAS_VCORE_SETS "1,2;3,3;5,2;7,3;3,6" CACHE STRING
-    "DEGREE,AXES pairs verilated for the verilator backend and the tests (each in exact and paper mode)")
-set(DECAS_VCORE_M_MAX 20 CACHE STRING "M_MAX parameter of the verilated cores")
+# An entry is DEGREE,AXES[,M_MAX[,MODE]]: M_MAX defaults to DECAS_VCORE_M_MAX, MODE (exact or
+# paper) to both. 5,1,2,paper: a small M_MAX whose integrand corrections 2r exceed 2^M_MAX.
+set(DECAS_VCORE_SETS "1,2;3,3;5,2;7,3;3,6;5,1,2,paper" CACHE STRING
+    "DEGREE,AXES[,M_MAX[,MODE]] sets verilated for the verilator backend and the tests")
+set(DECAS_VCORE_M_MAX 20 CACHE STRING "M_MAX parameter of the verilated cores whose set does not give one")
 set(DECAS_VERILATOR_TRACE VCD CACHE STRING "Waveform format the cores are verilated with: VCD, FST or OFF")
 set_property(CACHE DECAS_VERILATOR_TRACE PROPERTY STRINGS VCD FST OFF)
 
@@ -51,10 +53,26 @@ foreach(pair IN LISTS DECAS_VCORE_SETS)
   string(REPLACE "," ";" pair_list "${pair}")
   list(GET pair_list 0 degree)
   list(GET pair_list 1 axes)
-  foreach(mode_name IN LISTS DECAS_MODE_NAMES)
+  list(LENGTH pair_list pair_length)
+  set(m_max ${DECAS_VCORE_M_MAX})
+  set(m_suffix "")
+  set(set_modes ${DECAS_MODE_NAMES})
+  if(pair_length GREATER 2)
+    list(GET pair_list 2 m_max)
+    if(NOT m_max EQUAL DECAS_VCORE_M_MAX)
+      set(m_suffix _m${m_max})
+    endif()
+  endif()
+  if(pair_length GREATER 3)
+    list(GET pair_list 3 set_modes)
+    if(NOT set_modes IN_LIST DECAS_MODE_NAMES)
+      message(FATAL_ERROR "decas: DECAS_VCORE_SETS entry ${pair}: mode must be one of ${DECAS_MODE_NAMES}")
+    endif()
+  endif()
+  foreach(mode_name IN LISTS set_modes)
     set(mode_value ${DECAS_MODE_VALUE_${mode_name}})
-    set(name d${degree}_a${axes}_${mode_name})
-    set(gparams -GDEGREE=${degree} -GAXES=${axes} -GM_MAX=${DECAS_VCORE_M_MAX} -GMODE=${mode_value})
+    set(name d${degree}_a${axes}${m_suffix}_${mode_name})
+    set(gparams -GDEGREE=${degree} -GAXES=${axes} -GM_MAX=${m_max} -GMODE=${mode_value})
     # Lint first, so that an RTL that does not verilate does not break the configure step of
     # the whole project: the core is left out and a failing test shows Verilator's output.
     execute_process(
@@ -73,9 +91,9 @@ foreach(pair IN LISTS DECAS_VCORE_SETS)
     set(VNAME ${name})
     set(VDEGREE ${degree})
     set(VAXES ${axes})
-    set(VMMAX ${DECAS_VCORE_M_MAX})
+    set(VMMAX ${m_max})
     set(VMODE ${mode_value})
-    set(VDESC "DEGREE=${degree} AXES=${axes} M_MAX=${DECAS_VCORE_M_MAX} MODE=${mode_value}")
+    set(VDESC "DEGREE=${degree} AXES=${axes} M_MAX=${m_max} MODE=${mode_value}")
     configure_file(src/core_factory.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/factory_${name}.cpp @ONLY)
 
     add_library(decas_vcore_${name} STATIC ${CMAKE_CURRENT_BINARY_DIR}/factory_${name}.cpp)
@@ -88,9 +106,9 @@ foreach(pair IN LISTS DECAS_VCORE_SETS)
     set_target_properties(decas_vcore_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     list(APPEND decas_vcore_names ${name})
     # Registry entries, sorted below by this key: degree, axes, mode.
-    math(EXPR sort_key "100000 + ${degree} * 1000 + ${axes} * 10 + ${mode_value}")
+    math(EXPR sort_key "10000000 + ${degree} * 100000 + ${axes} * 1000 + ${m_max} * 10 + ${mode_value}")
     list(APPEND decas_vcore_entries
-      "${sort_key}|    {\"${name}\", CoreParams{${degree}, ${axes}, ${DECAS_VCORE_M_MAX}, static_cast<Mode>(${mode_value})}, &make_core_${name}},")
+      "${sort_key}|    {\"${name}\", CoreParams{${degree}, ${axes}, ${m_max}, static_cast<Mode>(${mode_value})}, &make_core_${name}},")
     list(APPEND decas_vcore_decls "std::unique_ptr<Dut> make_core_${name}()")
   endforeach()
 endforeach()

@@ -200,6 +200,27 @@ TEST_P(Lock, PaperOverflowRaisesFault) {
     EXPECT_EQ(stats.faults, 1U) << "the model's overflow (and the matching o_fault) did not happen";
 }
 
+TEST_P(Lock, PaperOverflowOfALargeCorrectionRaisesFault) {
+    // Degree 4 at m = 2: the level-4 integrand reaches 12 > 2^2. On a core with M_MAX = 2 the
+    // corrections 2r = 8 exceed the M_MAX+2-bit integrand's range; the update must not wrap
+    // (it used to give -4 and no fault).
+    if (core().mode != Mode::Paper) GTEST_SKIP() << "exact mode never overflows";
+    if (core().degree < 4 || core().m_max < 2) GTEST_SKIP() << "needs DEGREE >= 4 and M_MAX >= 2";
+    Segment seg;
+    for (const std::int64_t c : {0, -1, -2, -1, -2}) {
+        Point p(static_cast<std::size_t>(core().axes), 0);
+        p[0] = c;
+        seg.points.push_back(p);
+    }
+    ASSERT_FALSE(m_is_valid(seg, Mode::Paper, 2)) << "the segment must overflow at m = 2";
+    ASSERT_EQ(velocity_m(seg), 2);
+    // A segment after it keeps the bench running until o_fault has risen.
+    std::mt19937_64 rng(seed_for(name_) + 5);
+    const SegmentSpec after = random_segment(rng, core(), SegmentOptions{});
+    const LockstepStats stats = run(list_source({SegmentSpec{seg, 2}, after}), StimulusOptions{});
+    EXPECT_EQ(stats.faults, 1U) << "the model's overflow (and the matching o_fault) did not happen";
+}
+
 TEST_P(Lock, CheckerCatchesACorruptedImage) {
     // Self-test of the harness: the RTL gets a line whose first velocity differs from the
     // model's by half a BLU per segment; the lockstep must report an axis-0 step mismatch.
@@ -207,6 +228,7 @@ TEST_P(Lock, CheckerCatchesACorruptedImage) {
     line.points = {Point(static_cast<std::size_t>(core().axes), 0), Point(static_cast<std::size_t>(core().axes), 0)};
     line.points[1][0] = 100;
     const int m = 7;
+    if (core().m_max < m) GTEST_SKIP() << "the line needs m = " << m;
     const CoreConfig config = to_config(core());
     StimulusOptions stim;
     stim.corrupt_first_image = [&](std::vector<std::uint32_t>& image) {

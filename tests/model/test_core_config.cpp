@@ -29,6 +29,13 @@ TEST(CoreConfig, WidthsFollowTheDocumentedRules) {
     EXPECT_EQ(exact.words_per_segment(), 1 + 3 * 4 * 2);
     const CoreConfig paper{7, 3, 20, Mode::Paper};
     EXPECT_EQ(paper.words_per_segment(), 1 + 3 * 28 * 1);
+    // The integrand register is M_MAX+2 bits unless 2^M_MAX + 2*DEGREE needs more.
+    EXPECT_EQ(paper.paper_integrand_register_width(), 22);
+    EXPECT_EQ((CoreConfig{5, 1, 2, Mode::Paper}.paper_integrand_register_width()), 5);   // 4 + 10 <= 15
+    EXPECT_EQ((CoreConfig{5, 1, 2, Mode::Paper}.words_per_segment()), 1 + 15);          // image unchanged
+    EXPECT_EQ((CoreConfig{8, 2, 3, Mode::Paper}.paper_integrand_register_width()), 6);   // 8 + 16 <= 31
+    EXPECT_EQ((CoreConfig{15, 1, 1, Mode::Paper}.paper_integrand_register_width()), 7);  // 2 + 30 <= 63
+    EXPECT_EQ((CoreConfig{1, 1, 2, Mode::Paper}.paper_integrand_register_width()), 4);   // 4 + 2 <= 7
     EXPECT_THROW((CoreConfig{16, 3, 20, Mode::Exact}.validate()), std::invalid_argument);
     EXPECT_THROW((CoreConfig{3, 7, 20, Mode::Exact}.validate()), std::invalid_argument);
     EXPECT_THROW((CoreConfig{3, 3, 31, Mode::Exact}.validate()), std::invalid_argument);

@@ -20,7 +20,14 @@ struct CoreConfig {
     int x_width() const { return binary_point_max() + 1; }           // X register
     int diff_width() const { return binary_point_max() + 2; }        // D_1 .. D_N registers
     int paper_accumulator_width() const { return m_max; }
-    int paper_integrand_width() const { return m_max + 2; }
+    int paper_integrand_width() const { return m_max + 2; }  // in the image
+    // The integrand register (RTL PAPER_INTEGRAND_REG_WIDTH): the smallest width >= M_MAX+2 that
+    // holds 2^M_MAX + 2*DEGREE, so that the update of a checked integrand cannot wrap.
+    int paper_integrand_register_width() const {
+        int width = m_max + 2;
+        while ((std::int64_t{1} << (width - 1)) - 1 < (std::int64_t{1} << m_max) + 2 * degree) ++width;
+        return width;
+    }
     static int words_for(int bits) { return (bits + kLoadWordBits - 1) / kLoadWordBits; }
     int integrators_per_axis() const { return degree * (degree + 1) / 2; }
     // Words of one segment image, header included.
