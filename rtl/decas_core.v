@@ -40,7 +40,8 @@ module decas_core #(
     output reg               o_seg_last,   // registered, with o_tick: that iteration was its segment's last
     output wire              o_busy,       // a segment is active (iterating on i_ce)
     output wire              o_pending,    // a complete next image waits in the shadow buffer
-    output reg               o_fault       // paper mode: sticky integrand overflow (|Y| > 2^m would need two pulses); always 0 in exact mode
+    output reg               o_fault,      // sticky: a fault stopped the core (o_fault_code says why); cleared only by i_reset
+    output reg  [`DECAS_FAULT_CODE_BITS-1:0] o_fault_code  // DECAS_FAULT_*: paper overflow, bad m, bad degree
 );
     // ---------------------------------------------------------------- derived sizes
     localparam integer WB = `DECAS_LOAD_WORD_BITS;
@@ -151,10 +152,27 @@ module decas_core #(
     reg  [DEGREE:1]  r_deg_therm;
     reg  [TB-1:0]    r_tag;
 
+    // A fault stops the core: no iteration and no activation from the clock it is known (the
+    // paper overflow check is registered in the axes, so `over` already stops the next one).
+    wire [AXES-1:0] over;
+    wire halted  = o_fault | (|over);
     wire last    = r_cnt[M_MAX];
-    wire iterate = r_active & i_ce;
-    assign activate = pending & (~r_active | (iterate & last));
+    wire iterate = r_active & i_ce & ~halted;
+    assign activate = pending & (~r_active | (iterate & last)) & ~halted;
     assign o_busy   = r_active;
+    localparam integer FB = `DECAS_FAULT_CODE_BITS;
+    localparam [31:0] FAULT_NONE_32  = `DECAS_FAULT_NONE;
+    localparam [31:0] FAULT_PAPER_32 = `DECAS_FAULT_PAPER_OVERFLOW;
+    localparam [31:0] FAULT_M_32     = `DECAS_FAULT_BAD_M;
+    localparam [31:0] FAULT_DEG_32   = `DECAS_FAULT_BAD_DEGREE;
+    localparam [FB-1:0] FAULT_NONE  = FAULT_NONE_32[FB-1:0];
+    localparam [FB-1:0] FAULT_PAPER = FAULT_PAPER_32[FB-1:0];
+    localparam [FB-1:0] FAULT_M     = FAULT_M_32[FB-1:0];
+    localparam [FB-1:0] FAULT_DEG   = FAULT_DEG_32[FB-1:0];
+    // Header rules checked at activation: a bad image is taken but not run.
+    wire bad_m   = (hdr_m32 < `DECAS_MIN_M) || (hdr_m32 > M_MAX);
+    wire bad_deg = (hdr_deg32 < 1) || (hdr_deg32 > DEGREE);
+    wire bad_hdr = bad_m | bad_deg;
 
     always @(posedge i_clk) begin
         if (i_reset) begin
@@ -166,7 +184,7 @@ module decas_core #(
             r_deg_therm  <= {DEGREE{1'b0}};
             r_tag        <= {TB{1'b0}};
         end else if (activate) begin
-            r_active     <= 1'b1;
+            r_active     <= ~bad_hdr;
             r_cnt        <= new_cnt;
             r_m_onehot   <= new_m_onehot;
             r_mask       <= new_mask;
@@ -182,7 +200,6 @@ module decas_core #(
     // ---------------------------------------------------------------- axes
     wire [AXES-1:0] step;
     wire [AXES-1:0] dir;
-    wire [AXES-1:0] over;
     genvar a, t;
     generate
         if (MODE == `DECAS_MODE_PAPER) begin : g_paper
@@ -245,6 +262,7 @@ module decas_core #(
             o_tag      <= {TB{1'b0}};
             o_seg_last <= 1'b0;
             o_fault    <= 1'b0;
+            o_fault_code <= FAULT_NONE;
         end else begin
             o_tick     <= iterate;
             o_step     <= iterate ? step : {AXES{1'b0}};
@@ -253,7 +271,18 @@ module decas_core #(
             if (iterate) o_tag <= r_tag;
             // over is registered in the axes: the fault rises one clock after the o_tick of the
             // iteration that overflowed.
-            if (|over) o_fault <= 1'b1;
+            if (!o_fault) begin
+                if (|over) begin
+                    o_fault      <= 1'b1;
+                    o_fault_code <= FAULT_PAPER;
+                end else if (activate & bad_m) begin
+                    o_fault      <= 1'b1;
+                    o_fault_code <= FAULT_M;
+                end else if (activate & bad_deg) begin
+                    o_fault      <= 1'b1;
+                    o_fault_code <= FAULT_DEG;
+                end
+            end
         end
     end
 endmodule

@@ -123,6 +123,9 @@ module decas_core_synth_top #(
     wire [TB-1:0] tag;
     wire        busy;
     wire        fault;
+    /* verilator lint_off UNUSEDSIGNAL */ // the fault reason has no pin on this board (the LED shows o_fault)
+    wire [`DECAS_FAULT_CODE_BITS-1:0] fault_code;
+    /* verilator lint_on UNUSEDSIGNAL */
     /* verilator lint_off UNUSEDSIGNAL */ // reserved host link, not used by this wrapper yet
     wire        unused_uart_rx = i_uart_rx;
     /* verilator lint_on UNUSEDSIGNAL */
@@ -141,7 +144,8 @@ module decas_core_synth_top #(
         .o_seg_last(o_seg_last),
         .o_busy    (busy),
         .o_pending (o_pending),
-        .o_fault   (fault)
+        .o_fault   (fault),
+        .o_fault_code(fault_code)
     );
 
     assign o_ld_ready    = core_ready & ~r_word_valid;

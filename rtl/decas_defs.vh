@@ -34,4 +34,14 @@
 `define DECAS_MODE_EXACT 0
 `define DECAS_MODE_PAPER 1
 
+// Values of the core's o_fault_code (sticky, first fault wins; 0 while o_fault is low).
+`define DECAS_FAULT_CODE_BITS 3
+`define DECAS_FAULT_NONE 0
+// paper mode: an integrand update made |Y| > 2^m
+`define DECAS_FAULT_PAPER_OVERFLOW 1
+// an image header with m outside DECAS_MIN_M .. M_MAX
+`define DECAS_FAULT_BAD_M 2
+// an image header with a degree outside 1 .. DEGREE
+`define DECAS_FAULT_BAD_DEGREE 3
+
 `endif

@@ -108,8 +108,8 @@ RunResult run_path(const Path& path, const RunOptions& options) {
         }
         if (out.fault) {
             dut->flush_trace();
-            throw InternalError("verilated core " + info.name + " raised o_fault in segment " +
-                                     std::to_string(running) + " at tick " + std::to_string(tick));
+            throw InternalError("verilated core " + info.name + " raised o_fault (" + fault_code_name(out.fault_code) +
+                                ") in segment " + std::to_string(running) + " at tick " + std::to_string(tick));
         }
         if (!out.tick) {
             if (++idle_clocks > 4 * static_cast<std::uint64_t>(config.words_per_segment()) + 16) {

@@ -59,13 +59,20 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
         return out_;
     }
     const bool accept = in.ld_valid && !pending_;
-    const bool iterate = active_ != nullptr && in.ce;
+    // A fault halts the core from the clock it is known: no iteration, no activation.
+    const bool halted = out_.fault || fault_pending_;
+    const bool iterate = active_ != nullptr && in.ce && !halted;
     const bool last = active_ != nullptr && active_->iteration + 1 == active_->cascade->iterations();
-    const bool activate = pending_ && (active_ == nullptr || (iterate && last));
+    const bool activate = pending_ && (active_ == nullptr || (iterate && last)) && !halted;
 
     Expected next;
     next.tag = out_.tag;
-    next.fault = out_.fault || fault_pending_;
+    next.fault = out_.fault;
+    next.fault_code = out_.fault_code;
+    if (fault_pending_) {
+        next.fault = true;
+        next.fault_code = DECAS_FAULT_PAPER_OVERFLOW;
+    }
     fault_pending_ = false;
     if (iterate) {
         next.tick = true;
@@ -78,6 +85,7 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
                 active_->overflowed = true;
                 if (fault_latency_ == 0) {
                     next.fault = true;
+                    next.fault_code = DECAS_FAULT_PAPER_OVERFLOW;
                 } else {
                     fault_pending_ = true;
                 }
@@ -88,7 +96,22 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
         ++active_->iteration;
     }
     if (activate) {
-        active_ = std::move(pending_segment_);
+        // The header rules: an image that breaks them is taken but not run.
+        const std::uint32_t header = pending_segment_->job->rtl_header;
+        const int m = static_cast<int>((header >> DECAS_HDR_M_LSB) & ((1U << DECAS_HDR_M_BITS) - 1));
+        const int degree = static_cast<int>((header >> DECAS_HDR_DEGREE_LSB) & ((1U << DECAS_HDR_DEGREE_BITS) - 1));
+        const bool bad_m = m < kMinM || m > params_.m_max;
+        const bool bad_degree = degree < 1 || degree > params_.degree;
+        if (bad_m || bad_degree) {
+            if (!next.fault) {
+                next.fault = true;
+                next.fault_code = bad_m ? DECAS_FAULT_BAD_M : DECAS_FAULT_BAD_DEGREE;
+            }
+            active_.reset();
+            pending_segment_.reset();
+        } else {
+            active_ = std::move(pending_segment_);
+        }
         pending_ = false;
     } else if (iterate && last) {
         active_.reset();
@@ -162,6 +185,10 @@ std::string check_after_edge(int axes, const Expected& exp, const DutOutputs& ou
         count += expected != 0 ? 1 : 0;
     }
     if (out.fault != exp.fault) return std::string("o_fault: expected ") + bit(exp.fault) + ", actual " + bit(out.fault);
+    if (out.fault_code != exp.fault_code) {
+        return "o_fault_code: expected " + std::to_string(exp.fault_code) + " (" + fault_code_name(exp.fault_code) +
+               "), actual " + std::to_string(out.fault_code) + " (" + fault_code_name(out.fault_code) + ")";
+    }
     if (exp.tick) {
         if (out.tag != exp.tag) return "o_tag: expected " + std::to_string(exp.tag) + ", actual " + std::to_string(out.tag);
         if (out.seg_last != exp.seg_last) {
@@ -225,6 +252,7 @@ bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
     bool synced = false;  // the first reset edge has passed
     bool exhausted = false;
     std::uint64_t last_progress = 0;
+    std::uint64_t fault_cycle = 0;
 
     for (std::uint64_t cycle = 0;; ++cycle) {
         DutInputs in;
@@ -248,12 +276,18 @@ bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
                 current->index = next_index_++;
                 current->tag = static_cast<std::uint32_t>(current->index & kTagMask);
                 current->image = make_load_image(current->spec.segment, current->spec.m, current->tag, config);
+                current->rtl_header = current->image[0];
                 position = 0;
-                model_.push_job(current);
+                std::shared_ptr<Job> altered;
                 if (options_.corrupt_first_image && current->index == options_.first_index) {
-                    // The RTL gets the altered words, the model keeps the segment.
-                    auto altered = std::make_shared<Job>(*current);
+                    // The RTL gets the altered words, the model keeps the segment (and sees the
+                    // header the RTL gets: the core checks it).
+                    altered = std::make_shared<Job>(*current);
                     options_.corrupt_first_image(altered->image);
+                    current->rtl_header = altered->image[0];
+                }
+                model_.push_job(current);
+                if (altered) {
                     current = altered;
                 }
             }
@@ -275,6 +309,11 @@ bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
         if (synced && !compare_after_edge(exp)) return false;
         if (exp.tick || accepted) last_progress = cycle;
         if (exp.fault && stats_.faults < model_.overflows()) stats_.faults = model_.overflows();
+        if (exp.fault) {
+            if (stats_.fault_code == 0) fault_cycle = cycle;
+            stats_.fault_code = exp.fault_code;
+            if (!exp.tick) ++stats_.clocks_after_fault;
+        }
 
         if (in.reset) {
             current.reset();
@@ -290,6 +329,8 @@ bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
 
         if (stats_.iterations >= max_iterations) break;
         if (exhausted && !current && reset_left == 0 && model_.idle()) break;
+        // A fault halts the core until a reset: watch it stay halted, then stop.
+        if (exp.fault && reset_left == 0 && cycle - fault_cycle >= static_cast<std::uint64_t>(options_.clocks_after_fault)) break;
         if (cycle - last_progress > 200000) return fail("no progress for 200000 clocks (core stalled?)");
     }
     if (dut_.tracing()) dut_.flush_trace();

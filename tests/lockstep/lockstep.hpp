@@ -42,6 +42,7 @@ struct Job {
     std::uint64_t index = 0;  // running number since the start of the run
     std::uint32_t tag = 0;    // header tag (index mod 2^16)
     std::vector<std::uint32_t> image;
+    std::uint32_t rtl_header = 0;  // the header word the RTL gets (image[0] unless corrupted)
 };
 
 // Expected registered outputs of one edge.
@@ -52,6 +53,7 @@ struct Expected {
     std::uint32_t tag = 0;
     bool seg_last = false;
     bool fault = false;
+    int fault_code = 0;  // DECAS_FAULT_*
 };
 
 class InterfaceModel {
@@ -84,6 +86,7 @@ public:
     const Where& last_iteration() const { return last_; }
     bool idle() const { return !active_ && !pending_ && loading_.empty(); }
     std::uint64_t overflows() const { return overflows_; }
+    bool faulted() const { return out_.fault; }
 
 private:
     struct Active {
@@ -122,6 +125,7 @@ struct StimulusOptions {
     double idle_probability = 0.0;   // the loader pauses 1..64 clocks before an image
     std::uint64_t first_index = 0;   // running number (and tag, mod 2^16) of the first segment
     int fault_latency = 1;           // see InterfaceModel
+    int clocks_after_fault = 64;     // the run goes on this long after o_fault (the core stays halted)
     // Self-test of the checker: alters the first image sent to the RTL (not the model's).
     std::function<void(std::vector<std::uint32_t>&)> corrupt_first_image;
 };
@@ -133,6 +137,8 @@ struct LockstepStats {
     std::uint64_t cycles = 0;
     std::uint64_t resets = 0;
     std::uint64_t faults = 0;      // expected (and matched) paper-mode overflows
+    int fault_code = 0;            // o_fault_code of the last fault (matched), 0 if none
+    std::uint64_t clocks_after_fault = 0;  // compared clocks with o_fault high and no o_tick
 };
 
 // The next segment to load, or nothing when the source is exhausted.

@@ -65,6 +65,10 @@ protected:
         }
         return lock.stats();
     }
+    // The first of three random segments gets `value` in its header field [field_lsb, +field_bits):
+    // the core must take the image, not run it, raise o_fault with the reason and stay halted
+    // (no o_tick, no o_step: every clock is compared) for 2000 clocks.
+    LockstepStats run_with_bad_header(std::uint32_t field_lsb, std::uint32_t field_bits, std::uint32_t value);
     SegmentSource random(const SegmentOptions& options, std::uint64_t count) {
         return random_source(seed_for(name_) + 1, core(), options, count);
     }
@@ -196,8 +200,12 @@ TEST_P(Lock, PaperOverflowRaisesFault) {
     std::printf("overflowing segment: %s\n", describe_segment(*bad).c_str());
     SegmentOptions seg;
     std::vector<SegmentSpec> specs{random_segment(rng, core(), seg), *bad, random_segment(rng, core(), seg)};
-    const LockstepStats stats = run(list_source(std::move(specs)), StimulusOptions{});
+    StimulusOptions stim;
+    stim.clocks_after_fault = 2000;  // every clock compared: no o_tick, no o_step after the fault
+    const LockstepStats stats = run(list_source(std::move(specs)), stim);
     EXPECT_EQ(stats.faults, 1U) << "the model's overflow (and the matching o_fault) did not happen";
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_PAPER_OVERFLOW);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
 }
 
 TEST_P(Lock, PaperOverflowOfALargeCorrectionRaisesFault) {
@@ -219,6 +227,46 @@ TEST_P(Lock, PaperOverflowOfALargeCorrectionRaisesFault) {
     const SegmentSpec after = random_segment(rng, core(), SegmentOptions{});
     const LockstepStats stats = run(list_source({SegmentSpec{seg, 2}, after}), StimulusOptions{});
     EXPECT_EQ(stats.faults, 1U) << "the model's overflow (and the matching o_fault) did not happen";
+}
+
+LockstepStats Lock::run_with_bad_header(std::uint32_t field_lsb, std::uint32_t field_bits, std::uint32_t value) {
+    std::mt19937_64 rng(seed_for(name_) + 6);
+    SegmentOptions seg;
+    std::vector<SegmentSpec> specs;
+    for (int i = 0; i < 3; ++i) specs.push_back(random_segment(rng, core(), seg));
+    StimulusOptions stim;
+    stim.clocks_after_fault = 2000;
+    stim.corrupt_first_image = [=](std::vector<std::uint32_t>& image) {
+        const std::uint32_t mask = ((1U << field_bits) - 1) << field_lsb;
+        image[0] = (image[0] & ~mask) | ((value << field_lsb) & mask);
+    };
+    return run(list_source(std::move(specs)), stim, /*expect_iterations=*/false);
+}
+
+TEST_P(Lock, HeaderWithMZeroFaults) {
+    const LockstepStats stats = run_with_bad_header(DECAS_HDR_M_LSB, DECAS_HDR_M_BITS, 0);
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_BAD_M);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
+}
+
+TEST_P(Lock, HeaderWithMAboveMMaxFaults) {
+    const LockstepStats stats =
+        run_with_bad_header(DECAS_HDR_M_LSB, DECAS_HDR_M_BITS, static_cast<std::uint32_t>(core().m_max + 1));
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_BAD_M);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
+}
+
+TEST_P(Lock, HeaderWithDegreeAboveDegreeFaults) {
+    const int bad = core().degree < DECAS_MAX_DEGREE ? core().degree + 1 : 0;
+    const LockstepStats stats =
+        run_with_bad_header(DECAS_HDR_DEGREE_LSB, DECAS_HDR_DEGREE_BITS, static_cast<std::uint32_t>(bad));
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_BAD_DEGREE);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
+}
+
+TEST_P(Lock, HeaderWithDegreeZeroFaults) {
+    const LockstepStats stats = run_with_bad_header(DECAS_HDR_DEGREE_LSB, DECAS_HDR_DEGREE_BITS, 0);
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_BAD_DEGREE);
 }
 
 TEST_P(Lock, CheckerCatchesACorruptedImage) {

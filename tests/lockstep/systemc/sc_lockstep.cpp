@@ -141,7 +141,7 @@ SC_MODULE(Checker) {
     sc_in<bool> i_reset, i_ld_valid, i_ce;
     sc_in<uint32_t> i_ld_data;
     sc_in<bool> o_ld_ready, o_tick, o_seg_last, o_busy, o_pending, o_fault;
-    sc_in<uint32_t> o_step, o_dir, o_tag;
+    sc_in<uint32_t> o_step, o_dir, o_tag, o_fault_code;
     ModelCore* model = nullptr;
     Loader* loader = nullptr;
     std::string name_;
@@ -167,6 +167,7 @@ SC_MODULE(Checker) {
         out.busy = o_busy.read();
         out.pending = o_pending.read();
         out.fault = o_fault.read();
+        out.fault_code = static_cast<int>(o_fault_code.read());
         const decas::tb::Expected& exp = model->model.expected();
         int count = 0;
         std::string error = decas::tb::check_after_edge(axes, exp, out, &count);
@@ -197,7 +198,7 @@ struct Bench {
     sc_signal<bool> i_reset{"i_reset", true}, i_ld_valid{"i_ld_valid", false}, i_ce{"i_ce", false};
     sc_signal<uint32_t> i_ld_data{"i_ld_data", 0};
     sc_signal<bool> o_ld_ready, o_tick, o_seg_last, o_busy, o_pending, o_fault;
-    sc_signal<uint32_t> o_step, o_dir, o_tag;
+    sc_signal<uint32_t> o_step, o_dir, o_tag, o_fault_code;
     V dut;
     ModelCore model;
     Loader loader;
@@ -223,6 +224,7 @@ struct Bench {
         dut.o_busy(o_busy);
         dut.o_pending(o_pending);
         dut.o_fault(o_fault);
+        dut.o_fault_code(o_fault_code);
 
         model.clk(clk);
         model.i_reset(i_reset);
@@ -255,6 +257,7 @@ struct Bench {
         checker.o_busy(o_busy);
         checker.o_pending(o_pending);
         checker.o_fault(o_fault);
+        checker.o_fault_code(o_fault_code);
         checker.o_step(o_step);
         checker.o_dir(o_dir);
         checker.o_tag(o_tag);

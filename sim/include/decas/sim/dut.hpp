@@ -51,6 +51,7 @@ struct DutOutputs {
     bool busy = false;
     bool pending = false;
     bool fault = false;
+    int fault_code = 0;  // DECAS_FAULT_* (decas::FaultCode)
 };
 
 class Dut {

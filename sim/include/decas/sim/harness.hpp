@@ -83,6 +83,7 @@ public:
         out.busy = top_->o_busy != 0;
         out.pending = top_->o_pending != 0;
         out.fault = top_->o_fault != 0;
+        out.fault_code = static_cast<int>(top_->o_fault_code);
         return out;
     }
 

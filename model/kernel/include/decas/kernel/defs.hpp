@@ -3,6 +3,8 @@
 
 #include <cstdint>
 
+#include <string>
+
 #include "decas/kernel/defs_generated.hpp"
 
 namespace decas {
@@ -17,6 +19,23 @@ constexpr int kLoadWordBits = DECAS_LOAD_WORD_BITS;
 // The segment tag the core reports on o_tag: the header's tag field, DECAS_HDR_TAG_BITS wide.
 constexpr int kTagBits = DECAS_HDR_TAG_BITS;
 constexpr std::uint32_t kTagMask = (std::uint32_t{1} << kTagBits) - 1;
+// Reasons on the core's o_fault_code (0: no fault).
+enum class FaultCode : int {
+    None = DECAS_FAULT_NONE,
+    PaperOverflow = DECAS_FAULT_PAPER_OVERFLOW,
+    BadM = DECAS_FAULT_BAD_M,
+    BadDegree = DECAS_FAULT_BAD_DEGREE,
+};
+// "paper-mode integrand overflow", "m outside 1 .. M_MAX", ...; "unknown fault code N" otherwise.
+inline std::string fault_code_name(int code) {
+    switch (code) {
+        case DECAS_FAULT_NONE: return "no fault";
+        case DECAS_FAULT_PAPER_OVERFLOW: return "paper-mode integrand overflow";
+        case DECAS_FAULT_BAD_M: return "image header m outside 1 .. M_MAX";
+        case DECAS_FAULT_BAD_DEGREE: return "image header degree outside 1 .. DEGREE";
+        default: return "unknown fault code " + std::to_string(code);
+    }
+}
 
 enum class Mode { Exact = DECAS_MODE_EXACT, Paper = DECAS_MODE_PAPER };
 
