@@ -189,8 +189,9 @@ std::string check_after_edge(int axes, const Expected& exp, const DutOutputs& ou
         return "o_fault_code: expected " + std::to_string(exp.fault_code) + " (" + fault_code_name(exp.fault_code) +
                "), actual " + std::to_string(out.fault_code) + " (" + fault_code_name(out.fault_code) + ")";
     }
+    // o_tag holds the tag of the last o_tick (0 after reset): compared every clock.
+    if (out.tag != exp.tag) return "o_tag: expected " + std::to_string(exp.tag) + ", actual " + std::to_string(out.tag);
     if (exp.tick) {
-        if (out.tag != exp.tag) return "o_tag: expected " + std::to_string(exp.tag) + ", actual " + std::to_string(out.tag);
         if (out.seg_last != exp.seg_last) {
             return std::string("o_seg_last: expected ") + bit(exp.seg_last) + ", actual " + bit(out.seg_last);
         }

@@ -7,7 +7,7 @@
 // segment is active. Lockstep drives a Dut and an InterfaceModel with the same random stimulus
 // (i_ce gaps, i_ld_valid gaps, resets) and compares every output at every edge: o_tick, the
 // signed step of every axis (o_step/o_dir -> -1/0/+1; axes beyond the segment's must not
-// step), o_tag and o_seg_last with o_tick, o_fault, and before every edge o_ld_ready, o_busy
+// step), o_tag (held between ticks), o_seg_last, o_fault, o_fault_code, and before every edge o_ld_ready, o_busy
 // and o_pending.
 #pragma once
 
