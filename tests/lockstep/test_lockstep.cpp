@@ -175,6 +175,23 @@ TEST_P(Lock, LongLegsAtMMax) {
     run(random(seg, 1), StimulusOptions{});
 }
 
+TEST_P(Lock, FullSpeedLinesAtMMax) {
+    // A line of 2^M_MAX BLU at m = M_MAX steps every iteration: D_1 = +-2^s exactly, the corner
+    // where bit s and the sign bit of D_1 differ (positive) or agree (negative). Even axes go
+    // up, odd axes down; then the reverse.
+    const std::int64_t leg = std::int64_t{1} << core().m_max;
+    std::vector<SegmentSpec> specs;
+    for (const std::int64_t sign : {1, -1}) {
+        Segment line;
+        line.points = {Point(static_cast<std::size_t>(core().axes), 0), Point(static_cast<std::size_t>(core().axes), 0)};
+        for (int a = 0; a < core().axes; ++a) line.points[1][static_cast<std::size_t>(a)] = (a % 2 == 0 ? sign : -sign) * leg;
+        ASSERT_TRUE(m_is_valid(line, core().mode, core().m_max)) << m_problem(line, core().mode, core().m_max);
+        specs.push_back(SegmentSpec{line, core().m_max});
+    }
+    const LockstepStats stats = run(list_source(std::move(specs)), StimulusOptions{});
+    EXPECT_EQ(stats.steps, 2U * static_cast<std::uint64_t>(core().axes) * static_cast<std::uint64_t>(leg));
+}
+
 TEST_P(Lock, DegenerateSegments) {
     SegmentOptions seg;
     seg.kind = SegmentKind::Degenerate;
