@@ -32,7 +32,8 @@ endif()
 
 # Parameter sets DEGREE:AXES:M_MAX linted in both modes.
 # 5:1:2, 8:2:3, 15:1:1: paper corrections 2r >= 2^M_MAX (a wider integrand register).
-set(DECAS_LINT_SETS 1:2:20 3:3:20 5:2:20 7:3:20 3:6:20 1:1:1 15:6:30 5:1:2 8:2:3 15:1:1)
+# 3:4:20, 2:5:20: AXES 4 and 5; 9:2:20, 11:1:16: degrees above 7.
+set(DECAS_LINT_SETS 1:2:20 3:3:20 5:2:20 7:3:20 3:6:20 1:1:1 15:6:30 5:1:2 8:2:3 15:1:1 3:4:20 2:5:20 9:2:20 11:1:16)
 
 if(DECAS_WITH_VERILATOR)
   find_program(DECAS_VERILATOR verilator)
