@@ -65,6 +65,10 @@ protected:
         }
         return lock.stats();
     }
+    // The first of three random segments gets `value` in its header field [field_lsb, +field_bits):
+    // the core must take the image, not run it, raise o_fault with the reason and stay halted
+    // (no o_tick, no o_step: every clock is compared) for 2000 clocks.
+    LockstepStats run_with_bad_header(std::uint32_t field_lsb, std::uint32_t field_bits, std::uint32_t value);
     SegmentSource random(const SegmentOptions& options, std::uint64_t count) {
         return random_source(seed_for(name_) + 1, core(), options, count);
     }
@@ -171,6 +175,23 @@ TEST_P(Lock, LongLegsAtMMax) {
     run(random(seg, 1), StimulusOptions{});
 }
 
+TEST_P(Lock, FullSpeedLinesAtMMax) {
+    // A line of 2^M_MAX BLU at m = M_MAX steps every iteration: D_1 = +-2^s exactly, the corner
+    // where bit s and the sign bit of D_1 differ (positive) or agree (negative). Even axes go
+    // up, odd axes down; then the reverse.
+    const std::int64_t leg = std::int64_t{1} << core().m_max;
+    std::vector<SegmentSpec> specs;
+    for (const std::int64_t sign : {1, -1}) {
+        Segment line;
+        line.points = {Point(static_cast<std::size_t>(core().axes), 0), Point(static_cast<std::size_t>(core().axes), 0)};
+        for (int a = 0; a < core().axes; ++a) line.points[1][static_cast<std::size_t>(a)] = (a % 2 == 0 ? sign : -sign) * leg;
+        ASSERT_TRUE(m_is_valid(line, core().mode, core().m_max)) << m_problem(line, core().mode, core().m_max);
+        specs.push_back(SegmentSpec{line, core().m_max});
+    }
+    const LockstepStats stats = run(list_source(std::move(specs)), StimulusOptions{});
+    EXPECT_EQ(stats.steps, 2U * static_cast<std::uint64_t>(core().axes) * static_cast<std::uint64_t>(leg));
+}
+
 TEST_P(Lock, DegenerateSegments) {
     SegmentOptions seg;
     seg.kind = SegmentKind::Degenerate;
@@ -196,8 +217,73 @@ TEST_P(Lock, PaperOverflowRaisesFault) {
     std::printf("overflowing segment: %s\n", describe_segment(*bad).c_str());
     SegmentOptions seg;
     std::vector<SegmentSpec> specs{random_segment(rng, core(), seg), *bad, random_segment(rng, core(), seg)};
-    const LockstepStats stats = run(list_source(std::move(specs)), StimulusOptions{});
+    StimulusOptions stim;
+    stim.clocks_after_fault = 2000;  // every clock compared: no o_tick, no o_step after the fault
+    const LockstepStats stats = run(list_source(std::move(specs)), stim);
     EXPECT_EQ(stats.faults, 1U) << "the model's overflow (and the matching o_fault) did not happen";
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_PAPER_OVERFLOW);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
+}
+
+TEST_P(Lock, PaperOverflowOfALargeCorrectionRaisesFault) {
+    // Degree 4 at m = 2: the level-4 integrand reaches 12 > 2^2. On a core with M_MAX = 2 the
+    // corrections 2r = 8 exceed the M_MAX+2-bit integrand's range; the update must not wrap
+    // (it used to give -4 and no fault).
+    if (core().mode != Mode::Paper) GTEST_SKIP() << "exact mode never overflows";
+    if (core().degree < 4 || core().m_max < 2) GTEST_SKIP() << "needs DEGREE >= 4 and M_MAX >= 2";
+    Segment seg;
+    for (const std::int64_t c : {0, -1, -2, -1, -2}) {
+        Point p(static_cast<std::size_t>(core().axes), 0);
+        p[0] = c;
+        seg.points.push_back(p);
+    }
+    ASSERT_FALSE(m_is_valid(seg, Mode::Paper, 2)) << "the segment must overflow at m = 2";
+    ASSERT_EQ(velocity_m(seg), 2);
+    // A segment after it keeps the bench running until o_fault has risen.
+    std::mt19937_64 rng(seed_for(name_) + 5);
+    const SegmentSpec after = random_segment(rng, core(), SegmentOptions{});
+    const LockstepStats stats = run(list_source({SegmentSpec{seg, 2}, after}), StimulusOptions{});
+    EXPECT_EQ(stats.faults, 1U) << "the model's overflow (and the matching o_fault) did not happen";
+}
+
+LockstepStats Lock::run_with_bad_header(std::uint32_t field_lsb, std::uint32_t field_bits, std::uint32_t value) {
+    std::mt19937_64 rng(seed_for(name_) + 6);
+    SegmentOptions seg;
+    std::vector<SegmentSpec> specs;
+    for (int i = 0; i < 3; ++i) specs.push_back(random_segment(rng, core(), seg));
+    StimulusOptions stim;
+    stim.clocks_after_fault = 2000;
+    stim.corrupt_first_image = [=](std::vector<std::uint32_t>& image) {
+        const std::uint32_t mask = ((1U << field_bits) - 1) << field_lsb;
+        image[0] = (image[0] & ~mask) | ((value << field_lsb) & mask);
+    };
+    return run(list_source(std::move(specs)), stim, /*expect_iterations=*/false);
+}
+
+TEST_P(Lock, HeaderWithMZeroFaults) {
+    const LockstepStats stats = run_with_bad_header(DECAS_HDR_M_LSB, DECAS_HDR_M_BITS, 0);
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_BAD_M);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
+}
+
+TEST_P(Lock, HeaderWithMAboveMMaxFaults) {
+    const LockstepStats stats =
+        run_with_bad_header(DECAS_HDR_M_LSB, DECAS_HDR_M_BITS, static_cast<std::uint32_t>(core().m_max + 1));
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_BAD_M);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
+}
+
+TEST_P(Lock, HeaderWithDegreeAboveDegreeFaults) {
+    const int bad = core().degree < DECAS_MAX_DEGREE ? core().degree + 1 : 0;
+    const LockstepStats stats =
+        run_with_bad_header(DECAS_HDR_DEGREE_LSB, DECAS_HDR_DEGREE_BITS, static_cast<std::uint32_t>(bad));
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_BAD_DEGREE);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
+}
+
+TEST_P(Lock, HeaderWithDegreeZeroFaults) {
+    const LockstepStats stats = run_with_bad_header(DECAS_HDR_DEGREE_LSB, DECAS_HDR_DEGREE_BITS, 0);
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_BAD_DEGREE);
 }
 
 TEST_P(Lock, CheckerCatchesACorruptedImage) {
@@ -207,6 +293,7 @@ TEST_P(Lock, CheckerCatchesACorruptedImage) {
     line.points = {Point(static_cast<std::size_t>(core().axes), 0), Point(static_cast<std::size_t>(core().axes), 0)};
     line.points[1][0] = 100;
     const int m = 7;
+    if (core().m_max < m) GTEST_SKIP() << "the line needs m = " << m;
     const CoreConfig config = to_config(core());
     StimulusOptions stim;
     stim.corrupt_first_image = [&](std::vector<std::uint32_t>& image) {
