@@ -32,6 +32,7 @@ module decas_core #(
     input  wire              i_ld_valid,   // segment image word stream (docs/algorithm.md section 6)
     output wire              o_ld_ready,   // high while the shadow buffer can take words (= no complete image pending)
     input  wire [`DECAS_LOAD_WORD_BITS-1:0] i_ld_data,  // one word of the image
+    input  wire              i_ld_last,    // with i_ld_data: the last word of its image (framing)
     input  wire              i_ce,         // one iteration per clock with i_ce high, while a segment is active
     output reg               o_tick,       // registered: an iteration was performed at the last clock edge
     output reg  [AXES-1:0]   o_step,       // registered, with o_tick: axis stepped in that iteration (0 when o_tick is 0)
@@ -41,7 +42,8 @@ module decas_core #(
     output wire              o_busy,       // a segment is active (iterating on i_ce)
     output wire              o_pending,    // a complete next image waits in the shadow buffer
     output reg               o_fault,      // sticky: a fault stopped the core (o_fault_code says why); cleared only by i_reset
-    output reg  [`DECAS_FAULT_CODE_BITS-1:0] o_fault_code  // DECAS_FAULT_*: paper overflow, bad m, bad degree
+    output reg  [`DECAS_FAULT_CODE_BITS-1:0] o_fault_code, // DECAS_FAULT_*: paper overflow, bad m, bad degree, velocity
+    output reg  [`DECAS_LD_ERROR_COUNT_BITS-1:0] o_ld_errors // rejected load frames (saturating); cleared only by i_reset
 );
     // ---------------------------------------------------------------- derived sizes
     localparam integer WB = `DECAS_LOAD_WORD_BITS;
@@ -94,9 +96,11 @@ module decas_core #(
     // ---------------------------------------------------------------- shadow buffer
 `ifdef FORMAL
     wire [$clog2(WORDS_PER_SEGMENT)-1:0] f_ld_count;  // words of the image being loaded (formal)
+    wire                                 f_ld_skip;   // the rest of a rejected frame is skipped (formal)
 `endif
     wire                       activate;
     wire                       pending;
+    wire                       ld_error;   // a load frame was rejected at the last edge
     /* verilator lint_off UNUSEDSIGNAL */ // header spare bits and the words' bits above each register width are ignored
     wire [WB*WORDS_PER_SEGMENT-1:0] image;
     /* verilator lint_on UNUSEDSIGNAL */
@@ -107,12 +111,15 @@ module decas_core #(
         .i_valid  (i_ld_valid),
         .o_ready  (o_ld_ready),
         .i_data   (i_ld_data),
+        .i_last   (i_ld_last),
         .i_take   (activate),
         .o_pending(pending),
-        .o_image  (image)
+        .o_image  (image),
+        .o_error  (ld_error)
 `ifdef FORMAL
         ,
-        .f_count  (f_ld_count)
+        .f_count  (f_ld_count),
+        .f_skip   (f_ld_skip)
 `endif
     );
     assign o_pending = pending;
@@ -162,7 +169,8 @@ module decas_core #(
     // A fault stops the core: no iteration and no activation from the clock it is known (the
     // paper overflow check is registered in the axes, so `over` already stops the next one).
     wire [AXES-1:0] over;
-    wire halted  = o_fault | (|over);
+    wire            vel_bad;    // exact mode: an axis's D_1 breaks the velocity rule
+    wire halted  = o_fault | (|over) | vel_bad;
     wire last    = r_cnt[M_MAX];
     wire iterate = r_active & i_ce & ~halted;
     assign activate = pending & (~r_active | (iterate & last)) & ~halted;
@@ -172,10 +180,12 @@ module decas_core #(
     localparam [31:0] FAULT_PAPER_32 = `DECAS_FAULT_PAPER_OVERFLOW;
     localparam [31:0] FAULT_M_32     = `DECAS_FAULT_BAD_M;
     localparam [31:0] FAULT_DEG_32   = `DECAS_FAULT_BAD_DEGREE;
+    localparam [31:0] FAULT_VEL_32   = `DECAS_FAULT_VELOCITY;
     localparam [FB-1:0] FAULT_NONE  = FAULT_NONE_32[FB-1:0];
     localparam [FB-1:0] FAULT_PAPER = FAULT_PAPER_32[FB-1:0];
     localparam [FB-1:0] FAULT_M     = FAULT_M_32[FB-1:0];
     localparam [FB-1:0] FAULT_DEG   = FAULT_DEG_32[FB-1:0];
+    localparam [FB-1:0] FAULT_VEL   = FAULT_VEL_32[FB-1:0];
     // Header rules checked at activation: a bad image is taken but not run.
     wire bad_m   = (hdr_m32 < `DECAS_MIN_M) || (hdr_m32 > M_MAX);
     wire bad_deg = (hdr_deg32 < 1) || (hdr_deg32 > DEGREE);
@@ -233,7 +243,33 @@ module decas_core #(
                     .o_over      (over[a])
                 );
             end
+            assign vel_bad = 1'b0;  // paper mode has its own check (the integrand overflow)
         end else begin : g_exact
+            // Per-segment constants of the velocity check (s = DEGREE*m), decoded from the
+            // header like the one-hot m: bit i of the mask is set for i >= s, the unit is 2^s.
+            reg  [DIFF_WIDTH-2:0] r_hi_mask;
+            reg  [DIFF_WIDTH-1:0] r_unit;
+            wire [DIFF_WIDTH-2:0] new_hi_mask;
+            wire [DIFF_WIDTH-1:0] new_unit;
+            for (i = 0; i < DIFF_WIDTH; i = i + 1) begin : g_vdec
+                if (i < DIFF_WIDTH - 1) begin : g_mask
+                    assign new_hi_mask[i] = (hdr_m32 <= i / DEGREE);
+                end
+                assign new_unit[i] = (i % DEGREE == 0) && (hdr_m32 == i / DEGREE);
+            end
+            always @(posedge i_clk) begin
+                if (i_reset) begin
+                    r_hi_mask <= {(DIFF_WIDTH-1){1'b0}};
+                    r_unit    <= {DIFF_WIDTH{1'b0}};
+                end else if (activate) begin
+                    r_hi_mask <= new_hi_mask;
+                    r_unit    <= new_unit;
+                end
+            end
+            wire [AXES-1:0] axis_vel_bad;
+            // Checked while a segment is active, before each iteration: the iteration that
+            // would lose steps is not performed (halted), and the fault says why.
+            assign vel_bad = r_active & (|axis_vel_bad);
             for (a = 0; a < AXES; a = a + 1) begin : g_axis
                 wire [X_WIDTH+DEGREE*DIFF_WIDTH-1:0] init;
                 assign init[X_WIDTH-1:0] = image[WB * (1 + (a*(DEGREE+1)) * WORDS_PER_DIFF) +: X_WIDTH];
@@ -248,8 +284,11 @@ module decas_core #(
                     .i_iter    (iterate),
                     .i_init    (init),
                     .i_m_onehot(r_m_onehot),
+                    .i_hi_mask (r_hi_mask),
+                    .i_unit    (r_unit),
                     .o_step    (step[a]),
-                    .o_dir     (dir[a])
+                    .o_dir     (dir[a]),
+                    .o_vel_bad (axis_vel_bad[a])
                 );
                 assign over[a] = 1'b0;
             end
@@ -270,7 +309,9 @@ module decas_core #(
             o_seg_last <= 1'b0;
             o_fault    <= 1'b0;
             o_fault_code <= FAULT_NONE;
+            o_ld_errors  <= {`DECAS_LD_ERROR_COUNT_BITS{1'b0}};
         end else begin
+            if (ld_error && ~&o_ld_errors) o_ld_errors <= o_ld_errors + 1'b1;
             o_tick     <= iterate;
             o_step     <= iterate ? step : {AXES{1'b0}};
             o_dir      <= iterate ? (dir & step) : {AXES{1'b0}};
@@ -288,6 +329,9 @@ module decas_core #(
                 end else if (activate & bad_deg) begin
                     o_fault      <= 1'b1;
                     o_fault_code <= FAULT_DEG;
+                end else if (vel_bad) begin
+                    o_fault      <= 1'b1;
+                    o_fault_code <= FAULT_VEL;
                 end
             end
         end
@@ -326,7 +370,11 @@ module decas_core #(
         assert((o_dir & ~o_step) == {AXES{1'b0}});   // o_dir only with the matching o_step
         if (!o_tick) assert(o_step == {AXES{1'b0}}); // no step without a tick
         if (o_seg_last) assert(o_tick);              // o_seg_last only with o_tick
-        if (MODE == `DECAS_MODE_EXACT) assert(!o_fault);
+        // the fault code says why exactly when there is a fault; exact mode knows one reason
+        // besides the header rules (the velocity check), paper mode one more (the overflow)
+        assert(o_fault == (o_fault_code != FAULT_NONE));
+        if (MODE == `DECAS_MODE_EXACT) assert(o_fault_code != FAULT_PAPER);
+        if (MODE == `DECAS_MODE_PAPER) assert(o_fault_code != FAULT_VEL);
         assert(o_busy == r_active);
         assert(!activate || pending);
         if (activate && r_active) assert(iterate && last);  // activation while busy: last edge only
@@ -487,20 +535,46 @@ module decas_core #(
     end
 `endif
 
-`ifdef DECAS_FORMAL_FAULT_SAFE
-    // Disabled: the current RTL keeps stepping after a paper-mode fault (docs/rtl.md: the
-    // outputs are meaningless until reset). The fix that stops the steps after a fault enables
-    // this property (scripts/formal job core_paper_fault_safe).
+    // ---- faults: the outputs that drive motors are safe (any image, any header)
+    // From the clock after o_fault rises: no iteration, no activation, no step, until i_reset.
+    always @(*) if (f_past_valid && o_fault) assert(!iterate && !activate);
     always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && $past(o_fault))
-        assert(o_step == {AXES{1'b0}});
-`endif
+        assert(!o_tick && o_step == {AXES{1'b0}} && o_dir == {AXES{1'b0}} && !o_seg_last);
+    // The code is the first fault's and never changes until reset.
+    always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && $past(o_fault))
+        assert(o_fault_code == $past(o_fault_code));
+    // The rejected-frame count only counts up (saturating), and only after a rejected frame.
+    always @(posedge i_clk) if (f_past_valid && !$past(i_reset)) begin
+        if ($past(ld_error) && $past(~&o_ld_errors)) assert(o_ld_errors == $past(o_ld_errors) + 1'b1);
+        else assert(o_ld_errors == $past(o_ld_errors));
+    end
+    generate
+        if (MODE == `DECAS_MODE_EXACT) begin : g_formal_velocity
+            // The velocity check's constants belong to the active segment's m (the axes prove
+            // that o_vel_bad is then exactly |D_1| > 2^s).
+            always @(*) if (f_past_valid && r_active)
+                assert(g_exact.r_unit == ({{(DIFF_WIDTH-1){1'b0}}, 1'b1} << (DEGREE * f_m))
+                       && g_exact.r_hi_mask == ~(g_exact.r_unit[DIFF_WIDTH-2:0] - 1'b1));
+            // An iteration is never performed while an axis breaks the velocity rule.
+            always @(*) if (f_past_valid) assert(!(iterate && (|g_exact.axis_vel_bad)));
+        end
+    endgenerate
 
     // ---- covers
     always @(*) if (f_past_valid && !i_reset) begin
         cover(o_seg_last);                                  // a segment ends
         cover(activate && r_active);                        // next image activated on a last edge
         if (MODE == `DECAS_MODE_PAPER) cover(o_fault);      // a paper-mode fault
+        cover(o_ld_errors != 0);                            // a rejected load frame
     end
+`ifndef DECAS_FORMAL_CORE_LANDING
+    // a velocity fault (exact mode; the landing harness sends only images that obey the rule)
+    generate
+        if (MODE == `DECAS_MODE_EXACT) begin : g_cover_velocity
+            always @(*) if (f_past_valid && !i_reset) cover(o_fault_code == FAULT_VEL);
+        end
+    endgenerate
+`endif
     // back to back, zero idle clocks: the next image must load during the 2^m iterations, so
     // this needs 2^M_MAX > WORDS_PER_SEGMENT (not the case for every small formal configuration)
     generate

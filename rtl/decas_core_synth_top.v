@@ -7,11 +7,15 @@
 //     significant bit of each load word (DECAS_LOAD_WORD_BITS = 32 bits) first; every 32 bits
 //     form one word offered to the core. The host must wait for o_ld_ready high before the first bit of a word and may send
 //     a word only while o_ld_ready is high (one word of slack is held in the wrapper).
+//     i_ld_last (synchronised like i_ld_sdi, sampled with a word's last bit) is high while the
+//     host sends the last word of an image: the core's load framing (docs/rtl.md). The wrapper
+//     shows a rejected frame on the fault LED (o_ld_errors has no pins of its own here).
 //   * iteration enable: i_ce_pin (synchronised), gated by a divider: one iteration every
 //     CE_DIV clocks while i_ce_pin is high (CE_DIV = 1: every clock).
 //   * outputs: the core's registered step/dir per axis, tick, last-of-segment, pending,
 //     ready; the tag (DECAS_HDR_TAG_BITS = 16 bits) reduced to its parity (keeps the tag logic in the netlist);
-//     busy and fault on the two board LEDs (active low, as on the iCEBreaker).
+//     busy and fault (a core fault or a rejected load frame) on the two board LEDs (active
+//     low, as on the iCEBreaker).
 //   * reset: i_btn_n (active-low button), synchronised, drives the core's i_reset.
 //   * i_uart_rx / o_uart_tx: the host link pins of a motion card, reserved (not used yet;
 //     o_uart_tx idles high).
@@ -31,6 +35,7 @@ module decas_core_synth_top #(
     input  wire            i_btn_n,       // reset button, active low
     input  wire            i_ld_sdi,      // load stream: serial data
     input  wire            i_ld_sclk,     // load stream: bit clock (sampled)
+    input  wire            i_ld_last,     // load stream: high during the last word of an image
     input  wire            i_ce_pin,      // run (iterate) while high
     input  wire            i_uart_rx,     // reserved host link
     output wire            o_uart_tx,     // reserved host link (idle high)
@@ -42,7 +47,7 @@ module decas_core_synth_top #(
     output wire            o_ld_ready,
     output wire            o_tag_parity,
     output wire            o_led_busy_n,  // LED on while a segment is active
-    output wire            o_led_fault_n  // LED on after a paper-mode integrand overflow
+    output wire            o_led_fault_n  // LED on after a core fault or a rejected load frame
 );
     generate
         if (CE_DIV < 1 || CE_DIV > 65536) begin : g_bad_ce_div
@@ -69,11 +74,13 @@ module decas_core_synth_top #(
     reg [1:0] r_btn_sync  = 2'b00;
     reg [2:0] r_sclk_sync = 3'b000;
     reg [1:0] r_sdi_sync  = 2'b00;
+    reg [1:0] r_last_sync = 2'b00;
     reg [1:0] r_ce_sync   = 2'b00;
     always @(posedge i_clk) begin
         r_btn_sync  <= {r_btn_sync[0], i_btn_n};
         r_sclk_sync <= {r_sclk_sync[1:0], i_ld_sclk};
         r_sdi_sync  <= {r_sdi_sync[0], i_ld_sdi};
+        r_last_sync <= {r_last_sync[0], i_ld_last};
         r_ce_sync   <= {r_ce_sync[0], i_ce_pin};
     end
     wire reset = ~r_btn_sync[1];
@@ -83,6 +90,7 @@ module decas_core_synth_top #(
     reg  [WB-2:0] r_shift;  // bits 0 .. WB-2 of the word being received
     reg  [BW-1:0] r_bits;   // bits of the word received so far (mod WB)
     reg  [WB-1:0] r_word;
+    reg         r_word_last;
     reg         r_word_valid;
     wire        core_ready;
     always @(posedge i_clk) begin
@@ -90,6 +98,7 @@ module decas_core_synth_top #(
             r_shift      <= {(WB-1){1'b0}};
             r_bits       <= {BW{1'b0}};
             r_word       <= {WB{1'b0}};
+            r_word_last  <= 1'b0;
             r_word_valid <= 1'b0;
         end else begin
             if (r_word_valid && core_ready) r_word_valid <= 1'b0;
@@ -98,6 +107,7 @@ module decas_core_synth_top #(
                 r_bits  <= r_bits + 1'b1;
                 if (r_bits == LAST_BIT) begin
                     r_word       <= {r_sdi_sync[1], r_shift};
+                    r_word_last  <= r_last_sync[1];
                     r_word_valid <= 1'b1;
                 end
             end
@@ -126,6 +136,7 @@ module decas_core_synth_top #(
     /* verilator lint_off UNUSEDSIGNAL */ // the fault reason has no pin on this board (the LED shows o_fault)
     wire [`DECAS_FAULT_CODE_BITS-1:0] fault_code;
     /* verilator lint_on UNUSEDSIGNAL */
+    wire [`DECAS_LD_ERROR_COUNT_BITS-1:0] ld_errors;
     /* verilator lint_off UNUSEDSIGNAL */ // reserved host link, not used by this wrapper yet
     wire        unused_uart_rx = i_uart_rx;
     /* verilator lint_on UNUSEDSIGNAL */
@@ -136,6 +147,7 @@ module decas_core_synth_top #(
         .i_ld_valid(r_word_valid),
         .o_ld_ready(core_ready),
         .i_ld_data (r_word),
+        .i_ld_last (r_word_last),
         .i_ce      (ce),
         .o_tick    (o_tick),
         .o_step    (o_step),
@@ -145,13 +157,14 @@ module decas_core_synth_top #(
         .o_busy    (busy),
         .o_pending (o_pending),
         .o_fault   (fault),
-        .o_fault_code(fault_code)
+        .o_fault_code(fault_code),
+        .o_ld_errors (ld_errors)
     );
 
     assign o_ld_ready    = core_ready & ~r_word_valid;
     assign o_tag_parity  = ^tag;
     assign o_led_busy_n  = ~busy;
-    assign o_led_fault_n = ~fault;
+    assign o_led_fault_n = ~(fault | (|ld_errors));
     assign o_uart_tx     = 1'b1;
 endmodule
 

@@ -43,5 +43,11 @@
 `define DECAS_FAULT_BAD_M 2
 // an image header with a degree outside 1 .. DEGREE
 `define DECAS_FAULT_BAD_DEGREE 3
+// exact mode: an axis's D_1 register outside [-2^s, 2^s] (the velocity rule broken: the
+// iteration would move the axis by more than one step); the iteration is not performed
+`define DECAS_FAULT_VELOCITY 4
+
+// Width of the core's saturating count of rejected load frames (o_ld_errors).
+`define DECAS_LD_ERROR_COUNT_BITS 8
 
 `endif

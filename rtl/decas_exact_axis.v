@@ -6,6 +6,10 @@
 // The step of the iteration is X[s] xor X'[s], s = N*m, selected by the one-hot i_m_onehot
 // (bit m set); the direction is the sign of the old D_1 (1 = negative). o_step/o_dir are
 // combinational from the registers: the core registers them at the iteration's edge.
+// o_vel_bad says that D_1, read as a signed DW-bit number, is outside [-2^s, 2^s] (the velocity
+// rule of docs/algorithm.md 4.3 broken by the image): the next iteration could move the axis by
+// more than one step, which bit s alone would not see. It uses two per-segment constants of the
+// core, i_hi_mask (bits s .. DW-2 set) and i_unit (2^s), so no shifter is needed here.
 //
 // Parameters (the core derives the widths, docs/algorithm.md section 4.5):
 //   N       scale degree (the core's DEGREE), number of difference registers D_1 .. D_N
@@ -26,8 +30,11 @@ module decas_exact_axis #(
     input  wire                  i_iter,      // perform one iteration (ignored when i_load)
     input  wire [XW+N*DW-1:0]    i_init,      // X at [XW-1:0], D_t at [XW+(t-1)*DW +: DW]
     input  wire [M_MAX:0]        i_m_onehot,  // bit m set: m of the active segment
+    input  wire [DW-2:0]         i_hi_mask,   // bits s .. DW-2 set (s = N*m of the active segment)
+    input  wire [DW-1:0]         i_unit,      // 2^s
     output wire                  o_step,      // this iteration steps the axis
-    output wire                  o_dir        // 1 = negative direction (only meaningful with o_step)
+    output wire                  o_dir,       // 1 = negative direction (only meaningful with o_step)
+    output wire                  o_vel_bad    // D_1 outside [-2^s, 2^s] (combinational)
 );
     generate
         if (XW != N * M_MAX + 1 || DW != N * M_MAX + 2) begin : g_bad_widths
@@ -71,6 +78,13 @@ module decas_exact_axis #(
     );
     assign o_dir = r_d[1][DW-1];
 
+    // D_1 in [-2^s, 2^s - 1] <=> bits s .. DW-1 all equal (a sign extension): no two adjacent
+    // bits at or above s differ. D_1 = 2^s (a full-speed move up) is the one value above.
+    wire [DW-2:0] d1_bit_change = r_d[1][DW-1:1] ^ r_d[1][DW-2:0];  // bit i: D_1[i+1] != D_1[i]
+    wire d1_sign_extended = ~|(d1_bit_change & i_hi_mask);
+    wire d1_is_unit       = (r_d[1] == i_unit);
+    assign o_vel_bad = ~(d1_sign_extended | d1_is_unit);
+
 `ifdef FORMAL
     // ------------------------------------------------------------------------------------------
     // Formal properties (docs/formal.md). DECAS_FORMAL_EXACT_AXIS: this axis is the top under
@@ -91,6 +105,20 @@ module decas_exact_axis #(
     always @(*) if (f_past_valid) `DECAS_XA_ASSUME($onehot0(i_m_onehot));
     always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && !$past(i_load))
         `DECAS_XA_ASSUME(i_m_onehot == $past(i_m_onehot));
+
+    // The velocity check is |D_1| > 2^s of the register as held, whatever its value, when the
+    // per-segment constants match i_m_onehot (the core asserts that they do).
+    reg [DW-1:0] f_unit_of_m;
+    integer f_k;
+    always @(*) begin
+        f_unit_of_m = {DW{1'b0}};
+        for (f_k = 1; f_k <= M_MAX; f_k = f_k + 1)
+            if (i_m_onehot[f_k]) f_unit_of_m = {{(DW-1){1'b0}}, 1'b1} << (N * f_k);
+    end
+    wire f_constants_match = (|i_m_onehot[M_MAX:1]) && i_unit == f_unit_of_m
+                             && i_hi_mask == ~(f_unit_of_m[DW-2:0] - 1'b1);
+    always @(*) if (f_past_valid && f_constants_match)
+        assert(o_vel_bad == ($signed(r_d[1]) > $signed(f_unit_of_m) || $signed(r_d[1]) < -$signed(f_unit_of_m)));
 
 `ifdef DECAS_FORMAL_EXACT_AXIS
     generate
@@ -196,9 +224,13 @@ module decas_exact_axis #(
             always @(*) if (i_load && !i_reset) assume(i_init[XW + DW +: DW] == f_in_d2[DW-1:0]);
         end
     endgenerate
-    // After the load: the active segment's m on i_m_onehot; at most 2^m iterations.
+    // After the load: the active segment's m on i_m_onehot and its constants on i_hi_mask and
+    // i_unit; at most 2^m iterations.
+    wire [DW-1:0] f_unit_dw = {{(DW-1){1'b0}}, 1'b1} << f_s;
     always @(*) if (f_loaded && !i_reset) begin
         assume(i_m_onehot == f_len[M_MAX:0]);
+        assume(i_hi_mask == ~(f_unit_dw[DW-2:0] - 1'b1));
+        assume(i_unit == f_unit_dw);
         if (i_iter && !i_load) assume(f_j < f_len);
     end
 
@@ -237,6 +269,8 @@ module decas_exact_axis #(
             assert(f_delta >= -1 && f_delta <= 1);
             // and the step outputs are exactly that move (bit s of X toggles, sign of D_1)
             assert(f_step_v == f_delta);
+            // the core's velocity check does not fire on a segment that obeys the rule
+            assert(!o_vel_bad);
         end
         // exact landing: after the 2^m iterations the steps add up to P_d - P_0
         if (f_j == f_len) assert(f_pos == f_end);

@@ -7,6 +7,12 @@
 // and no further word is accepted (o_ready = 0) until i_take (the core activates the image,
 // transferring it in parallel into its working registers).
 //
+// Framing (docs/rtl.md, "Load port framing"): the host marks the last word of every image with
+// i_last. A frame whose marker comes early (a word was dropped) or late (a word was added) is
+// rejected: o_error pulses for one clock, nothing becomes pending, and the buffer resynchronises
+// -- after an early marker the next word starts a new image; after a missing marker the words
+// up to and including the next marked one are discarded (they are the rest of the bad frame).
+//
 // Parameters:
 //   WORDS      words per segment image, header included (>= 2)
 //   WORD_BITS  bits of one word (the core passes DECAS_LOAD_WORD_BITS; >= 1)
@@ -22,12 +28,15 @@ module decas_load_buffer #(
     input  wire                       i_valid,    // a word is offered
     output wire                       o_ready,    // the buffer takes words (no complete image pending)
     input  wire [WORD_BITS-1:0]       i_data,     // the offered word
+    input  wire                       i_last,     // the offered word is the last of its image
     input  wire                       i_take,     // the pending image is taken at this edge
     output reg                        o_pending,  // a complete image is held
-    output wire [WORD_BITS*WORDS-1:0] o_image     // the image, word i at [WORD_BITS*i +: WORD_BITS]
+    output wire [WORD_BITS*WORDS-1:0] o_image,    // the image, word i at [WORD_BITS*i +: WORD_BITS]
+    output reg                        o_error     // registered pulse: a frame was rejected at the last edge
 `ifdef FORMAL
     ,
-    output wire [$clog2(WORDS)-1:0]   f_count     // formal only: words of the image received so far
+    output wire [$clog2(WORDS)-1:0]   f_count,    // formal only: words of the image received so far
+    output wire                       f_skip      // formal only: skipping the rest of a rejected frame
 `endif
 );
     generate
@@ -47,6 +56,7 @@ module decas_load_buffer #(
 
     reg [WB*WORDS-1:0] r_image;
     reg [CW-1:0]       r_count;  // words of the image received so far
+    reg                r_skip;   // discarding the rest of an over-long frame (up to its marker)
 
     // During reset nothing is accepted (the handshake says so).
     assign o_ready = ~o_pending & ~i_reset;
@@ -55,24 +65,30 @@ module decas_load_buffer #(
     wire accept = i_valid & o_ready;
     wire last_word = ({{(IB-CW){1'b0}}, r_count} == WORDS - 1);  // the image's last word
 
+    // The outcomes of an accepted word (r_skip: the word belongs to a rejected frame).
+    wire take_word = accept & ~r_skip & ~i_last & ~last_word;  // a word inside the image
+    wire complete  = accept & ~r_skip &  i_last &  last_word;  // the image's last word, marked
+    wire bad_frame = accept & ~r_skip & (i_last ^ last_word);  // marker early or missing
+
     integer w;
     always @(posedge i_clk) begin
         if (i_reset) begin
             for (w = 0; w < WORDS; w = w + 1) r_image[WB*w +: WB] <= {WB{1'b0}};
             r_count   <= {CW{1'b0}};
+            r_skip    <= 1'b0;
             o_pending <= 1'b0;
+            o_error   <= 1'b0;
         end else begin
-            if (accept) begin
-                r_image <= {i_data, r_image[WB*WORDS-1:WB]};
-                if (last_word) begin
-                    r_count   <= {CW{1'b0}};
-                    o_pending <= 1'b1;
-                end else begin
-                    r_count <= r_count + 1'b1;
-                end
-            end else if (i_take) begin
-                o_pending <= 1'b0;
-            end
+            o_error <= bad_frame;
+            // Words of a rejected frame need not be cleared: the next WORDS accepted words
+            // replace the whole shift register before the next image is pending.
+            if (accept & ~r_skip) r_image <= {i_data, r_image[WB*WORDS-1:WB]};
+            if (take_word) r_count <= r_count + 1'b1;
+            if (complete | bad_frame) r_count <= {CW{1'b0}};
+            if (bad_frame & ~i_last) r_skip <= 1'b1;        // marker missing: skip up to it
+            if (accept & r_skip & i_last) r_skip <= 1'b0;   // the end of the bad frame
+            if (complete) o_pending <= 1'b1;
+            else if (i_take) o_pending <= 1'b0;
         end
     end
 
@@ -87,6 +103,7 @@ module decas_load_buffer #(
 `define DECAS_LB_ASSUME assert
 `endif
     assign f_count = r_count;
+    assign f_skip  = r_skip;
 
     reg f_past_valid = 1'b0;
     always @(posedge i_clk) f_past_valid <= 1'b1;
@@ -97,12 +114,14 @@ module decas_load_buffer #(
     // The image is taken only while one is pending.
     always @(*) `DECAS_LB_ASSUME(!i_take || o_pending);
 
-    // f_words: words of the current image accepted since reset or the last take (0 .. WORDS).
+    // f_words: words of the current image accepted since reset, the last take or the last
+    // rejected frame (0 .. WORDS); words skipped as the rest of a rejected frame do not count.
     reg [CW:0] f_words;
     always @(posedge i_clk) begin
-        if (i_reset)     f_words <= {(CW+1){1'b0}};
-        else if (accept) f_words <= f_words + 1'b1;
-        else if (i_take) f_words <= {(CW+1){1'b0}};
+        if (i_reset)                   f_words <= {(CW+1){1'b0}};
+        else if (bad_frame)            f_words <= {(CW+1){1'b0}};
+        else if (take_word | complete) f_words <= f_words + 1'b1;
+        else if (i_take)               f_words <= {(CW+1){1'b0}};
     end
 
     always @(*) begin
@@ -118,19 +137,25 @@ module decas_load_buffer #(
             assert(o_pending == (f_words == WORDS));
             if (o_pending) assert(r_count == {CW{1'b0}});
             else           assert({1'b0, r_count} == f_words);
+            // skipping the rest of a rejected frame: nothing of it is counted or pending
+            if (r_skip) assert(r_count == {CW{1'b0}} && !o_pending);
+            // exactly one outcome per accepted word
+            assert(!(take_word && complete) && !(take_word && bad_frame) && !(complete && bad_frame));
         end
     end
 
     always @(posedge i_clk) if (f_past_valid && !$past(i_reset)) begin
-        // the image moves only when a word is accepted (valid && ready at that edge)
-        if (!$past(i_valid && o_ready)) assert(r_image == $past(r_image));
+        // the image moves only when a word of a frame is accepted (valid && ready, not skipped)
+        if (!$past(i_valid && o_ready && !r_skip)) assert(r_image == $past(r_image));
         else                            assert(r_image == {$past(i_data), $past(r_image[WB*WORDS-1:WB])});
         // the counter moves only on an accepted word
         if (!$past(i_valid && o_ready)) assert(r_count == $past(r_count));
         // a pending image stays, unchanged, until it is taken
         if ($past(o_pending) && !$past(i_take)) assert(o_pending);
-        // pending rises only with the image's last word
-        if (!$past(o_pending) && o_pending) assert($past(accept) && $past(f_words) == WORDS - 1);
+        // pending rises only with the image's last word, carrying the marker
+        if (!$past(o_pending) && o_pending) assert($past(accept && i_last) && $past(f_words) == WORDS - 1);
+        // a frame is rejected exactly when the marker and the word count disagree
+        assert(o_error == $past(accept && !r_skip && (i_last != (f_words == WORDS - 1))));
     end
 
     // No word is lost, duplicated or reordered: an arbitrary word position f_idx of the image
@@ -142,10 +167,10 @@ module decas_load_buffer #(
     always @(*) assume({1'b0, f_idx} < WORDS);
     always @(posedge i_clk) begin
         if (i_reset) f_have <= 1'b0;
-        else if (accept && f_words == {1'b0, f_idx}) begin
+        else if ((take_word | complete) && f_words == {1'b0, f_idx}) begin
             f_have <= 1'b1;
             f_word <= i_data;
-        end else if (i_take) f_have <= 1'b0;
+        end else if (i_take | bad_frame) f_have <= 1'b0;
     end
     wire [CW:0] f_pos = WORDS[CW:0] - f_words + {1'b0, f_idx};  // where word f_idx sits now
     always @(*) if (f_past_valid) begin
@@ -158,10 +183,17 @@ module decas_load_buffer #(
     reg [1:0] f_images;
     always @(posedge i_clk)
         if (i_reset) f_images <= 2'd0;
-        else if (accept && f_words == WORDS - 1 && f_images != 2'd3) f_images <= f_images + 2'd1;
+        else if (complete && f_images != 2'd3) f_images <= f_images + 2'd1;
+    // f_rejected: a frame was rejected since reset (to cover resynchronisation)
+    reg f_rejected;
+    always @(posedge i_clk)
+        if (i_reset) f_rejected <= 1'b0;
+        else if (bad_frame) f_rejected <= 1'b1;
     always @(*) if (f_past_valid) begin
         cover(o_pending);
         cover(o_pending && f_images == 2'd2);
+        cover(o_pending && f_rejected && !r_skip);   // an image completes after a rejected frame
+        cover(r_skip && f_rejected);                 // an over-long frame is being skipped
     end
 `undef DECAS_LB_ASSUME
 `endif

@@ -17,8 +17,9 @@ if(NOT verilator_FOUND)  # found by the top-level CMakeLists.txt
 endif()
 
 # An entry is DEGREE,AXES[,M_MAX[,MODE]]: M_MAX defaults to DECAS_VCORE_M_MAX, MODE (exact or
-# paper) to both. 5,1,2,paper: a small M_MAX whose integrand corrections 2r exceed 2^M_MAX.
-set(DECAS_VCORE_SETS "1,2;3,3;5,2;7,3;3,6;5,1,2,paper" CACHE STRING
+# paper) to both. 5,1,2,paper: a small M_MAX whose integrand corrections 2r exceed 2^M_MAX;
+# 9,4,8,exact: a degree above 7 on 4 axes, 3 words per register; 2,5,6: 5 axes, a small M_MAX.
+set(DECAS_VCORE_SETS "1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact;2,5,6" CACHE STRING
     "DEGREE,AXES[,M_MAX[,MODE]] sets verilated for the verilator backend and the tests")
 set(DECAS_VCORE_M_MAX 20 CACHE STRING "M_MAX parameter of the verilated cores whose set does not give one")
 set(DECAS_VERILATOR_TRACE VCD CACHE STRING "Waveform format the cores are verilated with: VCD, FST or OFF")

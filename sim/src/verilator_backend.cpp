@@ -94,6 +94,7 @@ RunResult run_path(const Path& path, const RunOptions& options) {
         in.ce = true;
         in.ld_valid = loading < count;
         in.ld_data = in.ld_valid ? image[word] : 0;
+        in.ld_last = in.ld_valid && word + 1 == image.size();
         dut->set_inputs(in);
         dut->eval();
         const bool accepted = in.ld_valid && dut->outputs().ld_ready;
@@ -105,6 +106,11 @@ RunResult run_path(const Path& path, const RunOptions& options) {
                 image = make_load_image(path.segments[loading], ms[loading],
                                         static_cast<std::uint32_t>(loading & kTagMask), config);
             }
+        }
+        if (out.ld_errors != 0) {
+            dut->flush_trace();
+            throw InternalError("verilated core " + info.name + " rejected the load frame of segment " +
+                                std::to_string(loading) + " (o_ld_errors = " + std::to_string(out.ld_errors) + ")");
         }
         if (out.fault) {
             dut->flush_trace();

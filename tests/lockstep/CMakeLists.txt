@@ -36,3 +36,21 @@ target_compile_options(decas_lockstep_soak PRIVATE -Wall -Wextra)
 if(DECAS_WITH_SYSTEMC)
   add_subdirectory(systemc)
 endif()
+
+# The board wrapper decas_core_synth_top, verilated with a small core, driven through its pins
+# (reset button, serial load stream, run pin) and compared with the model at every o_tick.
+set(DECAS_SYNTH_TOP_GPARAMS -GDEGREE=3 -GAXES=3 -GM_MAX=8 -GMODE=0)
+add_executable(decas_synth_top_tests test_synth_top.cpp)
+verilate(decas_synth_top_tests
+  PREFIX Vdecas_core_synth_top
+  SOURCES ${DECAS_RTL_DIR}/decas_core_synth_top.v
+  VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
+                 --top-module decas_core_synth_top ${DECAS_SYNTH_TOP_GPARAMS}
+  OPT_SLOW -O1)
+target_link_libraries(decas_synth_top_tests PRIVATE decas_lockstep GTest::gtest GTest::gtest_main)
+target_compile_definitions(decas_synth_top_tests PRIVATE DECAS_SYNTH_TOP_DEGREE=3 DECAS_SYNTH_TOP_AXES=3
+                           DECAS_SYNTH_TOP_M_MAX=8)
+# -Wall -Wextra on the test only: the Verilator-generated sources are not warning-free with them.
+set_source_files_properties(test_synth_top.cpp PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
+gtest_discover_tests(decas_synth_top_tests TEST_PREFIX "lockstep.synth_top." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 LABELS verilator)

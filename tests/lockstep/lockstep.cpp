@@ -33,7 +33,8 @@ std::string describe_segment(const SegmentSpec& spec) {
 // ---------------------------------------------------------------- InterfaceModel
 
 InterfaceModel::InterfaceModel(const CoreParams& params, int fault_latency)
-    : params_(params), words_per_segment_(to_config(params).words_per_segment()), fault_latency_(fault_latency) {}
+    : params_(params), config_(to_config(params)), words_per_segment_(config_.words_per_segment()),
+      fault_latency_(fault_latency) {}
 
 void InterfaceModel::push_job(std::shared_ptr<const Job> job) { loading_.push_back(std::move(job)); }
 
@@ -46,10 +47,56 @@ std::unique_ptr<InterfaceModel::Active> InterfaceModel::make_active(std::shared_
     return active;
 }
 
+bool InterfaceModel::velocity_rule_broken() const {
+    if (params_.mode != Mode::Exact || !active_) return false;
+    const int axes = std::min(active_->cascade->axes(), params_.axes);
+    for (int a = 0; a < axes; ++a) {
+        if (!config_.exact_d1_within_velocity_rule(active_->cascade->exact_register(a, 1), active_->cascade->m())) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// One accepted word of the load stream: the framing of decas_load_buffer (docs/rtl.md).
+void InterfaceModel::accept_word(bool last_mark) {
+    if (loading_.empty()) throw std::logic_error("InterfaceModel: a load word without a job");
+    const std::shared_ptr<const Job> job = loading_.front();
+    const bool last_word = words_received_ + 1 == words_per_segment_;
+    if (skipping_) {
+        if (last_mark) skipping_ = false;
+    } else if (last_mark != last_word) {
+        // marker early (a word missing) or absent (a word too many): the frame is rejected
+        words_received_ = 0;
+        skipping_ = !last_mark;
+        frame_error_ = true;
+        events_.frame_rejected = true;
+    } else if (last_word) {
+        words_received_ = 0;
+        pending_ = true;
+        pending_segment_ = make_active(job);
+        events_.image_completed = true;
+    } else {
+        ++words_received_;
+    }
+    // The words of a frame belong to the job that sent them, whatever became of the frame.
+    if (++front_words_ == job->image.size()) {
+        loading_.pop_front();
+        front_words_ = 0;
+    }
+}
+
 const Expected& InterfaceModel::edge(const DutInputs& in) {
+    events_ = EdgeEvents{};
     if (in.reset) {
+        events_.reset_on_activation =
+            pending_ && (active_ == nullptr ||
+                         (in.ce && !out_.fault && active_->iteration + 1 == active_->cascade->iterations()));
         if (clear_jobs_on_reset_) loading_.clear();
         words_received_ = 0;
+        skipping_ = false;
+        front_words_ = 0;
+        frame_error_ = false;
         pending_ = false;
         pending_segment_.reset();
         active_.reset();
@@ -59,8 +106,10 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
         return out_;
     }
     const bool accept = in.ld_valid && !pending_;
-    // A fault halts the core from the clock it is known: no iteration, no activation.
-    const bool halted = out_.fault || fault_pending_;
+    // A fault halts the core from the clock it is known: no iteration, no activation. The
+    // velocity check looks at the registers before the iteration, which is then not performed.
+    const bool velocity_fault = !out_.fault && !fault_pending_ && velocity_rule_broken();
+    const bool halted = out_.fault || fault_pending_ || velocity_fault;
     const bool iterate = active_ != nullptr && in.ce && !halted;
     const bool last = active_ != nullptr && active_->iteration + 1 == active_->cascade->iterations();
     const bool activate = pending_ && (active_ == nullptr || (iterate && last)) && !halted;
@@ -69,9 +118,15 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
     next.tag = out_.tag;
     next.fault = out_.fault;
     next.fault_code = out_.fault_code;
+    next.ld_errors = out_.ld_errors;
+    if (frame_error_ && next.ld_errors < (1 << DECAS_LD_ERROR_COUNT_BITS) - 1) ++next.ld_errors;
+    frame_error_ = false;
     if (fault_pending_) {
         next.fault = true;
         next.fault_code = DECAS_FAULT_PAPER_OVERFLOW;
+    } else if (velocity_fault) {
+        next.fault = true;
+        next.fault_code = DECAS_FAULT_VELOCITY;
     }
     fault_pending_ = false;
     if (iterate) {
@@ -116,15 +171,8 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
     } else if (iterate && last) {
         active_.reset();
     }
-    if (accept) {
-        if (++words_received_ == words_per_segment_) {
-            words_received_ = 0;
-            pending_ = true;
-            if (loading_.empty()) throw std::logic_error("InterfaceModel: an image completed without a job");
-            pending_segment_ = make_active(loading_.front());
-            loading_.pop_front();
-        }
-    }
+    events_.last_iteration = iterate && last;
+    if (accept) accept_word(in.ld_last);
     out_ = next;
     return out_;
 }
@@ -137,6 +185,12 @@ Lockstep::Lockstep(Dut& dut, const StimulusOptions& options, std::uint64_t seed)
 
 std::string Lockstep::summary() const {
     return "matched " + std::to_string(stats_.iterations) + " iterations, " + std::to_string(stats_.steps) + " steps";
+}
+
+std::string LockstepStats::corner_cases() const {
+    return std::to_string(last_word_on_last_edge) + " last-word-on-last-edge, " + std::to_string(resets_on_activation) +
+           " resets-on-activation, " + std::to_string(long_ce_low_runs) + " long-ce-low, " +
+           std::to_string(ld_errors) + " rejected frames";
 }
 
 bool Lockstep::fail(const std::string& what) {
@@ -188,6 +242,9 @@ std::string check_after_edge(int axes, const Expected& exp, const DutOutputs& ou
     if (out.fault_code != exp.fault_code) {
         return "o_fault_code: expected " + std::to_string(exp.fault_code) + " (" + fault_code_name(exp.fault_code) +
                "), actual " + std::to_string(out.fault_code) + " (" + fault_code_name(out.fault_code) + ")";
+    }
+    if (out.ld_errors != exp.ld_errors) {
+        return "o_ld_errors: expected " + std::to_string(exp.ld_errors) + ", actual " + std::to_string(out.ld_errors);
     }
     // o_tag holds the tag of the last o_tick (0 after reset): compared every clock.
     if (out.tag != exp.tag) return "o_tag: expected " + std::to_string(exp.tag) + ", actual " + std::to_string(out.tag);
@@ -254,6 +311,7 @@ bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
     bool exhausted = false;
     std::uint64_t last_progress = 0;
     std::uint64_t fault_cycle = 0;
+    int ce_low_run = 0;  // consecutive i_ce-low clocks while busy
 
     for (std::uint64_t cycle = 0;; ++cycle) {
         DutInputs in;
@@ -287,6 +345,10 @@ bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
                     options_.corrupt_first_image(altered->image);
                     current->rtl_header = altered->image[0];
                 }
+                if (options_.misframe_image && current->index == options_.first_index + options_.misframe_offset) {
+                    // Both sides see the misframed stream (the model decides from its words).
+                    options_.misframe_image(*current);
+                }
                 model_.push_job(current);
                 if (altered) {
                     current = altered;
@@ -296,9 +358,11 @@ bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
         if (current) {
             in.ld_valid = valid(rng_);
             in.ld_data = current->image[position];
+            in.ld_last = current->marked(position);
         } else {
             in.ld_valid = false;
             in.ld_data = static_cast<std::uint32_t>(rng_());
+            in.ld_last = (rng_() & 1U) != 0;  // ignored without i_ld_valid
         }
 
         dut_.set_inputs(in);
@@ -308,6 +372,14 @@ bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
         dut_.tick();
         const Expected& exp = model_.edge(in);
         if (synced && !compare_after_edge(exp)) return false;
+        const EdgeEvents& events = model_.events();
+        if (synced) {
+            if (events.image_completed && events.last_iteration) ++stats_.last_word_on_last_edge;
+            if (events.reset_on_activation) ++stats_.resets_on_activation;
+            ce_low_run = (!in.ce && !in.reset && model_.busy()) ? ce_low_run + 1 : 0;
+            if (ce_low_run == options_.long_ce_low) ++stats_.long_ce_low_runs;
+            stats_.ld_errors = exp.ld_errors;
+        }
         if (exp.tick || accepted) last_progress = cycle;
         if (exp.fault && stats_.faults < model_.overflows()) stats_.faults = model_.overflows();
         if (exp.fault) {

@@ -43,6 +43,15 @@ struct Job {
     std::uint32_t tag = 0;    // header tag (index mod 2^16)
     std::vector<std::uint32_t> image;
     std::uint32_t rtl_header = 0;  // the header word the RTL gets (image[0] unless corrupted)
+    // The load frame as sent: `image` (words dropped or added by a framing test) with i_ld_last
+    // on word `last_mark` (default: the frame's last word; none when `unmarked`). The model
+    // decides from the words it sees, as the RTL does.
+    std::optional<std::size_t> last_mark;
+    bool unmarked = false;
+    bool marked(std::size_t word) const {
+        if (unmarked) return false;
+        return last_mark ? word == *last_mark : word + 1 == image.size();
+    }
 };
 
 // Expected registered outputs of one edge.
@@ -54,6 +63,15 @@ struct Expected {
     bool seg_last = false;
     bool fault = false;
     int fault_code = 0;  // DECAS_FAULT_*
+    int ld_errors = 0;   // o_ld_errors
+};
+
+// What happened at an edge, for the benches' corner-case counts.
+struct EdgeEvents {
+    bool image_completed = false;     // the last word of an image was accepted
+    bool last_iteration = false;      // a segment's last iteration was performed
+    bool reset_on_activation = false; // a reset came at an edge that would have activated an image
+    bool frame_rejected = false;      // a load frame was rejected
 };
 
 class InterfaceModel {
@@ -77,6 +95,7 @@ public:
     // Advances one rising edge with the given inputs; returns the registered outputs.
     const Expected& edge(const DutInputs& in);
     const Expected& expected() const { return out_; }
+    const EdgeEvents& events() const { return events_; }
 
     // Describes the iteration just compared (for messages).
     struct Where {
@@ -96,11 +115,18 @@ private:
         bool overflowed = false;
     };
     std::unique_ptr<Active> make_active(std::shared_ptr<const Job> job) const;
+    bool velocity_rule_broken() const;  // exact mode: an axis's D_1 outside [-2^s, 2^s]
+    void accept_word(bool last_mark);
 
     CoreParams params_;
+    CoreConfig config_;
     int words_per_segment_;
     std::deque<std::shared_ptr<const Job>> loading_;  // images being streamed, in order
-    int words_received_ = 0;
+    int words_received_ = 0;        // words of the current frame (the RTL's word counter)
+    bool skipping_ = false;         // discarding the rest of a rejected frame
+    std::size_t front_words_ = 0;   // words of loading_.front() accepted so far
+    bool frame_error_ = false;      // a frame was rejected at the last edge (counted at the next)
+    EdgeEvents events_;
     bool pending_ = false;
     std::unique_ptr<Active> pending_segment_;
     std::unique_ptr<Active> active_;
@@ -128,6 +154,11 @@ struct StimulusOptions {
     int clocks_after_fault = 64;     // the run goes on this long after o_fault (the core stays halted)
     // Self-test of the checker: alters the first image sent to the RTL (not the model's).
     std::function<void(std::vector<std::uint32_t>&)> corrupt_first_image;
+    // Framing tests: alters the load frame of the first segment as sent (words, last mark);
+    // the model sees the same frame.
+    std::function<void(Job&)> misframe_image;
+    std::uint64_t misframe_offset = 1;  // which image: first_index + misframe_offset
+    int long_ce_low = 16;            // a run of this many i_ce-low clocks while busy is counted
 };
 
 struct LockstepStats {
@@ -139,6 +170,12 @@ struct LockstepStats {
     std::uint64_t faults = 0;      // expected (and matched) paper-mode overflows
     int fault_code = 0;            // o_fault_code of the last fault (matched), 0 if none
     std::uint64_t clocks_after_fault = 0;  // compared clocks with o_fault high and no o_tick
+    int ld_errors = 0;             // o_ld_errors at the end (matched every clock)
+    // Corner cases hit (counted by the bench, printed with the match counts):
+    std::uint64_t last_word_on_last_edge = 0;  // an image completed at a segment's last iteration
+    std::uint64_t resets_on_activation = 0;    // a reset at an edge that would have activated
+    std::uint64_t long_ce_low_runs = 0;        // runs of >= long_ce_low i_ce-low clocks while busy
+    std::string corner_cases() const;          // "K last-word-on-last-edge, R resets-on-activation, L long-ce-low"
 };
 
 // The next segment to load, or nothing when the source is exhausted.

@@ -60,11 +60,11 @@ TEST(Soak, Lockstep) {
         stim.first_index = 65536 - 500;  // the 16-bit tag wraps early in the run
         decas::tb::Lockstep lock(*dut, stim, seed);
         const bool ok = lock.run(source, per_core);
-        std::printf("[%s] seed %llu: %s (%llu segments, %llu clocks, %llu resets)\n", info->name.c_str(),
-                    static_cast<unsigned long long>(seed), lock.summary().c_str(),
+        std::printf("[%s] seed %llu: %s (%llu segments, %llu clocks, %llu resets; corner cases: %s)\n",
+                    info->name.c_str(), static_cast<unsigned long long>(seed), lock.summary().c_str(),
                     static_cast<unsigned long long>(lock.stats().segments),
                     static_cast<unsigned long long>(lock.stats().cycles),
-                    static_cast<unsigned long long>(lock.stats().resets));
+                    static_cast<unsigned long long>(lock.stats().resets), lock.stats().corner_cases().c_str());
         std::fflush(stdout);
         total_iterations += lock.stats().iterations;
         total_steps += lock.stats().steps;

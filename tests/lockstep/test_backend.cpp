@@ -63,15 +63,19 @@ TEST(VerilatorBackend, ForcedMAndScaleDegree) {
 }
 
 TEST(VerilatorBackend, ChoosesTheSmallestCore) {
-    // Written for the default DECAS_VCORE_SETS (1,2;3,3;5,2;7,3;3,6).
-    for (const char* name : {"d1_a2_exact", "d3_a3_exact", "d5_a2_exact", "d7_a3_exact", "d3_a6_exact", "d3_a6_paper"}) {
+    // Written for the default DECAS_VCORE_SETS (1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact;2,5,6): the
+    // smallest (DEGREE, AXES) that holds the path and its m wins.
+    for (const char* name : {"d1_a2_exact", "d3_a3_exact", "d5_a2_exact", "d7_a3_exact", "d3_a6_exact", "d3_a6_paper",
+                             "d2_a5_m6_exact", "d9_a4_m8_exact"}) {
         if (find_core(name) == nullptr) GTEST_SKIP() << "not the default parameter sets: no " << name;
     }
     std::mt19937_64 rng(11);
     RunOptions options;
     EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 1, 1, 2, Mode::Exact, 5, 20, 1), options), "d1_a2_exact");
-    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 1, 3, 2, Mode::Exact, 5, 20, 1), options), "d3_a3_exact");
-    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 2, 2, 2, Mode::Exact, 5, 20, 2), options), "d3_a3_exact");
+    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 1, 3, 2, Mode::Exact, 5, 20, 1), options), "d2_a5_m6_exact");
+    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 2, 2, 2, Mode::Exact, 5, 20, 2), options), "d2_a5_m6_exact");
+    // m 8 > 6: past the (2, 5) core
+    EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 2, 2, 2, Mode::Exact, 8, 20, 2), options), "d3_a3_exact");
     EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 4, 1, 2, Mode::Exact, 5, 20, 4), options), "d5_a2_exact");
     EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 3, 4, 2, Mode::Exact, 5, 20, 3), options), "d3_a6_exact");
     EXPECT_EQ(verilator_backend::select_core(test::random_path(rng, 6, 3, 2, Mode::Exact, 5, 20, 6), options), "d7_a3_exact");
@@ -82,17 +86,17 @@ TEST(VerilatorBackend, ChoosesTheSmallestCore) {
 TEST(VerilatorBackend, NoCoreFitsIsAnInputError) {
     std::mt19937_64 rng(13);
     RunOptions options;
-    const Path high = test::random_path(rng, 9, 2, 1, Mode::Exact, 5, 20, 9);
+    const Path high = test::random_path(rng, 12, 2, 1, Mode::Exact, 5, 20, 12);  // the highest core DEGREE is 9
     try {
         verilator_backend::run_path(high, options);
-        FAIL() << "degree 9 ran";
+        FAIL() << "degree 12 ran";
     } catch (const InputError& error) {
         const std::string message = error.what();
-        EXPECT_NE(message.find("no verilated core holds degree 9 with 2 axes"), std::string::npos) << message;
+        EXPECT_NE(message.find("no verilated core holds degree 12 with 2 axes"), std::string::npos) << message;
         EXPECT_NE(message.find("available: (DEGREE, AXES) = (1, 2)"), std::string::npos) << message;
         std::printf("%s\n", message.c_str());
     }
-    const Path wide = test::random_path(rng, 5, 4, 1, Mode::Exact, 5, 20, 5);  // 4 axes: only (3, 6) has them
+    const Path wide = test::random_path(rng, 5, 5, 1, Mode::Exact, 5, 20, 5);  // 5 axes: (2, 5) and (3, 6) have them
     EXPECT_THROW(verilator_backend::run_path(wide, options), InputError);
     const Path ok = test::random_path(rng, 2, 2, 1, Mode::Exact, 5, 20, 2);
     options.m = 21;  // above M_MAX = 20 of every core

@@ -134,12 +134,12 @@ TEST(CliBackend, RandomPathsDegrees1To7) {
 
 TEST(CliBackend, NoCoreIsExitStatus2) {
     std::mt19937_64 rng(99);
-    const decas::Path path = decas::tb::test::random_path(rng, 9, 2, 2, decas::Mode::Exact, 6, 20, 9);
-    const fs::path file = g_workdir / "degree9.json";
+    const decas::Path path = decas::tb::test::random_path(rng, 12, 2, 2, decas::Mode::Exact, 6, 20, 12);
+    const fs::path file = g_workdir / "degree12.json";
     std::ofstream(file) << decas::path_to_json(path);
-    const Outcome rtl = run_decas(file, "verilator", "exact", "degree9");
+    const Outcome rtl = run_decas(file, "verilator", "exact", "degree12");
     EXPECT_EQ(rtl.status, 2) << rtl.log;
-    EXPECT_NE(rtl.log.find("no verilated core holds degree 9 with 2 axes"), std::string::npos) << rtl.log;
+    EXPECT_NE(rtl.log.find("no verilated core holds degree 12 with 2 axes"), std::string::npos) << rtl.log;
 }
 
 }  // namespace

@@ -55,10 +55,11 @@ protected:
         const std::uint64_t seed = seed_for(name_);
         Lockstep lock(*dut_, options, seed);
         const bool ok = lock.run(source);
-        std::printf("[%s] %s (%llu segments, %llu clocks, %llu resets, seed %llu)\n", info_->name.c_str(),
-                    lock.summary().c_str(), static_cast<unsigned long long>(lock.stats().segments),
+        std::printf("[%s] %s (%llu segments, %llu clocks, %llu resets, seed %llu; corner cases: %s)\n",
+                    info_->name.c_str(), lock.summary().c_str(), static_cast<unsigned long long>(lock.stats().segments),
                     static_cast<unsigned long long>(lock.stats().cycles),
-                    static_cast<unsigned long long>(lock.stats().resets), static_cast<unsigned long long>(seed));
+                    static_cast<unsigned long long>(lock.stats().resets), static_cast<unsigned long long>(seed),
+                    lock.stats().corner_cases().c_str());
         EXPECT_TRUE(ok) << lock.failure() << "\n  seed " << seed << " (DECAS_SEED changes it)";
         if (expect_iterations) {
             EXPECT_GT(lock.stats().iterations, 0U) << "nothing was compared";
@@ -69,6 +70,19 @@ protected:
     // the core must take the image, not run it, raise o_fault with the reason and stay halted
     // (no o_tick, no o_step: every clock is compared) for 2000 clocks.
     LockstepStats run_with_bad_header(std::uint32_t field_lsb, std::uint32_t field_bits, std::uint32_t value);
+    // Six random segments; the load frame of the second is altered by `misframe`. The core must
+    // reject that frame (and count it), resynchronise, and run the others (compared every clock).
+    LockstepStats run_misframed(const std::function<void(Job&)>& misframe);
+    // A segment of one axis, other axes 0: the given coordinates of axis 0.
+    Segment axis0_segment(std::initializer_list<std::int64_t> coordinates) const {
+        Segment seg;
+        for (const std::int64_t c : coordinates) {
+            Point p(static_cast<std::size_t>(core().axes), 0);
+            p[0] = c;
+            seg.points.push_back(p);
+        }
+        return seg;
+    }
     SegmentSource random(const SegmentOptions& options, std::uint64_t count) {
         return random_source(seed_for(name_) + 1, core(), options, count);
     }
@@ -284,6 +298,81 @@ TEST_P(Lock, HeaderWithDegreeAboveDegreeFaults) {
 TEST_P(Lock, HeaderWithDegreeZeroFaults) {
     const LockstepStats stats = run_with_bad_header(DECAS_HDR_DEGREE_LSB, DECAS_HDR_DEGREE_BITS, 0);
     EXPECT_EQ(stats.fault_code, DECAS_FAULT_BAD_DEGREE);
+}
+
+TEST_P(Lock, VelocityRuleBrokenByALineFaults) {
+    // A line 0 -> 10 at m = 2 needs 2.5 steps per iteration: bit s alone would give 2 steps.
+    // The core must not iterate at all, and say why.
+    if (core().mode != Mode::Exact) GTEST_SKIP() << "the velocity check is exact mode's";
+    if (core().m_max < 2) GTEST_SKIP() << "needs M_MAX >= 2";
+    const Segment line = axis0_segment({0, 10});
+    ASSERT_FALSE(m_is_valid(line, Mode::Exact, 2));
+    StimulusOptions stim;
+    stim.clocks_after_fault = 2000;
+    const LockstepStats stats = run(list_source({SegmentSpec{line, 2}}), stim, /*expect_iterations=*/false);
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_VELOCITY);
+    EXPECT_EQ(stats.iterations, 0U);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
+}
+
+TEST_P(Lock, VelocityRuleBrokenMidSegmentFaults) {
+    // B(u) = L u^2 with L = 2^m: the speed 2 L u passes one step per iteration half way, so the
+    // core runs the first half (compared step by step) and faults before the first bad iteration.
+    if (core().mode != Mode::Exact) GTEST_SKIP() << "the velocity check is exact mode's";
+    if (core().degree < 2 || core().m_max < 3) GTEST_SKIP() << "needs DEGREE >= 2 and M_MAX >= 3";
+    const int m = std::min(core().m_max, 8);
+    const Segment curve = axis0_segment({0, 0, std::int64_t{1} << m});
+    ASSERT_FALSE(m_is_valid(curve, Mode::Exact, m));
+    StimulusOptions stim;
+    stim.ce_probability = 0.7;
+    stim.clocks_after_fault = 2000;
+    const LockstepStats stats = run(list_source({SegmentSpec{curve, m}}), stim);
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_VELOCITY);
+    EXPECT_EQ(stats.iterations, std::uint64_t{1} << (m - 1)) << "iterations before the first with |D_1| > 2^s";
+    EXPECT_GT(stats.steps, 0U);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
+}
+
+LockstepStats Lock::run_misframed(const std::function<void(Job&)>& misframe) {
+    std::mt19937_64 rng(seed_for(name_) + 7);
+    SegmentOptions seg;
+    seg.kind = SegmentKind::Mixed;
+    seg.m_cap = 6;
+    std::vector<SegmentSpec> specs;
+    for (int i = 0; i < 6; ++i) specs.push_back(random_segment(rng, core(), seg));
+    StimulusOptions stim;
+    stim.valid_probability = 0.7;
+    stim.misframe_image = misframe;
+    return run(list_source(std::move(specs)), stim);
+}
+
+TEST_P(Lock, FrameWithADroppedWordIsRejected) {
+    // The marker comes one word early: rejected at once, the next word starts a new frame.
+    const LockstepStats stats = run_misframed([](Job& job) { job.image.erase(job.image.begin() + 1); });
+    EXPECT_EQ(stats.ld_errors, 1);
+    EXPECT_EQ(stats.segments, 5U);
+}
+
+TEST_P(Lock, FrameWithAnExtraWordIsRejected) {
+    // No marker on the image's last word: rejected, and the extra (marked) word is skipped.
+    const LockstepStats stats = run_misframed([](Job& job) { job.image.push_back(job.image.back()); });
+    EXPECT_EQ(stats.ld_errors, 1);
+    EXPECT_EQ(stats.segments, 5U);
+}
+
+TEST_P(Lock, FrameWithoutItsLastMarkIsRejected) {
+    // The skip runs to the next marker: the following image is lost with it (not counted twice).
+    const LockstepStats stats = run_misframed([](Job& job) { job.unmarked = true; });
+    EXPECT_EQ(stats.ld_errors, 1);
+    EXPECT_EQ(stats.segments, 4U);
+}
+
+TEST_P(Lock, FrameWithAnEarlyLastMarkIsRejected) {
+    // Marked one word early: rejected; the word after it misaligns the next frame, whose last
+    // word then comes unmarked at the count's end: rejected too, and resynchronised at its marker.
+    const LockstepStats stats = run_misframed([](Job& job) { job.last_mark = job.image.size() - 2; });
+    EXPECT_EQ(stats.ld_errors, 2);
+    EXPECT_EQ(stats.segments, 4U);
 }
 
 TEST_P(Lock, CheckerCatchesACorruptedImage) {

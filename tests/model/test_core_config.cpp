@@ -70,5 +70,25 @@ TEST(CoreConfig, PaperImageCarriesTheInitialIntegrands) {
     EXPECT_EQ(std::vector<std::uint32_t>(image.begin() + 1, image.end()), expected);
 }
 
+TEST(CoreConfig, VelocityCheckIsTheClosedRangeOfTheHeldRegister) {
+    const CoreConfig core{3, 3, 20, Mode::Exact};  // S = 60, D_1 held in 62 bits
+    const int m = 2;                               // s = 6: one step is 64
+    for (const std::int64_t inside : {0, 1, 63, 64, -1, -63, -64}) {
+        EXPECT_TRUE(core.exact_d1_within_velocity_rule(WideInt(inside), m)) << inside;
+    }
+    for (const std::int64_t outside : {65, 160, -65, -160}) {
+        EXPECT_FALSE(core.exact_d1_within_velocity_rule(WideInt(outside), m)) << outside;
+    }
+    // The register holds D_1 modulo 2^62: 2^62 + 3 reads as 3, 2^61 as -2^61.
+    EXPECT_TRUE(core.exact_d1_within_velocity_rule(WideInt::power_of_two(62) + WideInt(3), m));
+    EXPECT_FALSE(core.exact_d1_within_velocity_rule(WideInt::power_of_two(61), m));
+    // At m = M_MAX the unit is 2^60, the largest the register holds with room for its sign.
+    EXPECT_TRUE(core.exact_d1_within_velocity_rule(WideInt::power_of_two(60), 20));
+    EXPECT_FALSE(core.exact_d1_within_velocity_rule(WideInt::power_of_two(60) + WideInt(1), 20));
+    EXPECT_TRUE(core.exact_d1_within_velocity_rule(-WideInt::power_of_two(60), 20));
+    EXPECT_THROW((void)core.exact_d1_within_velocity_rule(WideInt(0), 0), std::logic_error);
+    EXPECT_THROW((void)core.exact_d1_within_velocity_rule(WideInt(0), 21), std::logic_error);
+}
+
 }  // namespace
 }  // namespace decas

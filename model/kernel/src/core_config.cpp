@@ -19,6 +19,14 @@ void CoreConfig::validate() const {
     if (m_max < kMinM || m_max > kCoreMaxM) throw std::invalid_argument("core M_MAX must be 1.." + std::to_string(kCoreMaxM));
 }
 
+bool CoreConfig::exact_d1_within_velocity_rule(const WideInt& d1, int m) const {
+    if (m < kMinM || m > m_max) throw std::logic_error("exact_d1_within_velocity_rule: m outside 1 .. M_MAX");
+    const WideInt held = d1.wrapped(diff_width());
+    const WideInt unit = WideInt::power_of_two(degree * m);
+    // -2^s <= held <= 2^s, with the comparisons as signed differences (no wrap at these widths)
+    return !(unit - held).negative() && !(held + unit).negative();
+}
+
 std::uint32_t image_header(int m, int degree, std::uint32_t tag) {
     const auto field = [](std::uint32_t value, int lsb, int bits) {
         return (value & ((std::uint32_t{1} << bits) - 1)) << lsb;

@@ -30,7 +30,7 @@ int g_running_benches = 0;
 bool g_failed = false;
 
 SC_MODULE(ModelCore) {
-    sc_in<bool> clk, i_reset, i_ld_valid, i_ce;
+    sc_in<bool> clk, i_reset, i_ld_valid, i_ld_last, i_ce;
     sc_in<uint32_t> i_ld_data;
     InterfaceModel model;
 
@@ -47,6 +47,7 @@ SC_MODULE(ModelCore) {
         in.reset = i_reset.read();
         in.ld_valid = i_ld_valid.read();
         in.ld_data = i_ld_data.read();
+        in.ld_last = i_ld_last.read();
         in.ce = i_ce.read();
         return in;
     }
@@ -56,7 +57,7 @@ SC_MODULE(ModelCore) {
 SC_MODULE(Loader) {
     sc_in<bool> clk;
     sc_in<bool> o_ld_ready;
-    sc_out<bool> i_reset, i_ld_valid;
+    sc_out<bool> i_reset, i_ld_valid, i_ld_last;
     sc_out<uint32_t> i_ld_data;
     ModelCore* model = nullptr;
     CoreParams params;
@@ -99,6 +100,7 @@ SC_MODULE(Loader) {
                 job->index = index++;
                 job->tag = static_cast<std::uint32_t>(job->index & decas::kTagMask);
                 job->image = decas::make_load_image(job->spec.segment, job->spec.m, job->tag, config);
+                job->rtl_header = job->image[0];
                 position = 0;
                 model->model.push_job(job);
             }
@@ -106,6 +108,7 @@ SC_MODULE(Loader) {
             i_reset.write(resetting);
             i_ld_valid.write(job != nullptr && valid(rng));
             i_ld_data.write(job ? job->image[position] : static_cast<uint32_t>(rng()));
+            i_ld_last.write(job ? position + 1 == job->image.size() : (rng() & 1) != 0);
             wait();
         }
     }
@@ -141,7 +144,7 @@ SC_MODULE(Checker) {
     sc_in<bool> i_reset, i_ld_valid, i_ce;
     sc_in<uint32_t> i_ld_data;
     sc_in<bool> o_ld_ready, o_tick, o_seg_last, o_busy, o_pending, o_fault;
-    sc_in<uint32_t> o_step, o_dir, o_tag, o_fault_code;
+    sc_in<uint32_t> o_step, o_dir, o_tag, o_fault_code, o_ld_errors;
     ModelCore* model = nullptr;
     Loader* loader = nullptr;
     std::string name_;
@@ -168,6 +171,7 @@ SC_MODULE(Checker) {
         out.pending = o_pending.read();
         out.fault = o_fault.read();
         out.fault_code = static_cast<int>(o_fault_code.read());
+        out.ld_errors = static_cast<int>(o_ld_errors.read());
         const decas::tb::Expected& exp = model->model.expected();
         int count = 0;
         std::string error = decas::tb::check_after_edge(axes, exp, out, &count);
@@ -195,10 +199,11 @@ SC_MODULE(Checker) {
 
 template <class V>
 struct Bench {
-    sc_signal<bool> i_reset{"i_reset", true}, i_ld_valid{"i_ld_valid", false}, i_ce{"i_ce", false};
+    sc_signal<bool> i_reset{"i_reset", true}, i_ld_valid{"i_ld_valid", false}, i_ld_last{"i_ld_last", false},
+        i_ce{"i_ce", false};
     sc_signal<uint32_t> i_ld_data{"i_ld_data", 0};
     sc_signal<bool> o_ld_ready, o_tick, o_seg_last, o_busy, o_pending, o_fault;
-    sc_signal<uint32_t> o_step, o_dir, o_tag, o_fault_code;
+    sc_signal<uint32_t> o_step, o_dir, o_tag, o_fault_code, o_ld_errors;
     V dut;
     ModelCore model;
     Loader loader;
@@ -215,6 +220,7 @@ struct Bench {
         dut.i_ld_valid(i_ld_valid);
         dut.o_ld_ready(o_ld_ready);
         dut.i_ld_data(i_ld_data);
+        dut.i_ld_last(i_ld_last);
         dut.i_ce(i_ce);
         dut.o_tick(o_tick);
         dut.o_step(o_step);
@@ -225,18 +231,21 @@ struct Bench {
         dut.o_pending(o_pending);
         dut.o_fault(o_fault);
         dut.o_fault_code(o_fault_code);
+        dut.o_ld_errors(o_ld_errors);
 
         model.clk(clk);
         model.i_reset(i_reset);
         model.i_ld_valid(i_ld_valid);
         model.i_ce(i_ce);
         model.i_ld_data(i_ld_data);
+        model.i_ld_last(i_ld_last);
 
         loader.clk(clk);
         loader.o_ld_ready(o_ld_ready);
         loader.i_reset(i_reset);
         loader.i_ld_valid(i_ld_valid);
         loader.i_ld_data(i_ld_data);
+        loader.i_ld_last(i_ld_last);
         loader.model = &model;
         loader.params = params;
         loader.segments = segments;
@@ -258,6 +267,7 @@ struct Bench {
         checker.o_pending(o_pending);
         checker.o_fault(o_fault);
         checker.o_fault_code(o_fault_code);
+        checker.o_ld_errors(o_ld_errors);
         checker.o_step(o_step);
         checker.o_dir(o_dir);
         checker.o_tag(o_tag);

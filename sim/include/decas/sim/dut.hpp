@@ -36,6 +36,7 @@ struct DutInputs {
     bool reset = false;
     bool ld_valid = false;
     std::uint32_t ld_data = 0;
+    bool ld_last = false;  // i_ld_last: ld_data is the last word of its image
     bool ce = false;
 };
 
@@ -52,6 +53,7 @@ struct DutOutputs {
     bool pending = false;
     bool fault = false;
     int fault_code = 0;  // DECAS_FAULT_* (decas::FaultCode)
+    int ld_errors = 0;   // o_ld_errors: rejected load frames (saturating)
 };
 
 class Dut {

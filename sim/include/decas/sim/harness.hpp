@@ -37,6 +37,7 @@ public:
         top_->i_reset = 1;
         top_->i_ld_valid = 0;
         top_->i_ld_data = 0;
+        top_->i_ld_last = 0;
         top_->i_ce = 0;
         top_->eval();
     }
@@ -55,6 +56,7 @@ public:
         top_->i_reset = in.reset ? 1 : 0;
         top_->i_ld_valid = in.ld_valid ? 1 : 0;
         top_->i_ld_data = in.ld_data;
+        top_->i_ld_last = in.ld_last ? 1 : 0;
         top_->i_ce = in.ce ? 1 : 0;
     }
     void eval() override { top_->eval(); }
@@ -84,6 +86,7 @@ public:
         out.pending = top_->o_pending != 0;
         out.fault = top_->o_fault != 0;
         out.fault_code = static_cast<int>(top_->o_fault_code);
+        out.ld_errors = static_cast<int>(top_->o_ld_errors);
         return out;
     }
 

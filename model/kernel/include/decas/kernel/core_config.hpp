@@ -7,6 +7,7 @@
 
 #include "decas/kernel/defs.hpp"
 #include "decas/kernel/path.hpp"
+#include "decas/kernel/wide_int.hpp"
 
 namespace decas {
 
@@ -37,6 +38,11 @@ struct CoreConfig {
     void validate() const;
     // Whether a segment (degree, m) runs on this core.
     bool holds(int segment_degree, int m) const { return segment_degree <= degree && m <= m_max; }
+    // The exact-mode velocity check of the core (docs/rtl.md, "Faults"): the D_1 register as the
+    // RTL holds it (d1 modulo 2^diff_width(), read as a signed number) lies in [-2^s, 2^s],
+    // s = degree * m. False means the core raises DECAS_FAULT_VELOCITY instead of iterating.
+    // Precondition: 1 <= m <= m_max (std::logic_error otherwise).
+    bool exact_d1_within_velocity_rule(const WideInt& d1, int m) const;
 };
 
 // The header word of a segment image.

@@ -25,6 +25,7 @@ enum class FaultCode : int {
     PaperOverflow = DECAS_FAULT_PAPER_OVERFLOW,
     BadM = DECAS_FAULT_BAD_M,
     BadDegree = DECAS_FAULT_BAD_DEGREE,
+    Velocity = DECAS_FAULT_VELOCITY,
 };
 // "paper-mode integrand overflow", "m outside 1 .. M_MAX", ...; "unknown fault code N" otherwise.
 inline std::string fault_code_name(int code) {
@@ -32,6 +33,7 @@ inline std::string fault_code_name(int code) {
         case DECAS_FAULT_NONE: return "no fault";
         case DECAS_FAULT_PAPER_OVERFLOW: return "paper-mode integrand overflow";
         case DECAS_FAULT_BAD_M: return "image header m outside 1 .. M_MAX";
+        case DECAS_FAULT_VELOCITY: return "exact-mode D_1 beyond the velocity rule";
         case DECAS_FAULT_BAD_DEGREE: return "image header degree outside 1 .. DEGREE";
         default: return "unknown fault code " + std::to_string(code);
     }
