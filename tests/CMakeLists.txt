@@ -1,6 +1,7 @@
 # Every test of the project, one folder per area (README.md "Tests"):
 #   support/   decas_test_support: random segments, the mode figures (tests and bench/ link it)
 #   model/     the kernel, formats and analysis libraries
+#   planner/   the feed planner (decas_planner): arc length, junctions, profiles
 #   import/    the importers, and the command on the import examples
 #   cli/       the decas command end to end, and the layering checks
 #   lockstep/  the Verilator and SystemC lockstep benches, the soak, the verilator backend
@@ -14,6 +15,7 @@ target_link_libraries(decas_test_support PUBLIC decas_kernel PRIVATE decas_analy
 target_compile_options(decas_test_support PRIVATE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(model)
+add_subdirectory(planner)
 add_subdirectory(import)
 add_subdirectory(cli)
 if(TARGET decas_sim)
