@@ -30,9 +30,10 @@ struct PlanOptions {
     // rounds the corner stray from it. 1 BLU: grbl's 0.01 mm default at 100 BLU/mm, and of the
     // order of the lattice bound (docs/feed.md, "Junctions").
     double junction_deviation = 1.0;
-    // Joins whose tangents turn by less than this (radians) are tangent-continuous and keep the
-    // full feed; a turn within this of pi is a reversal and stops. 0.01 rad (0.57 degrees)
-    // covers the direction error of integer control points on handles of 100 BLU and more.
+    // Joins whose tangents turn by at most this (radians) are tangent-continuous and keep the
+    // full feed; a turn within this of pi is a reversal and stops. 0.01 rad (0.57 degrees): the
+    // kink that rounding the control points to BLU can put into a smooth join of 2-axis handles
+    // about 300 BLU long (docs/feed.md, "Junctions").
     double tangent_tolerance = 0.01;
     // a_n, BLU/s^2: caps a segment at sqrt(a_n * r), r its smallest radius of curvature. Off
     // when empty.
