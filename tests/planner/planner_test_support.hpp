@@ -59,10 +59,9 @@ inline long double radius_of_curvature(const Segment& segment, long double u) {
     return speed * speed * speed / std::abs(dx * ddy - dy * ddx);
 }
 
-// Integral of |B'| over [a, b], composite Simpson with 2^14 panels in long double (error of
-// order h^4: far below the 1e-9 the tests ask for on smooth integrands).
-inline long double reference_length(const Segment& segment, long double a, long double b) {
-    const int panels = 1 << 14;
+// Integral of |B'| over [a, b], composite Simpson with `panels` (even) panels in long double
+// (error of order h^4: far below the 1e-9 the tests ask for on smooth integrands).
+inline long double reference_length(const Segment& segment, long double a, long double b, int panels = 1 << 14) {
     const long double h = (b - a) / panels;
     long double sum = speed(segment, a) + speed(segment, b);
     for (int k = 1; k < panels; ++k) sum += (k % 2 ? 4 : 2) * speed(segment, a + k * h);

@@ -81,6 +81,18 @@ TEST(ArcLength, InteriorCuspHasNoNaN) {
     for (int k = 0; k <= 100; ++k) EXPECT_TRUE(std::isfinite(arc.u_at(arc.length() * k / 100)));
 }
 
+TEST(ArcLength, NearCuspAndWildDegree15) {
+    // Nearly a cusp: |B'(1/3)| = 1/3 BLU per unit u against |B''| in the thousands, so |B'| has
+    // a corner a few 1e-4 wide.
+    const Segment near_cusp = bezier({{0, 0}, {300, 0}, {300, 300}, {-900, -899}});
+    expect_length(near_cusp, reference_length(near_cusp, 0, 1, 1 << 18));
+    // Degree 15 with control points zig-zagging by 10^5: the curve swings and turns sharply.
+    std::vector<decas::Point> zigzag;
+    for (int k = 0; k <= 15; ++k) zigzag.push_back({1000 * k, k % 2 ? 100000 : -100000, 0, 0, 0, 7 * k * k});
+    const Segment wild = bezier(zigzag);
+    expect_length(wild, reference_length(wild, 0, 1, 1 << 16));
+}
+
 TEST(ArcLength, ReversalInsideOneSegment) {
     // 1-D there and back: B = 20 u (1 - u) reaches 5 at u = 1/2 and returns.
     const ArcLength arc(bezier({{0}, {10}, {0}}));
