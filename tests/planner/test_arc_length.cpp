@@ -25,6 +25,8 @@ void expect_length(const Segment& segment, long double reference) {
     EXPECT_LE(arc.error_estimate(), kArcLengthTolerance * arc.length());
     // The margin the quadrature keeps below the promise (docs/feed.md, "Arc length").
     EXPECT_LE(error, 1e-9 * static_cast<double>(reference));
+    // The estimate bounds the true error, up to the rounding of the sums.
+    EXPECT_LE(error, arc.error_estimate() + 1e-13 * arc.length()) << "estimate " << arc.error_estimate();
 }
 
 TEST(ArcLength, LineIsTheDistance) {
