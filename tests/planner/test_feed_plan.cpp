@@ -309,6 +309,25 @@ TEST(PlanFeed, RandomPathsObeyTheAccelerationAndStoppingRelations) {
     }
 }
 
+TEST(PlanFeed, LocateFindsSegmentAndParameter) {
+    Path path = polyline({{0, 0}, {3000, 4000}});
+    path.segments.push_back(bezier({{3000, 4000}, {3000, 4000}}));  // a point at the join
+    path.segments.push_back(bezier({{3000, 4000}, {9000, 4000}, {9000, 9000}}));
+    const FeedPlan plan = plan_feed(path, options(1000, 1000));
+    const PathLocation early = locate(plan, 1000);
+    EXPECT_EQ(early.segment, 0u);
+    EXPECT_NEAR(early.u, 0.2, 1e-12);
+    const PathLocation join = locate(plan, plan.segments[2].start);
+    EXPECT_EQ(join.segment, 2u);  // the later segment; the point segment is passed over
+    EXPECT_EQ(join.u, 0.0);
+    const double s = plan.segments[2].start + 0.4 * plan.segments[2].length;
+    const PathLocation late = locate(plan, s);
+    EXPECT_EQ(late.segment, 2u);
+    EXPECT_NEAR(plan.arc_lengths[2].s_at(late.u), 0.4 * plan.segments[2].length, 1e-9 * plan.length);
+    EXPECT_EQ(locate(plan, plan.length).u, 1.0);
+    EXPECT_THROW((void)locate(plan, plan.length * 1.01), std::out_of_range);
+}
+
 TEST(PlanFeed, BadOptionsAreInputErrors) {
     const Path path = polyline({{0, 0}, {100, 0}});
     const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();

@@ -89,7 +89,7 @@ ArcLength::ArcLength(const Segment& segment) {
     for (int i = 0; i < degree_; ++i) {
         for (int a = 0; a < axes_; ++a) {
             // Exact: integer differences below 2^25, times at most 15.
-            hodograph_[i * axes_ + a] =
+            hodograph_[a * degree_ + i] =
                 static_cast<double>(degree_) * static_cast<double>(segment.points[i + 1][a] - segment.points[i][a]);
         }
     }
@@ -136,9 +136,10 @@ ArcLength::ArcLength(const Segment& segment) {
 }
 
 void ArcLength::derivative(double u, double* first) const {
-    std::array<double, kMaxDegree> w{};
+    std::array<double, kMaxDegree> w;  // scratch, written before it is read
     for (int a = 0; a < axes_; ++a) {
-        for (int i = 0; i < degree_; ++i) w[i] = hodograph_[i * axes_ + a];
+        const double* row = &hodograph_[static_cast<std::size_t>(a) * degree_];
+        std::copy(row, row + degree_, w.begin());
         first[a] = de_casteljau_in_place(w.data(), degree_ - 1, u);
     }
 }
@@ -219,7 +220,7 @@ double ArcLength::min_radius_of_curvature() const {
     std::vector<double> second(static_cast<std::size_t>(degree_ - 1) * axes_);
     for (int i = 0; i + 1 < degree_; ++i) {
         for (int a = 0; a < axes_; ++a) {
-            second[i * axes_ + a] = (degree_ - 1) * (hodograph_[(i + 1) * axes_ + a] - hodograph_[i * axes_ + a]);
+            second[i * axes_ + a] = (degree_ - 1) * (hodograph_[a * degree_ + i + 1] - hodograph_[a * degree_ + i]);
         }
     }
     const GaussLegendre& rule = gauss_legendre();

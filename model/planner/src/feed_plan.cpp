@@ -257,4 +257,13 @@ double planned_time_at(const FeedPlan& plan, double s) {
            (sp.cruise_feed - speed) / sp.accel;
 }
 
+PathLocation locate(const FeedPlan& plan, double s) {
+    PathLocation location;
+    location.segment = segment_at(plan, s, "locate");
+    const SegmentPlan& sp = plan.segments[location.segment];
+    location.offset = offset_in(plan, sp, s);
+    location.u = plan.arc_lengths[location.segment].u_at(std::min(location.offset, plan.arc_lengths[location.segment].length()));
+    return location;
+}
+
 }  // namespace decas::planner

@@ -57,7 +57,7 @@ private:
     int degree_ = 0;
     int axes_ = 0;
     bool zero_length_ = false;
-    std::vector<double> hodograph_;  // degree_ rows of axes_: degree * (P[i+1] - P[i])
+    std::vector<double> hodograph_;  // axes_ rows of degree_: degree * (P[i+1] - P[i])
     std::vector<double> breaks_u_;   // piece ends in u, from 0 to 1
     std::vector<double> breaks_s_;   // s at those ends
     double error_estimate_ = 0;

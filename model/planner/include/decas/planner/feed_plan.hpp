@@ -9,8 +9,9 @@
 // negative or not finite, a tangent tolerance outside [0, pi/2)): they come from the user. It
 // throws std::invalid_argument for a path that breaks the path rules (validate_path; no segment,
 // no axis, a bad segment, a non-positive segment feed): the caller validates paths when it
-// reads them, so that is a bug. planned_speed and planned_time_at throw std::out_of_range for an
-// arc length outside [0, length] (NaN included).
+// reads them, so that is a bug. planned_speed, planned_time_at and locate throw
+// std::out_of_range for an arc length outside [0, length] (NaN included). junction_speed and
+// end_tangent throw nothing.
 #pragma once
 
 #include <cstddef>
@@ -93,5 +94,14 @@ double planned_speed(const FeedPlan& plan, double s);
 
 // The planned time at which the tool passes arc length s, seconds from the start.
 double planned_time_at(const FeedPlan& plan, double s);
+
+// Where arc length s of the path lies: the segment (at a join, the later one) and the
+// parameter u in it, u = arc_lengths[segment].u_at(offset).
+struct PathLocation {
+    std::size_t segment = 0;
+    double offset = 0;  // arc length from the segment's start, BLU
+    double u = 0;
+};
+PathLocation locate(const FeedPlan& plan, double s);
 
 }  // namespace decas::planner
