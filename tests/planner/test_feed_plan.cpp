@@ -347,12 +347,17 @@ TEST(PlanFeed, BadOptionsAreInputErrors) {
     o = options(1000, 1000);
     o.tangent_tolerance = 2;
     EXPECT_THROW(plan_feed(path, o), decas::InputError);
-    try {
-        plan_feed(path, options(-5, 1000));
-        FAIL() << "no exception";
-    } catch (const decas::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("feed"), std::string::npos) << e.what();
-    }
+    const auto message = [&](const PlanOptions& bad) {
+        try {
+            plan_feed(path, bad);
+        } catch (const decas::InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no exception");
+    };
+    EXPECT_EQ(message(options(-5, 1000)), "plan option feed: must be a positive finite number (BLU/s), got -5");
+    EXPECT_EQ(message(options(1000, -1e-30)), "plan option accel: must be a positive finite number (BLU/s^2), got -1e-30");
+    EXPECT_EQ(message(options(nan, 1000)), "plan option feed: must be a positive finite number (BLU/s), got nan");
     o = options(1000, 1000);
     o.junction_deviation = 0;  // allowed: every corner stops
     EXPECT_EQ(plan_feed(polyline({{0, 0}, {100, 0}, {100, 100}}), o).junctions[1].feed, 0.0);

@@ -11,6 +11,7 @@
 
 #include "decas/geometry/bezier.hpp"
 #include "decas/kernel/defs.hpp"
+#include "number_text.hpp"
 
 namespace decas::planner {
 
@@ -60,7 +61,7 @@ const GaussLegendre& gauss_legendre() {
 void check_unit(double u, const char* function) {
     if (!(u >= 0 && u <= 1)) {
         throw std::out_of_range(std::string("decas::planner::ArcLength::") + function + ": u = " +
-                                std::to_string(u) + " is outside [0, 1]");
+                                number_text(u) + " is outside [0, 1]");
     }
 }
 
@@ -182,8 +183,8 @@ double ArcLength::s_at(double u) const {
 
 double ArcLength::u_at(double s) const {
     if (!(s >= 0 && s <= length())) {
-        throw std::out_of_range("decas::planner::ArcLength::u_at: s = " + std::to_string(s) + " is outside [0, " +
-                                std::to_string(length()) + "]");
+        throw std::out_of_range("decas::planner::ArcLength::u_at: s = " + number_text(s) + " is outside [0, " +
+                                number_text(length()) + "]");
     }
     if (zero_length_ || s == 0) return 0;
     if (s == length()) return 1;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "decas/kernel/defs.hpp"
+#include "number_text.hpp"
 #include "decas/kernel/errors.hpp"
 
 namespace decas::planner {
@@ -22,7 +23,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 void require_positive(double value, const char* name, const char* unit) {
     if (!(std::isfinite(value) && value > 0)) {
         throw InputError(std::string("plan option ") + name + ": must be a positive finite number (" + unit +
-                         "), got " + std::to_string(value));
+                         "), got " + number_text(value));
     }
 }
 
@@ -33,11 +34,11 @@ void check_options(const PlanOptions& options) {
     if (options.normal_accel) require_positive(*options.normal_accel, "normal accel", "BLU/s^2");
     if (!(std::isfinite(options.junction_deviation) && options.junction_deviation >= 0)) {
         throw InputError("plan option junction deviation: must be a finite number >= 0 (BLU), got " +
-                         std::to_string(options.junction_deviation));
+                         number_text(options.junction_deviation));
     }
     if (!(options.tangent_tolerance >= 0 && options.tangent_tolerance < std::numbers::pi / 2)) {
         throw InputError("plan option tangent tolerance: must lie in [0, pi/2) radians, got " +
-                         std::to_string(options.tangent_tolerance));
+                         number_text(options.tangent_tolerance));
     }
 }
 
@@ -101,8 +102,8 @@ double ramp_speed(double from, double accel, double distance) {
 
 std::size_t segment_at(const FeedPlan& plan, double s, const char* function) {
     if (!(s >= 0 && s <= plan.length) || plan.segments.empty()) {
-        throw std::out_of_range(std::string("decas::planner::") + function + ": s = " + std::to_string(s) +
-                                " is outside [0, " + std::to_string(plan.length) + "]");
+        throw std::out_of_range(std::string("decas::planner::") + function + ": s = " + number_text(s) +
+                                " is outside [0, " + number_text(plan.length) + "]");
     }
     const auto it = std::upper_bound(plan.segments.begin(), plan.segments.end(), s,
                                      [](double value, const SegmentPlan& segment) { return value < segment.start; });
