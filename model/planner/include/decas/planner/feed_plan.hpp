@@ -27,9 +27,10 @@ struct PlanOptions {
     double feed = 0;                    // F, BLU/s: the path speed of every non-rapid segment
     double accel = 0;                   // A, BLU/s^2: the path (tangential) acceleration limit
     std::optional<double> rapid_feed;   // BLU/s for rapid segments; default: feed
-    // delta of the junction rule, BLU: how far the corner's speed may let an imagined arc that
-    // rounds the corner stray from it. 1 BLU: grbl's 0.01 mm default at 100 BLU/mm, and of the
-    // order of the lattice bound (docs/feed.md, "Junctions").
+    // delta of the junction rule, BLU: the junction speed is the one at which a circle tangent
+    // to both segments, delta from the corner, is run at centripetal acceleration A. 1 BLU:
+    // grbl's 0.01 mm default at 100 BLU/mm, and of the order of the lattice bound (docs/feed.md,
+    // "Junctions").
     double junction_deviation = 1.0;
     // Joins whose tangents turn by at most this (radians) are tangent-continuous and keep the
     // full feed; a turn within this of pi is a reversal and stops. 0.01 rad (0.57 degrees): the
