@@ -17,6 +17,22 @@ option(DECAS_WITH_VERILATOR "Build the simulation layer (verilated cores, verila
 option(DECAS_WITH_SYSTEMC "Build the SystemC lockstep testbench (needs libsystemc-dev)" ON)
 option(DECAS_WITH_SYNTH "Add the Yosys synthesis tests (needs yosys)" ON)
 option(DECAS_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer, no recovery (docs/verification.md)" OFF)
+# LinuxCNC's interpreter as the G-code reader (import/linuxcnc): on when librs274 and its headers
+# are there. LinuxCNC is GPL-2.0; a decas built with it is distributed under GPL-2.0 terms
+# (README, "License"), one built with -DDECAS_WITH_LINUXCNC=OFF is MIT only.
+find_library(DECAS_LINUXCNC_LIBRARY rs274)
+find_library(DECAS_LINUXCNC_TOOLDATA_LIBRARY tooldata)
+find_path(DECAS_LINUXCNC_INCLUDE_DIR interp_base.hh PATH_SUFFIXES linuxcnc)
+find_package(Boost QUIET)  # interp_base.hh includes boost/noncopyable.hpp
+if(DECAS_LINUXCNC_LIBRARY AND DECAS_LINUXCNC_TOOLDATA_LIBRARY AND DECAS_LINUXCNC_INCLUDE_DIR AND Boost_FOUND)
+  set(decas_linuxcnc_found ON)
+else()
+  set(decas_linuxcnc_found OFF)
+endif()
+option(DECAS_WITH_LINUXCNC "Build the LinuxCNC G-code reader (needs linuxcnc-uspace-dev, libboost-dev; GPL-2.0)" ${decas_linuxcnc_found})
+if(DECAS_WITH_LINUXCNC AND NOT decas_linuxcnc_found)
+  message(FATAL_ERROR "DECAS_WITH_LINUXCNC: librs274 or its headers (linuxcnc-uspace-dev) or boost headers (libboost-dev) not found")
+endif()
 option(DECAS_FUZZ "Build the libFuzzer targets of tests/fuzz and their CTest smoke runs (needs clang)" OFF)
 
 include(GNUInstallDirs)

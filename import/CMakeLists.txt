@@ -24,3 +24,8 @@ set_target_properties(decas_import PROPERTIES POSITION_INDEPENDENT_CODE ON EXPOR
 set_property(GLOBAL APPEND PROPERTY DECAS_INSTALLED_LIBRARIES decas_import)
 set_property(GLOBAL APPEND PROPERTY DECAS_INSTALLED_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
+# The LinuxCNC reader: a library of its own (GPL-2.0 code linked), not installed.
+if(DECAS_WITH_LINUXCNC)
+  add_subdirectory(linuxcnc)
+endif()
+

@@ -11,7 +11,11 @@
 
 #include "decas/formats/io.hpp"
 #include "decas/formats/path_json.hpp"
+#include "decas/formats/user_text.hpp"
 #include "decas/import/import.hpp"
+#ifdef DECAS_HAVE_LINUXCNC
+#include "decas/import/linuxcnc.hpp"
+#endif
 #include "decas/kernel/errors.hpp"
 #include "exit_status.hpp"
 
@@ -35,6 +39,14 @@ Progress terminal_progress(const std::string& what) {
         else std::fprintf(stderr, "\r%s: %zu", what.c_str(), done);
         std::fflush(stderr);
     };
+}
+
+std::string ImportOptions::default_gcode_reader() {
+#ifdef DECAS_HAVE_LINUXCNC
+    return "linuxcnc";
+#else
+    return "builtin";
+#endif
 }
 
 namespace {
@@ -76,10 +88,56 @@ void add_import_options(CLI::App& command, ImportOptions& options) {
     command.add_option("--scale", options.scale, "SVG: BLU per user unit (default 1)");
     command.add_flag("--flip-y", options.flip_y, "SVG: y up (y -> viewBox height - y)");
     command.add_option("--lift", options.lift, "text jobs: lift Z by this many BLU for pen-up moves");
+#ifdef DECAS_HAVE_LINUXCNC
+    const std::string readers = "linuxcnc (LinuxCNC's interpreter, the default) or builtin";
+#else
+    const std::string readers = "builtin (this decas is built without LinuxCNC's interpreter)";
+#endif
+    command.add_option("--gcode", options.gcode_reader, "G-code reader: " + readers);
+    command.add_option("--subroutine-path", options.subroutine_path,
+                       "G-code, LinuxCNC reader: folder(s) searched for o<name> call subroutines "
+                       "(repeatable, or ':'-separated)")
+        ->delimiter(':');
 }
 
+namespace {
+
+bool is_gcode_file(const std::string& filename) {
+    // detect_input_kind decides G-code by the extension alone (no content needed).
+    try {
+        return import::detect_input_kind(filename, "") == import::InputKind::Gcode;
+    } catch (const InputError&) {
+        return false;  // import_file reports the unknown type
+    }
+}
+
+import::Imported read_toolpath(const std::string& filename, const ImportOptions& options) {
+    const import::ImportOptions import_options = to_import_options(options, filename);
+    if (options.gcode_reader != "builtin" && options.gcode_reader != "linuxcnc")
+        throw InputError("--gcode: unknown G-code reader '" + excerpt(options.gcode_reader) + "' (linuxcnc or builtin)");
+    if (options.gcode_reader == "linuxcnc") {
+#ifdef DECAS_HAVE_LINUXCNC
+        if (is_gcode_file(filename)) {
+            import::LinuxcncOptions linuxcnc;
+            linuxcnc.subroutine_path = options.subroutine_path;
+            import::GcodeOptions gcode = import_options.gcode;
+            gcode.progress = import_options.progress;
+            return import::import_gcode_linuxcnc(filename, gcode, linuxcnc);
+        }
+#else
+        throw InputError("--gcode linuxcnc: this decas is built without LinuxCNC's interpreter "
+                         "(-DDECAS_WITH_LINUXCNC=OFF); use --gcode builtin");
+#endif
+    }
+    if (!options.subroutine_path.empty())
+        throw InputError("--subroutine-path: only the LinuxCNC G-code reader (--gcode linuxcnc) has subroutines");
+    return import::import_file(filename, import_options);
+}
+
+}  // namespace
+
 LoadedToolpath load_toolpath(const std::string& filename, const ImportOptions& options) {
-    import::Imported imported = import::import_file(filename, to_import_options(options, filename));
+    import::Imported imported = read_toolpath(filename, options);
     LoadedToolpath loaded;
     loaded.path = std::move(imported.path);
     loaded.notes = std::move(imported.notes);

@@ -21,6 +21,11 @@ struct ImportOptions {
     double scale = 1.0;         // SVG: BLU per user unit
     bool flip_y = false;        // SVG
     std::optional<double> lift;    // text jobs: override the job's "lift" (BLU)
+    // G-code reader: "linuxcnc" (LinuxCNC's interpreter, when built with it: the default) or
+    // "builtin" (import/gcode.cpp).
+    std::string gcode_reader = default_gcode_reader();
+    std::vector<std::string> subroutine_path;  // LinuxCNC reader: o<name> call folders
+    static std::string default_gcode_reader();
 };
 
 struct LoadedToolpath {

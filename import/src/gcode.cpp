@@ -132,7 +132,7 @@ public:
     Interpreter(const std::string& file, const GcodeOptions& options, bool use_z)
         : file_(file), builder_(use_z ? std::vector<std::string>{"X", "Y", "Z"}
                                       : std::vector<std::string>{"X", "Y"}, file),
-          use_z_(use_z) {
+          use_z_(use_z), on_move_(options.on_move) {
         const char letters[3] = {'X', 'Y', 'Z'};
         for (int a = 0; a < 3; ++a) {
             auto it = options.steps_per_mm.find(letters[a]);
@@ -246,9 +246,27 @@ private:
     double nurbs_weight(const Block& b, const Word& p) const;
     void nurbs_end(const Block& b);
 
+    // The motion as read (mm), for GcodeOptions::on_move.
+    void report_move(CanonicalMove::Kind kind, int line, bool rapid, const P3& end,
+                     std::vector<P3> control = {}, std::vector<double> weights = {}, int order = 0) const {
+        if (!on_move_) return;
+        CanonicalMove m;
+        m.kind = kind;
+        m.line = line;
+        m.rapid = rapid;
+        m.start = pos_;
+        m.end = end;
+        if (feed_ && !rapid) m.feed = *feed_ * unit_;
+        m.control = std::move(control);
+        m.weights = std::move(weights);
+        m.order = order;
+        on_move_(m);
+    }
+
     std::string file_;
     PathBuilder builder_;
     bool use_z_;
+    std::function<void(const CanonicalMove&)> on_move_;
     std::array<double, 3> scale_{};
     P3 pos_{0, 0, 0};
     double unit_ = 1.0;  // mm per program unit (G21: 1, G20: 25.4)
@@ -461,6 +479,7 @@ void Interpreter::straight(const Block& b, bool has_axis) {
     reject_unused(b, "", rapid ? "with G0" : "with G1");
     const P3 t = target(b);
     if (!has_axis) return;
+    report_move(CanonicalMove::Kind::Line, b.line, rapid, t);
     std::vector<DPoint> blu{to_blu(pos_), to_blu(t)};
     const auto feed = rapid ? std::nullopt : feed_for(blu);
     builder_.add(std::move(blu), rapid, feed, "line " + std::to_string(b.line));
@@ -554,6 +573,17 @@ void Interpreter::arc(const Block& b, bool clockwise) {
         const double c = std::cos(a0 + t), s = std::sin(a0 + t);
         return P3{dr * c - r * s, dr * s + r * c, (z1 - z0) / sweep};
     };
+    if (on_move_) {
+        CanonicalMove m;
+        m.kind = CanonicalMove::Kind::Arc;
+        m.line = b.line;
+        m.start = start;
+        m.end = end;
+        if (feed_) m.feed = *feed_ * unit_;
+        m.centre = {cx, cy, start[2]};
+        m.rotation = clockwise ? -turns : turns;
+        on_move_(m);
+    }
     curve.at = [this, mm_at](double t) { return to_blu(mm_at(t)); };
     curve.derivative = [this, mm_d](double t) { return to_blu(mm_d(t)); };
     emit_smooth(curve, b.line, b.words.front().column, clockwise ? "G2 arc" : "G3 arc");
@@ -583,6 +613,7 @@ void Interpreter::cubic(const Block& b) {
     const P3 end = target(b);
     const P3 c1{start[0] + i * unit_, start[1] + j * unit_, start[2]};
     const P3 c2{end[0] + wp->value * unit_, end[1] + wq->value * unit_, end[2]};
+    report_move(CanonicalMove::Kind::Nurbs, b.line, false, end, {start, c1, c2, end}, {1, 1, 1, 1}, 4);
     emit_bezier({start, c1, c2, end}, b.line);
     pos_ = end;
     last_was_cubic_ = true;
@@ -601,6 +632,7 @@ void Interpreter::quadratic(const Block& b) {
     const P3 start = pos_;
     const P3 end = target(b);
     const P3 c{start[0] + i * unit_, start[1] + j * unit_, start[2]};
+    report_move(CanonicalMove::Kind::Nurbs, b.line, false, end, {start, c, end}, {1, 1, 1}, 3);
     emit_bezier({start, c, end}, b.line);
     pos_ = end;
 }
@@ -651,6 +683,7 @@ void Interpreter::nurbs_end(const Block& b) {
                                    ", counting the start point)");
     }
     const int degree = n.order - 1;
+    report_move(CanonicalMove::Kind::Nurbs, n.line, false, n.points.back(), n.points, n.weights, n.order);
     std::vector<DPoint> blu;
     for (const P3& p : n.points) blu.push_back(to_blu(p));
     bool polynomial = true;

@@ -101,3 +101,8 @@ endforeach()
 add_test(NAME import.cli.text_overlong_utf8
   COMMAND sh -c "rm -f \"$1\"; \"$0\" text \"$(printf 'a\\300\\257b')\" --font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf --height 1000 -o \"$1\" 2>\"$1.err\"; s=$?; cat \"$1.err\"; test $s -eq 2 && test ! -e \"$1\" && grep -q '^decas: error: text: invalid UTF-8 at byte 2 (bytes c0 af 62)' \"$1.err\""
     $<TARGET_FILE:decas> ${cli_dir}/overlong.json)
+
+# The LinuxCNC G-code reader (built when LinuxCNC's interpreter is there).
+if(TARGET decas_import_linuxcnc)
+  add_subdirectory(linuxcnc)
+endif()

@@ -47,6 +47,7 @@ Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& o
         if (options.notes && i < options.notes->size()) {
             seg.approximation_error = (*options.notes)[i].approximation_error;
             seg.source = (*options.notes)[i].source;
+            seg.machine = (*options.notes)[i].machine;
         }
         if (run) seg.axis_error = 0.0;
         const CurveDistance curve(segment);

@@ -37,6 +37,7 @@ std::string report_to_json(const Report& report) {
         item["rapid"] = s.rapid;
         item["approximation_error"] = s.approximation_error ? ordered_json(*s.approximation_error) : ordered_json(nullptr);
         if (!s.source.empty()) item["source"] = s.source;
+        if (!s.machine.empty()) item["machine"] = s.machine;
         segments.push_back(item);
     }
     j["per_segment"] = segments;

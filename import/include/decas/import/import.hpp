@@ -6,6 +6,7 @@
 // docs/import.md for the bounds. All input errors are decas::InputError naming file:line:column.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <map>
@@ -46,11 +47,40 @@ constexpr std::size_t kMaxTextLength = 10000;  // characters (code points) of on
 
 
 // ---- G-code (LinuxCNC dialect) --------------------------------------------------------------
+// One motion of a G-code program as its reader understood it, in mm and machine coordinates
+// (X Y Z), before any conversion to BLU: what the differential test of the two G-code readers
+// (builtin and LinuxCNC's, docs/import.md) compares.
+struct CanonicalMove {
+    enum class Kind { Line, Arc, Nurbs };
+    Kind kind = Kind::Line;
+    int line = 0;                      // source line (1-based)
+    bool rapid = false;                // G0
+    std::array<double, 3> start{}, end{};  // mm
+    std::optional<double> feed;        // mm per minute (none: no F yet, or rapid)
+    // Arc: the plane (17 XY, 18 XZ, 19 YZ), the centre (its normal coordinate is the start's)
+    // and LinuxCNC's rotation: +n counterclockwise, -n clockwise seen from the normal's +end,
+    // n full or partial turns.
+    // u_axis and v_axis are the plane's first and second axis in machine coordinates (they
+    // differ from X Y / Z X / Y Z only under a G10 L2 R rotation); the normal is u x v.
+    int plane = 17;
+    std::array<double, 3> centre{};
+    std::array<double, 3> u_axis{1, 0, 0}, v_axis{0, 1, 0};
+    int rotation = 0;
+    // Nurbs (G5, G5.1 and G5.2 blocks; G5 is order 4 with 4 points, G5.1 order 3 with 3):
+    // control points in mm (X Y Z; Z is the start's), weights, order; LinuxCNC's clamped
+    // uniform knots (linuxcnc_knots).
+    std::vector<std::array<double, 3>> control;
+    std::vector<double> weights;
+    int order = 0;
+};
+
 struct GcodeOptions {
     // BLU per mm for each axis letter; axes missing here use default_steps_per_mm.
     std::map<char, double> steps_per_mm;
     double default_steps_per_mm = 100.0;
     Progress progress;
+    // Called with every motion the reader reads, in order, before it becomes segments (tests).
+    std::function<void(const CanonicalMove&)> on_move;
 };
 
 // Parses "X=800,Y=800,Z=400" (letters X Y Z, positive numbers). Throws InputError.

@@ -4,12 +4,17 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace decas {
 
 struct SegmentNote {
     std::optional<double> approximation_error;  // BLU, when the segment approximates the source
     std::string source;                          // e.g. "line 12" of the input file
+    // Machine commands that came before this segment and are no motion (spindle, coolant,
+    // dwell, tool change, messages, ...; the LinuxCNC G-code reader), each "line N: what";
+    // the last segment also carries the ones after it.
+    std::vector<std::string> machine;
 };
 
 }  // namespace decas

@@ -20,6 +20,7 @@ struct SegmentReport {
     bool rapid = false;
     std::optional<double> approximation_error;
     std::string source;
+    std::vector<std::string> machine;  // SegmentNote::machine
 };
 
 struct Report {

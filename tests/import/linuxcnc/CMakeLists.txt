@@ -1,0 +1,16 @@
+# The LinuxCNC reader: unit and differential tests (GoogleTest), and LinuxCNC's shipped programs
+# end to end through the command.
+add_executable(decas_import_linuxcnc_tests test_linuxcnc.cpp)
+target_link_libraries(decas_import_linuxcnc_tests PRIVATE decas_import_linuxcnc decas_import decas_formats GTest::gtest_main)
+target_compile_definitions(decas_import_linuxcnc_tests PRIVATE DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
+target_compile_options(decas_import_linuxcnc_tests PRIVATE -Wall -Wextra -Wpedantic)
+gtest_discover_tests(decas_import_linuxcnc_tests DISCOVERY_MODE PRE_TEST)
+
+find_program(DECAS_RS274 rs274)
+set(decas_ncfiles /usr/share/linuxcnc/ncfiles)
+if(DECAS_RS274 AND EXISTS ${decas_ncfiles})
+  add_test(NAME import.linuxcnc.shipped_programs
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_programs $<TARGET_FILE:decas> ${DECAS_RS274} ${decas_ncfiles}
+      ${CMAKE_CURRENT_BINARY_DIR}/shipped)
+  set_tests_properties(import.linuxcnc.shipped_programs PROPERTIES TIMEOUT 300)
+endif()
