@@ -50,12 +50,36 @@ set_tests_properties(import.cli.text_run PROPERTIES DEPENDS import.cli.text)
 add_test(NAME import.cli.convert_steps_per_mm
   COMMAND $<TARGET_FILE:decas> convert ${DECAS_EXAMPLES_DIR}/gcode/shapes.ngc
     --steps-per-mm X=80,Y=80,Z=40 -o ${cli_dir}/shapes80.json)
+# These check the builtin G-code reader's messages (line and column): --gcode=builtin for G-code
+# ($4, unquoted: nothing for SVG).
 foreach(bad IN ITEMS bad.ngc bad.svg)
   string(MAKE_C_IDENTIFIER "${bad}" bad_id)
+  set(reader_option "")
+  if(bad MATCHES "[.]ngc$")
+    set(reader_option "--gcode=builtin")
+  endif()
   add_test(NAME import.cli.error_${bad_id}
-    COMMAND sh -c "rm -f \"$2\"; \"$0\" convert \"$1\" -o \"$2\" 2>\"$2.err\"; s=$?; cat \"$2.err\"; test $s -eq 2 && test ! -e \"$2\" && grep -q \"decas: error: .*$3\" \"$2.err\""
-      $<TARGET_FILE:decas> ${cli_dir}/${bad} ${cli_dir}/${bad_id}.out.json "${bad}:[0-9]*:[0-9]*:")
+    COMMAND sh -c "rm -f \"$2\"; \"$0\" convert \"$1\" $4 -o \"$2\" 2>\"$2.err\"; s=$?; cat \"$2.err\"; test $s -eq 2 && test ! -e \"$2\" && grep -q \"decas: error: .*$3\" \"$2.err\""
+      $<TARGET_FILE:decas> ${cli_dir}/${bad} ${cli_dir}/${bad_id}.out.json "${bad}:[0-9]*:[0-9]*:" "${reader_option}")
 endforeach()
+if(TARGET decas_import_linuxcnc)
+  # The LinuxCNC reader: exit 2, LinuxCNC's message with the file and line, nothing written.
+  add_test(NAME import.cli.error_bad_ngc_linuxcnc
+    COMMAND sh -c "rm -f \"$2\"; \"$0\" convert \"$1\" --gcode linuxcnc -o \"$2\" 2>\"$2.err\"; s=$?; cat \"$2.err\"; test $s -eq 2 && test ! -e \"$2\" && grep -q \"decas: error: .*bad.ngc:2: LinuxCNC: \" \"$2.err\""
+      $<TARGET_FILE:decas> ${cli_dir}/bad.ngc ${cli_dir}/bad_ngc_linuxcnc.out.json)
+endif()
+# A reader that does not exist, and the subroutine path with the builtin reader: usage errors.
+add_test(NAME import.cli.error_unknown_gcode_reader
+  COMMAND sh -c "\"$0\" convert \"$1\" --gcode fanuc -o \"$2\"; test $? -eq 2 && test ! -e \"$2\""
+    $<TARGET_FILE:decas> ${DECAS_EXAMPLES_DIR}/gcode/shapes.ngc ${cli_dir}/fanuc.json)
+add_test(NAME import.cli.error_subroutine_path_builtin
+  COMMAND sh -c "\"$0\" convert \"$1\" --gcode builtin --subroutine-path /tmp -o \"$2\"; test $? -eq 2 && test ! -e \"$2\""
+    $<TARGET_FILE:decas> ${DECAS_EXAMPLES_DIR}/gcode/shapes.ngc ${cli_dir}/subs_builtin.json)
+add_test(NAME import.example.run.gcode_shapes_ngc_builtin
+  COMMAND $<TARGET_FILE:decas> run ${DECAS_EXAMPLES_DIR}/gcode/shapes.ngc --gcode builtin --quiet
+    --steps ${CMAKE_CURRENT_BINARY_DIR}/example_runs/builtin.steps.txt
+    --report ${CMAKE_CURRENT_BINARY_DIR}/example_runs/builtin.report.json
+    --plot ${CMAKE_CURRENT_BINARY_DIR}/example_runs/builtin.plot.svg)
 add_test(NAME import.cli.error_missing_font
   COMMAND sh -c "\"$0\" text x --font /nonexistent.ttf --height 10 -o \"$1\"; test $? -eq 2 && test ! -e \"$1\""
     $<TARGET_FILE:decas> ${cli_dir}/nofont.json)
@@ -93,9 +117,13 @@ foreach(hostile IN LISTS hostile_cases)
   list(GET hostile 0 hostile_file)
   list(GET hostile 1 hostile_message)
   string(MAKE_C_IDENTIFIER "${hostile_file}" hostile_id)
+  set(reader_option "")
+  if(hostile_file MATCHES "[.]ngc$")
+    set(reader_option "--gcode=builtin")  # the builtin reader's limits
+  endif()
   add_test(NAME import.cli.hostile_${hostile_id}
-    COMMAND sh -c "rm -f \"$2\"; \"$0\" convert \"$1\" -o \"$2\" 2>\"$2.err\"; s=$?; cat \"$2.err\"; test $s -eq 2 && test ! -e \"$2\" && grep -q \"^decas: error: .*$3\" \"$2.err\""
-      $<TARGET_FILE:decas> ${cli_dir}/${hostile_file} ${cli_dir}/${hostile_id}.out.json "${hostile_message}")
+    COMMAND sh -c "rm -f \"$2\"; \"$0\" convert \"$1\" $4 -o \"$2\" 2>\"$2.err\"; s=$?; cat \"$2.err\"; test $s -eq 2 && test ! -e \"$2\" && grep -q \"^decas: error: .*$3\" \"$2.err\""
+      $<TARGET_FILE:decas> ${cli_dir}/${hostile_file} ${cli_dir}/${hostile_id}.out.json "${hostile_message}" "${reader_option}")
 endforeach()
 # `decas text` with an overlong '/' (C0 AF): it drew "a/b".
 add_test(NAME import.cli.text_overlong_utf8

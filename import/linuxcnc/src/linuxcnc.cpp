@@ -196,9 +196,9 @@ CanonicalProgram interpret_with_linuxcnc(const std::string& filename, const Linu
         if (status == INTERP_EXIT) break;  // M2, M30, or a % line's end
         ++blocks;
         if (options.progress && blocks % 1000 == 0) options.progress(static_cast<std::size_t>(blocks), 0);
-        if (blocks > kMaxLinuxcncBlocks || static_cast<long>(session.moves.size()) > kMaxLinuxcncMoves) {
+        if (blocks > options.max_blocks || static_cast<long>(session.moves.size()) > kMaxLinuxcncMoves) {
             throw InputError(filename + ":" + std::to_string(interp->sequence_number()) +
-                             ": the program runs beyond " + std::to_string(kMaxLinuxcncBlocks) + " blocks or " +
+                             ": the program runs beyond " + std::to_string(options.max_blocks) + " blocks or " +
                              std::to_string(kMaxLinuxcncMoves) + " motions (an endless loop?)");
         }
     }

@@ -165,7 +165,17 @@ TEST_F(LinuxcncReader, SubroutinePathAndNothingWrittenNextToTheInput) {
 
 TEST_F(LinuxcncReader, EndlessLoopIsRefused) {
     const std::string f = write("loop.ngc", "#1=0\no100 while [1]\n#1=[#1+1]\no100 endwhile\nM2\n");
-    EXPECT_THROW(interpret_with_linuxcnc(f, {}), InputError);
+    LinuxcncOptions options;
+    options.max_blocks = 10000;  // the default (5e6) takes seconds
+    const std::string message = [&] {
+        try {
+            interpret_with_linuxcnc(f, options);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    }();
+    EXPECT_NE(message.find("runs beyond 10000 blocks"), std::string::npos) << message;
 }
 
 // ---- The differential test ------------------------------------------------------------------

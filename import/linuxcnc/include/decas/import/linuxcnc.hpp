@@ -21,6 +21,7 @@ struct LinuxcncOptions {
     // Folders searched for o<name> call subroutine files (LinuxCNC's SUBROUTINE_PATH).
     std::vector<std::string> subroutine_path;
     Progress progress;  // (blocks read, 0)
+    long max_blocks = 5'000'000;  // blocks executed before the program counts as an endless loop
 };
 
 // A non-motion canonical call (spindle, coolant, dwell, tool change, comment, message, ...),
@@ -38,12 +39,11 @@ struct CanonicalProgram {
 
 // Interprets `filename` with LinuxCNC's interpreter. Throws InputError when the file cannot be
 // read or LinuxCNC rejects the program ("FILE:LINE: LinuxCNC: its message"), or when the
-// program runs beyond kMaxLinuxcncBlocks blocks or kMaxLinuxcncMoves motions (an endless
+// program runs beyond options.max_blocks blocks or kMaxLinuxcncMoves motions (an endless
 // loop); InternalError when the interpreter cannot start. One interpretation at a time in a
 // process (librs274 keeps global state); concurrent calls wait for each other.
 CanonicalProgram interpret_with_linuxcnc(const std::string& filename, const LinuxcncOptions& options);
 
-constexpr long kMaxLinuxcncBlocks = 5'000'000;
 constexpr long kMaxLinuxcncMoves = 5'000'000;
 
 // The motions as a decas path in BLU (GcodeOptions: steps per mm; the on_move observer sees
