@@ -1,5 +1,8 @@
 // test_linuxcnc.cpp -- the LinuxCNC G-code reader: its motions, notes and errors, and the
 // differential test against the builtin reader (docs/import.md, "The two readers").
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
