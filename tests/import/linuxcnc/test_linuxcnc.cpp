@@ -41,6 +41,9 @@ protected:
 std::vector<CanonicalMove> builtin_moves(const std::string& file) {
     std::vector<CanonicalMove> moves;
     GcodeOptions options;
+    // The motions are in mm whatever the scale; 1 BLU/mm keeps the builtin's own conversion of
+    // arcs and rational NURBS (which the comparison does not need) cheap.
+    options.default_steps_per_mm = 1;
     options.on_move = [&moves](const CanonicalMove& m) { moves.push_back(m); };
     (void)import_gcode(read_text_file(file), file, options);
     return moves;
@@ -50,10 +53,22 @@ double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) 
     return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+// LinuxCNC sends a motion code without axis words ("G0" alone) as a line to where the tool is;
+// the builtin reader only sets the mode. Neither makes a segment of it: left out of the
+// comparison.
+std::vector<CanonicalMove> without_standstills(const std::vector<CanonicalMove>& moves) {
+    std::vector<CanonicalMove> out;
+    for (const CanonicalMove& m : moves)
+        if (!(m.kind == CanonicalMove::Kind::Line && m.start == m.end)) out.push_back(m);
+    return out;
+}
+
 // "" when both readers read the same motions: end points within 1e-9 mm, arcs with the same
 // centre and turns, splines with the same control points, weights and order.
-std::string compare_moves(const std::vector<CanonicalMove>& builtin, const std::vector<CanonicalMove>& linuxcnc) {
+std::string compare_moves(const std::vector<CanonicalMove>& builtin_all, const std::vector<CanonicalMove>& linuxcnc_all) {
     constexpr double kTolerance = 1e-9;
+    const std::vector<CanonicalMove> builtin = without_standstills(builtin_all);
+    const std::vector<CanonicalMove> linuxcnc = without_standstills(linuxcnc_all);
     std::ostringstream why;
     if (builtin.size() != linuxcnc.size()) {
         why << "builtin " << builtin.size() << " motions, LinuxCNC " << linuxcnc.size();
@@ -65,6 +80,9 @@ std::string compare_moves(const std::vector<CanonicalMove>& builtin, const std::
         why << "motion " << i << " (line " << b.line << "): ";
         if (b.kind != l.kind || b.rapid != l.rapid) return why.str() + "kind differs";
         if (distance(b.end, l.end) > kTolerance) return why.str() + "end differs";
+        if (b.feed.has_value() != l.feed.has_value() ||
+            (b.feed && std::fabs(*b.feed - *l.feed) > 1e-12 * std::max(1.0, std::fabs(*l.feed))))
+            return why.str() + "feed differs";
         if (b.kind == CanonicalMove::Kind::Arc) {
             if (distance(b.centre, l.centre) > kTolerance) return why.str() + "centre differs";
             if (b.rotation != l.rotation)
@@ -193,6 +211,33 @@ TEST_F(LinuxcncReader, BundledExamplesReadAlikeByBothReaders) {
     }
     std::printf("differential: %d bundled examples compared\n", compared);
     EXPECT_GT(compared, 0);
+}
+
+// LinuxCNC's shipped programs that both readers accept (the builtin reads few: no parameters,
+// subroutines, other planes, ...).
+TEST_F(LinuxcncReader, ShippedProgramsBothAcceptReadAlike) {
+    const fs::path ncfiles = "/usr/share/linuxcnc/ncfiles";
+    if (!fs::is_directory(ncfiles)) GTEST_SKIP() << "no " << ncfiles;
+    int programs = 0, both = 0;
+    for (const auto& e : fs::recursive_directory_iterator(ncfiles)) {
+        if (!e.is_regular_file() || e.path().extension() != ".ngc") continue;
+        ++programs;
+        const std::string f = e.path().string();
+        std::vector<CanonicalMove> builtin, linuxcnc;
+        try {
+            builtin = builtin_moves(f);
+            LinuxcncOptions options;
+            options.subroutine_path = {(ncfiles / "remap_lib" / "common_nc_subs").string()};
+            linuxcnc = interpret_with_linuxcnc(f, options).moves;
+        } catch (const InputError&) {
+            continue;
+        }
+        SCOPED_TRACE(f);
+        EXPECT_EQ(compare_moves(builtin, linuxcnc), "");
+        ++both;
+    }
+    std::printf("differential: %d shipped programs, %d accepted by both readers and compared\n", programs, both);
+    EXPECT_GT(both, 0);
 }
 
 // A random program in the builtin's subset: G0/G1, G2/G3 with I J or R and P turns (G17),
