@@ -39,13 +39,16 @@ namespace fs = std::filesystem;
 using linuxcnc_detail::Session;
 
 // A folder of its own for the interpreter's parameter file and INI, removed with everything in
-// it when the interpretation ends (also by an exception).
+// it when the interpretation ends (also by an exception, and by the decas command's signal
+// handlers: the folder and the files the interpreter makes in it are SignalTemporary).
 class TemporaryFolder {
 public:
     TemporaryFolder() {
         std::string pattern = (fs::temp_directory_path() / "decas-linuxcnc-XXXXXX").string();
         if (!mkdtemp(pattern.data())) throw InternalError("cannot create a temporary folder for LinuxCNC's interpreter");
         path_ = pattern;
+        for (const char* name : {"", "decas.ini", "decas.var", "decas.var.bak", ".tool.mmap"})
+            on_signal_.push_back(std::make_unique<SignalTemporary>((path_ / name).string()));
     }
     ~TemporaryFolder() {
         std::error_code ignored;
@@ -57,6 +60,7 @@ public:
 
 private:
     fs::path path_;
+    std::vector<std::unique_ptr<SignalTemporary>> on_signal_;
 };
 
 // INI_FILE_NAME names the session's INI while the interpreter runs (Interp::init and the

@@ -85,12 +85,29 @@ extern "C" void remove_live_temporaries_and_die(int signal) {
     for (std::size_t i = 0; i < kMaxLiveTemporaries; ++i) {
         if (live[i]) ::unlink(live_paths[i]);
     }
+    for (std::size_t i = 0; i < kMaxLiveTemporaries; ++i) {  // folders (SignalTemporary), now empty
+        if (live[i]) ::rmdir(live_paths[i]);
+    }
     struct sigaction default_action {};
     default_action.sa_handler = SIG_DFL;
     sigemptyset(&default_action.sa_mask);
     ::sigaction(signal, &default_action, nullptr);
     ::raise(signal);  // delivered when the handler returns: the process ends by this signal
 }
+
+}  // namespace
+
+SignalTemporary::SignalTemporary(const std::string& path) {
+    CleanupSignalsBlocked blocked;
+    slot_ = register_live(path);
+}
+
+SignalTemporary::~SignalTemporary() {
+    CleanupSignalsBlocked blocked;
+    unregister_live(slot_);
+}
+
+namespace {
 
 // ---- Writing ---------------------------------------------------------------------------------
 

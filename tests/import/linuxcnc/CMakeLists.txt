@@ -14,3 +14,12 @@ if(DECAS_RS274 AND EXISTS ${decas_ncfiles})
       ${CMAKE_CURRENT_BINARY_DIR}/shipped)
   set_tests_properties(import.linuxcnc.shipped_programs PROPERTIES TIMEOUT 300)
 endif()
+
+# An interrupted run leaves no temporary: SIGTERM while LinuxCNC's interpreter loops endlessly
+# (exit by the signal, 143), and the reader's folder in TMPDIR is gone.
+set(interrupt_dir ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+file(MAKE_DIRECTORY ${interrupt_dir}/tmp)
+file(WRITE ${interrupt_dir}/loop.ngc "G21 F100\nG1 X1\no100 while [1]\nG1 X2\nG1 X1\no100 endwhile\nM2\n")
+add_test(NAME import.linuxcnc.interrupted_run_leaves_no_temporary
+  COMMAND sh -c "rm -rf \"$1\"/tmp/*; TMPDIR=\"$1/tmp\" \"$0\" convert \"$1/loop.ngc\" -o \"$1/loop.json\" & p=$!; sleep 1; ls -A \"$1/tmp\"; kill -TERM $p; wait $p; s=$?; left=$(ls -A \"$1/tmp\"); echo \"status $s, left: $left\"; test $s -eq 143 && test -z \"$left\" && test ! -e \"$1/loop.json\""
+    $<TARGET_FILE:decas> ${interrupt_dir})

@@ -86,4 +86,19 @@ void write_file_atomic(const std::string& filename, const std::string& content);
 // by the same signal. For programs (the decas command); a library never installs them itself.
 void remove_temporaries_on_signal();
 
+// A scratch file or folder of a library's own (the LinuxCNC reader's temporary folder and the
+// files in it) that those handlers remove too while the object lives: files first, then
+// folders (rmdir: a folder goes once it is empty). Registering throws nothing; when the table
+// is full or the path too long the path is simply not removed by a signal.
+class SignalTemporary {
+public:
+    explicit SignalTemporary(const std::string& path);
+    ~SignalTemporary();
+    SignalTemporary(const SignalTemporary&) = delete;
+    SignalTemporary& operator=(const SignalTemporary&) = delete;
+
+private:
+    int slot_ = -1;
+};
+
 }  // namespace decas
