@@ -423,6 +423,7 @@ void Interpreter::start_nurbs_block(const Block& b, const LineCodes& codes) {
         if (l->value != std::floor(l->value) || l->value < 2 || l->value > 16)
             fail(file_, b.line, l->column, "NURBS order L must be an integer from 2 to 16");
         n.order = static_cast<int>(l->value);
+        if (n.order == 2) n.order = 3;  // LinuxCNC's interpreter reads L2 as order 3
     }
     if (const Word* z = find(b, 'Z')) fail(file_, b.line, z->column, "NURBS blocks take X and Y only");
     n.points.push_back(pos_);

@@ -243,6 +243,15 @@ TEST(Gcode, G52PolynomialNurbsIsExactBezier) {
     EXPECT_EQ(r.path.segments[2], seg({{1000, 500}, {1000, 0}, {2000, 0}}));
 }
 
+TEST(Gcode, G52OrderL2IsOrder3AsInLinuxcnc) {
+    // LinuxCNC's interpreter sends G5.2 L2 to NURBS_FEED as order 3 (the differential test of
+    // the two readers found it); the builtin read it as order 2, a polyline.
+    const Imported l2 = gcode("G5.2 L2\nX0 Y10\nX10 Y10\nX10 Y0\nX20 Y0\nG5.3\n");
+    const Imported l3 = gcode("G5.2 L3\nX0 Y10\nX10 Y10\nX10 Y0\nX20 Y0\nG5.3\n");
+    ASSERT_EQ(l2.path.segments.size(), 3u);
+    EXPECT_EQ(l2.path.segments, l3.path.segments);
+}
+
 TEST(Gcode, G52LinuxCncDocumentedRationalExample) {
     // LinuxCNC G-code reference, G5.2 example (last weight 2: rational, approximated).
     const Imported r = gcode("G0 X0 Y0\nF10\nG5.2 P1 L3\nX0 Y1 P1\nX2 Y2 P1\nX2 Y0 P1\nX0 Y0 P2\nG5.3\nM2\n",

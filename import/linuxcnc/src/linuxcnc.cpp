@@ -123,6 +123,18 @@ std::mutex& interpreter_mutex() {
 
 bool is_error(int status) { return status > INTERP_MIN_ERROR; }
 
+// librs274 keeps the control points of a G5.2 block in a static of its own, emptied only by a
+// G5.3 that succeeds; a program rejected inside a block (or at a G5.3 with too few points)
+// leaves them for the next program of the process. A block with more points than any order
+// needs, closed by G5.3, empties it (the motions go to the rejected session; errors of these
+// blocks are of no interest).
+void flush_spline_points(InterpBase& interp) {
+    interp.execute("G5.3");
+    interp.execute("G90 G5.2 P1 L3");
+    for (int i = 0; i < 20; ++i) interp.execute("X0 Y0 P1");
+    interp.execute("G5.3");
+}
+
 std::string linuxcnc_message(InterpBase& interp, int status, const Session& session) {
     char text[1024] = {0};
     interp.error_text(status, text, sizeof text);
@@ -139,10 +151,7 @@ std::string linuxcnc_message(InterpBase& interp, int status, const Session& sess
     std::string where = file[0] ? std::string(file) : filename;
     const int line = interp.sequence_number();
     if (line > 0) where += ":" + std::to_string(line);
-    // librs274 keeps a G5.2 block's control points in a static of its own, which an error
-    // inside the block leaves filled for the next program of this process: G5.3 empties it
-    // (its own error, when there was no block, is of no interest).
-    interp.execute("G5.3");
+    flush_spline_points(interp);
     throw InputError(where + ": LinuxCNC: " + message);
 }
 

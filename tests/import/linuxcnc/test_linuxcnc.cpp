@@ -53,13 +53,15 @@ double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) 
     return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+double distance(const std::array<double, 3>& a, const std::array<double, 3>& b);
+
 // LinuxCNC sends a motion code without axis words ("G0" alone) as a line to where the tool is;
 // the builtin reader only sets the mode. Neither makes a segment of it: left out of the
-// comparison.
+// comparison (within 1e-9 mm: after G20 LinuxCNC's position goes through inches and back).
 std::vector<CanonicalMove> without_standstills(const std::vector<CanonicalMove>& moves) {
     std::vector<CanonicalMove> out;
     for (const CanonicalMove& m : moves)
-        if (!(m.kind == CanonicalMove::Kind::Line && m.start == m.end)) out.push_back(m);
+        if (!(m.kind == CanonicalMove::Kind::Line && distance(m.start, m.end) <= 1e-9)) out.push_back(m);
     return out;
 }
 
@@ -89,7 +91,10 @@ std::string compare_moves(const std::vector<CanonicalMove>& builtin_all, const s
                 return why.str() + "turns differ: " + std::to_string(b.rotation) + " vs " + std::to_string(l.rotation);
         }
         if (b.kind == CanonicalMove::Kind::Nurbs) {
-            if (b.order != l.order || b.control.size() != l.control.size()) return why.str() + "order or size differs";
+            if (b.order != l.order || b.control.size() != l.control.size())
+                return why.str() + "order or size differs: builtin " + std::to_string(b.order) + "/" +
+                       std::to_string(b.control.size()) + ", LinuxCNC " + std::to_string(l.order) + "/" +
+                       std::to_string(l.control.size()) + " (line " + std::to_string(l.line) + ")";
             for (std::size_t k = 0; k < b.control.size(); ++k) {
                 if (distance(b.control[k], l.control[k]) > kTolerance) return why.str() + "control point differs";
                 if (std::fabs(b.weights[k] - l.weights[k]) > kTolerance) return why.str() + "weight differs";
@@ -184,6 +189,19 @@ TEST_F(LinuxcncReader, SubroutinePathAndNothingWrittenNextToTheInput) {
     EXPECT_EQ(names, (std::vector<std::string>{"main.ngc", "subs"}));
 }
 
+TEST_F(LinuxcncReader, RejectedSplineBlockLeavesNothingForTheNextProgram) {
+    // librs274 keeps G5.2 control points in a static: a program rejected at G5.3 (too few
+    // points for the order) must not hand them to the next program of the process.
+    const std::string bad = write("few.ngc", "G21 F100\nG5.2 L4 P1\nX1 Y1 P1\nG5.3\nM2\n");
+    EXPECT_THROW(interpret_with_linuxcnc(bad, {}), InputError);
+    const std::string missing_weight = write("weight.ngc", "G21 F100\nG5.2 L3 P1\nX1 Y1 P1\nX2 Y0\nX3 Y1 P1\nG5.3\nM2\n");
+    EXPECT_THROW(interpret_with_linuxcnc(missing_weight, {}), InputError);
+    const std::string good = write("good.ngc", "G21 F100\nG5.2 L3 P1\nX1 Y1 P1\nX2 Y0 P1\nG5.3\nM2\n");
+    const CanonicalProgram p = interpret_with_linuxcnc(good, {});
+    ASSERT_EQ(p.moves.size(), 1u);
+    EXPECT_EQ(p.moves[0].control.size(), 3u);
+}
+
 TEST_F(LinuxcncReader, EndlessLoopIsRefused) {
     const std::string f = write("loop.ngc", "#1=0\no100 while [1]\n#1=[#1+1]\no100 endwhile\nM2\n");
     LinuxcncOptions options;
@@ -244,8 +262,7 @@ TEST_F(LinuxcncReader, ShippedProgramsBothAcceptReadAlike) {
 // G5 (with and without I J), G5.1, G5.2 blocks (weights on every point), G20/G21, G90/G91.
 std::string random_program(std::mt19937_64& rng) {
     std::uniform_real_distribution<double> coord(-50, 50), offset(-20, 20), weight(0.2, 5);
-    // Orders from 3: LinuxCNC reads L2 as order 3 (docs/import.md, "The two readers").
-    std::uniform_int_distribution<int> pick(0, 9), turns(1, 3), order(3, 5), points(0, 5);
+    std::uniform_int_distribution<int> pick(0, 9), turns(1, 3), order(2, 5), points(0, 5);
     std::ostringstream out;
     out.precision(6);
     out << std::fixed;
@@ -305,7 +322,7 @@ std::string random_program(std::mt19937_64& rng) {
                 incremental = false;
             }
             const int l = order(rng);
-            const int count = l + points(rng);  // control points after the current one
+            const int count = std::max(l, 3) + points(rng);  // with the current one; L2 is order 3
             out << "G5.2 L" << l << " P" << weight(rng) << "\n";
             double px = x, py = y;
             for (int k = 1; k < count; ++k) {
@@ -347,6 +364,7 @@ TEST_F(LinuxcncReader, GeneratedProgramsReadAlikeByBothReaders) {
             EXPECT_FALSE(builtin_error.empty() != linuxcnc_error.empty())
                 << "program " << i << ": builtin: " << builtin_error << "\nLinuxCNC: " << linuxcnc_error << "\n" << text;
             ++rejected_by_both;
+            if (std::getenv("DECAS_SHOW_REJECTED")) std::printf("rejected %d: %s\n%s\n", i, linuxcnc_error.c_str(), text.c_str());
             continue;
         }
         const std::string why = compare_moves(builtin, linuxcnc);
