@@ -102,6 +102,7 @@ void add_import_options(CLI::App& command, ImportOptions& options) {
 
 namespace {
 
+#ifdef DECAS_HAVE_LINUXCNC
 bool is_gcode_file(const std::string& filename) {
     // detect_input_kind decides G-code by the extension alone (no content needed).
     try {
@@ -110,6 +111,7 @@ bool is_gcode_file(const std::string& filename) {
         return false;  // import_file reports the unknown type
     }
 }
+#endif
 
 import::Imported read_toolpath(const std::string& filename, const ImportOptions& options) {
     const import::ImportOptions import_options = to_import_options(options, filename);
