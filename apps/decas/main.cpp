@@ -4,7 +4,9 @@
 // written or an internal failure.
 #include <cstdint>
 #include <cstdio>
+#include <cmath>
 #include <exception>
+#include <optional>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -16,7 +18,9 @@
 
 #include "decas/analysis/analyse.hpp"
 #include "decas/analysis/plot.hpp"
+#include "decas/baseline/chords.hpp"
 #include "decas/formats/io.hpp"
+#include "decas/formats/number_format.hpp"
 #include "decas/formats/user_text.hpp"
 #include "decas/formats/report.hpp"
 #include "decas/formats/steps.hpp"
@@ -43,8 +47,16 @@ struct OutputName {
     bool given = false;  // an empty name given on purpose is an error, not the default
 };
 
+// --interpolator and --chord-tolerance (the chord baseline, decas/baseline/chords.hpp).
+struct InterpolatorArgs {
+    std::string name = "decas";
+    std::optional<double> chord_tolerance;
+    std::vector<std::string> cascade_options_given;  // --mode, --m, --backend if given
+};
+
 struct RunArgs {
     std::string input;
+    InterpolatorArgs interpolator;
     std::string mode = "exact";
     int m = 0;
     std::string backend = "model";
@@ -70,10 +82,12 @@ std::string output_name(const OutputName& name, const std::string& input, const 
 void print_summary(std::FILE* out, const decas::Report& report, const std::string& steps_file) {
     std::int64_t total_steps = 0;
     for (auto s : report.steps) total_steps += s;
-    std::fprintf(out, "%s: %zu segments, %llu iterations, %lld steps (%s mode, %s backend)\n",
+    // The chord baseline has no cascade mode: its interpolator is named instead.
+    const std::string how = report.mode.empty() ? report.interpolator : report.mode + " mode";
+    std::fprintf(out, "%s: %zu segments, %llu iterations, %lld steps (%s, %s backend)\n",
                  report.command.c_str(), report.per_segment.size(),
                  static_cast<unsigned long long>(report.iterations),
-                 static_cast<long long>(total_steps), report.mode.c_str(),
+                 static_cast<long long>(total_steps), how.c_str(),
                  report.backend.empty() ? "-" : report.backend.c_str());
     std::fprintf(out, "closure error %.3f BLU, max contour error %.3f BLU", report.closure_error,
                  report.max_contour_error);
@@ -100,7 +114,10 @@ std::vector<int> plan_within_limit(const decas::Path& path, decas::RunOptions& o
     return ms;
 }
 
+int do_run_chords(const RunArgs& args);
+
 int do_run(const RunArgs& args) {
+    if (args.interpolator.name == "chords" || args.interpolator.chord_tolerance) return do_run_chords(args);
     if (args.backend != "model" && args.backend != "verilator") {
         throw decas::InputError("--backend: unknown backend " + decas::quoted_excerpt(args.backend) + " (expected model or verilator)");
     }
@@ -167,6 +184,86 @@ int do_run(const RunArgs& args) {
     return kExitOk;
 }
 
+// `run --interpolator chords`: the host's chords within the tolerance, stepped by a line
+// interpolator, written and measured like the cascade's steps.
+int do_run_chords(const RunArgs& args) {
+    const InterpolatorArgs& interpolator = args.interpolator;
+    if (interpolator.name != "chords") {
+        throw decas::InputError("--chord-tolerance applies only to --interpolator chords");
+    }
+    if (!interpolator.cascade_options_given.empty()) {
+        throw decas::InputError(interpolator.cascade_options_given.front() +
+                                " applies only to --interpolator decas (the chord baseline has no cascade "
+                                "mode, no m and runs only on the model)");
+    }
+    const double tolerance = interpolator.chord_tolerance.value_or(decas::kDefaultChordTolerance);
+    if (!std::isfinite(tolerance) || tolerance <= 0) {
+        throw decas::InputError("--chord-tolerance " + decas::format_number(tolerance, 6) + ": must be a number > 0 (BLU)");
+    }
+    decas::OutputSet outputs({args.input});
+    const std::string steps_name = output_name(args.steps, args.input, ".steps.txt");
+    const std::string report_name = output_name(args.report, args.input, ".report.json");
+    const std::string plot_name = output_name(args.plot, args.input, ".plot.svg");
+    outputs.add("--steps", steps_name);
+    outputs.add("--report", report_name);
+    outputs.add("--plot", plot_name);
+
+    const decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
+    std::vector<decas::ChordLine> lines = decas::path_chord_lines(loaded.path, tolerance);
+    const std::uint64_t records = decas::chord_step_records(loaded.path, lines);
+    if (records > args.max_steps) {
+        throw decas::InputError(args.input + ": the chords make " + std::to_string(records) +
+                                " step records, more than --max-steps " + std::to_string(args.max_steps) +
+                                " (raise --max-steps if the memory is there)");
+    }
+    decas::ChordRun run = decas::step_chord_lines(loaded.path, std::move(lines), tolerance, records);
+
+    decas::StepFile step_file;
+    step_file.axes = loaded.path.axis_count();
+    step_file.start = loaded.path.start();
+    step_file.chords = decas::ChordHeader{tolerance, run.lines.size()};
+    step_file.steps = std::move(run.steps);
+    decas::AnalysisOptions analysis_options;
+    analysis_options.progress = decas::app::terminal_progress("decas: measuring steps");
+    if (!loaded.notes.empty()) analysis_options.notes = &loaded.notes;
+    decas::Report report = decas::analyse(loaded.path, step_file, analysis_options);
+    report.command = "run";
+    report.backend = "model";
+
+    const std::string report_text = decas::report_to_json(report);
+    const std::string plot_text = decas::render_plot_svg(
+        loaded.path, step_file, report,
+        std::filesystem::path(args.input).filename().string() + " (chords, tolerance " +
+            decas::format_number(tolerance, 6) + " BLU)");
+    const decas::OutputWriter steps_writer = [&step_file](decas::OutputStream& out) {
+        decas::write_step_file(step_file, [&out](std::string_view piece) { out.write(piece); });
+    };
+    outputs.commit({steps_writer, text_writer(report_text), text_writer(plot_text)});
+    if (!args.quiet) {
+        std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
+        std::fprintf(out, "chords: %llu lines within %s BLU\n", static_cast<unsigned long long>(run.lines.size()),
+                     decas::format_number(tolerance, 6).c_str());
+        print_summary(out, report, steps_name);
+        std::fprintf(out, "report: %s\nplot: %s\n", report_name.c_str(), plot_name.c_str());
+    }
+    return kExitOk;
+}
+
+// The interpolator options of `run`; which cascade options were given is read after parsing.
+void add_interpolator_options(CLI::App& run, InterpolatorArgs& args) {
+    run.add_option("--interpolator", args.name, "decas (default: the cascade) or chords (the chord baseline)")
+        ->check(CLI::IsMember({"decas", "chords"}));
+    run.add_option_function<double>(
+        "--chord-tolerance", [&args](double value) { args.chord_tolerance = value; },
+        "chords only: largest distance of a chord from the curve, BLU (default 0.1)");
+}
+
+void note_cascade_options(const CLI::App& run, InterpolatorArgs& args) {
+    for (const char* name : {"--mode", "--m", "--backend"}) {
+        if (run.count(name) > 0) args.cascade_options_given.push_back(name);
+    }
+}
+
 int do_check(const CheckArgs& args) {
     decas::OutputSet outputs({args.input, args.steps});
     if (args.report.given) outputs.add("--report", args.report.value);
@@ -224,6 +321,7 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     run->add_flag("--quiet", run_args.quiet, "print nothing on success");
     decas::app::add_import_options(*run, run_args.import);
+    add_interpolator_options(*run, run_args.interpolator);
 
     CheckArgs check_args;
     CLI::App* check = app.add_subcommand("check", "measure a step file made anywhere against its toolpath");
@@ -232,7 +330,10 @@ int main(int argc, char** argv) {
     add_output_option(*check, "--report", check_args.report, "JSON report to write (- for stdout)");
     decas::app::add_import_options(*check, check_args.import);
 
-    run->callback([&] { exit_status = decas::app::run_guarded([&] { return do_run(run_args); }); });
+    run->callback([&] {
+        note_cascade_options(*run, run_args.interpolator);
+        exit_status = decas::app::run_guarded([&] { return do_run(run_args); });
+    });
     check->callback([&] { exit_status = decas::app::run_guarded([&] { return do_check(check_args); }); });
     decas::app::register_import_commands(app, exit_status);
 

@@ -1,6 +1,7 @@
 # Model tests (GoogleTest): kernel, formats, analysis.
 add_executable(decas_model_tests
   test_analysis.cpp
+  test_chords.cpp
   test_core_config.cpp
   test_exact_mode.cpp
   test_formats.cpp
@@ -8,6 +9,6 @@ add_executable(decas_model_tests
   test_paper_mode.cpp
   test_run.cpp
 )
-target_link_libraries(decas_model_tests PRIVATE decas_kernel decas_geometry decas_formats decas_analysis
+target_link_libraries(decas_model_tests PRIVATE decas_kernel decas_geometry decas_formats decas_analysis decas_baseline
                       decas_test_support GTest::gtest_main)
 gtest_discover_tests(decas_model_tests DISCOVERY_MODE PRE_TEST)

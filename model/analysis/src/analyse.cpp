@@ -27,6 +27,14 @@ Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& o
 
     Report report;
     report.mode = steps.mode ? mode_name(*steps.mode) : "unknown";
+    if (steps.chords) {  // the chord baseline: lines, no cascade mode
+        report.mode.clear();
+        report.interpolator = "chords";
+        report.chord_tolerance = steps.chords->tolerance;
+        report.chords = steps.chords->chords;
+    } else if (!steps.mode) {
+        report.interpolator = "unknown";
+    }
     report.axes = axes;
     report.axis_names = path.axes;
     report.steps.assign(axes, 0);

@@ -12,8 +12,11 @@ std::string report_to_json(const Report& report) {
     ordered_json j;
     j["format"] = "decas-report/1";
     j["command"] = report.command;
-    j["mode"] = report.mode;
+    j["mode"] = report.mode.empty() ? ordered_json(nullptr) : ordered_json(report.mode);
     if (!report.backend.empty()) j["backend"] = report.backend;
+    j["interpolator"] = report.interpolator;
+    if (report.chord_tolerance) j["chord_tolerance"] = *report.chord_tolerance;
+    if (report.chords) j["chords"] = *report.chords;
     j["axes"] = report.axis_names;
     j["segments"] = report.per_segment.size();
     j["iterations"] = report.iterations;

@@ -2,6 +2,8 @@
 #include "decas/formats/steps.hpp"
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <limits>
 #include <system_error>
@@ -12,6 +14,13 @@
 namespace decas {
 
 namespace {
+
+// The shortest text that reads back as the same double (0.1, not 0.10000000000000001).
+std::string shortest_text(double value) {
+    char buffer[32];
+    const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, r.ptr);
+}
 
 StepFile step_file_header(const Path& path, const RunResult& run) {
     StepFile file;
@@ -48,6 +57,10 @@ void write_step_file(const StepFile& file, const std::function<void(std::string_
     }
     out += "\n";
     if (file.mode) out += std::string("# mode=") + mode_name(*file.mode) + "\n";
+    if (file.chords) {
+        out += "# interpolator=chords chord_tolerance=" + shortest_text(file.chords->tolerance) +
+               " chords=" + std::to_string(file.chords->chords) + "\n";
+    }
     for (std::size_t i = 0; i < file.timings.size(); ++i) {
         const SegmentTiming& t = file.timings[i];
         out += "# segment=" + std::to_string(i) + " degree=" + std::to_string(t.degree) + " m=" + std::to_string(t.m) +
@@ -184,6 +197,31 @@ SegmentTiming parse_timing(const LineReader& reader, const std::vector<std::stri
     return t;
 }
 
+// "# interpolator=decas" (says nothing more than a mode line) or
+// "# interpolator=chords chord_tolerance=T chords=N".
+std::optional<ChordHeader> parse_interpolator(const LineReader& reader, const std::vector<std::string_view>& words,
+                                              std::string_view name) {
+    if (name == "decas" && words.size() == 1) return std::nullopt;
+    if (name != "chords") {
+        reader.fail("unknown interpolator " + quoted_excerpt(name) + " (expected decas or chords)");
+    }
+    std::string_view tolerance_text, chords_text;
+    if (words.size() != 3 || !header_value(words[1], "chord_tolerance", tolerance_text) ||
+        !header_value(words[2], "chords", chords_text)) {
+        reader.fail("malformed interpolator line (expected '# interpolator=chords chord_tolerance=T chords=N')");
+    }
+    ChordHeader header;
+    const std::string tolerance_string(tolerance_text);
+    char* end = nullptr;
+    header.tolerance = std::strtod(tolerance_string.c_str(), &end);
+    if (end != tolerance_string.c_str() + tolerance_string.size() || !std::isfinite(header.tolerance) ||
+        header.tolerance <= 0) {
+        reader.fail("chord_tolerance=" + quoted_excerpt(tolerance_text) + " is not a number > 0");
+    }
+    header.chords = required_number<std::uint64_t>(reader, chords_text, "chords=", "a non-negative integer");
+    return header;
+}
+
 }  // namespace
 
 StepFile parse_step_file(const std::string& text, const std::string& source) {
@@ -234,6 +272,8 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
                 } else {
                     reader.fail("unknown mode " + quoted_excerpt(value) + " (expected exact or paper)");
                 }
+            } else if (!words.empty() && header_value(words[0], "interpolator", value)) {
+                file.chords = parse_interpolator(reader, words, value);
             } else if (!words.empty() && header_value(words[0], "segment", value)) {
                 if (!file.steps.empty()) reader.fail("segment timing line after the first step line");
                 file.timings.push_back(parse_timing(reader, words, file.timings));

@@ -46,6 +46,23 @@ void split_half(const std::vector<DPoint>& control, std::vector<DPoint>& left, s
     }
 }
 
+void split_at(const double* control, int degree, int axes, double u, double* left, double* right) {
+    const int n = degree + 1;
+    // `right` is the work row: at each level its first n - level points are that level's de
+    // Casteljau points; the first is the left half's point, the last the right half's.
+    std::copy(control, control + n * axes, right);
+    for (int level = 0; level < n; ++level) {
+        for (int i = 0; i < axes; ++i) left[level * axes + i] = right[i];
+        for (int k = 0; k + 1 < n - level; ++k) {
+            for (int i = 0; i < axes; ++i) {
+                right[k * axes + i] = (1 - u) * right[k * axes + i] + u * right[(k + 1) * axes + i];
+            }
+        }
+    }
+    // Each level leaves its last point untouched, so right[j] ends as level n-1-j's last point:
+    // the right half's control point j, already in order.
+}
+
 double flatness(const std::vector<DPoint>& control) {
     const DPoint& a = control.front();
     const DPoint& b = control.back();

@@ -24,8 +24,14 @@ struct SegmentReport {
 
 struct Report {
     std::string command;       // "run" or "check": which command wrote the report
-    std::string mode;          // "exact", "paper", or "unknown" (check of a foreign file)
+    std::string mode;          // "exact", "paper", "unknown" (check of a foreign file), or
+                               // "" (chords: no cascade mode; written as null)
     std::string backend;       // "model", "verilator", or "" (check)
+    // "decas" (the cascade), "chords" (the chord baseline) or "unknown" (check of a file that
+    // says neither a mode nor an interpolator).
+    std::string interpolator = "decas";
+    std::optional<double> chord_tolerance;    // chords only
+    std::optional<std::uint64_t> chords;      // chords only: lines sent
     int axes = 0;
     std::vector<std::string> axis_names;
     std::uint64_t iterations = 0;

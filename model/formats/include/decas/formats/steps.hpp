@@ -3,6 +3,8 @@
 //   # decas-steps/1 axes=N tick=iteration
 //   # start=X,Y,...
 //   # mode=exact                       (optional comment lines, written by `decas run`)
+//   # interpolator=chords chord_tolerance=T chords=N   (instead of mode and timings, for the
+//                                        chord baseline, decas/baseline/chords.hpp)
 //   # segment=K degree=D m=M first_tick=T iterations=I
 //   <tick> <segment> <d_0> ... <d_{N-1}>
 //
@@ -10,6 +12,7 @@
 // what their sink throws (OutputError for a file) and nothing else, barring std::bad_alloc.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -21,11 +24,20 @@
 
 namespace decas {
 
+// What '# interpolator=chords chord_tolerance=T chords=N' says: the steps come from the chord
+// baseline (lines within T BLU of the curves, N lines sent), not from the cascade.
+struct ChordHeader {
+    double tolerance = 0;
+    std::uint64_t chords = 0;
+    bool operator==(const ChordHeader& other) const = default;
+};
+
 struct StepFile {
     int axes = 0;
     Point start;
     std::optional<Mode> mode;              // from '# mode=' when present
     std::vector<SegmentTiming> timings;    // from '# segment=' lines when present (all or none)
+    std::optional<ChordHeader> chords;     // from '# interpolator=chords ...' when present
     std::vector<StepRecord> steps;
 };
 
@@ -43,7 +55,8 @@ std::string format_step_file(const StepFile& file);
 
 // Parses a step file; throws InputError naming `source`, the line and the problem: a malformed
 // line, a number out of range, ticks that do not increase or overflow 64 bits, segment timings
-// that are out of order, not contiguous from tick 0, or have an m outside kMinM..kModelMaxM
+// that are out of order, a malformed interpolator line (an interpolator other than decas or
+// chords, a tolerance that is not a number > 0), not contiguous from tick 0, or have an m outside kMinM..kModelMaxM
 // or iterations other than 2^m, a step outside its segment's ticks.
 StepFile parse_step_file(const std::string& text, const std::string& source);
 

@@ -29,6 +29,12 @@ double de_casteljau_in_place(double* w, int n, double u);
 // Splits a control polygon at u = 1/2 into the two halves of the curve.
 void split_half(const std::vector<DPoint>& control, std::vector<DPoint>& left, std::vector<DPoint>& right);
 
+// Splits a curve at u, on flat arrays (point k, axis i at [k * axes + i]; degree + 1 points
+// each): `left` gets the control points of [0, u], `right` those of [u, 1]. For inner loops
+// that must not allocate (the chord baseline's deviation bound). left/right must not alias
+// control.
+void split_at(const double* control, int degree, int axes, double u, double* left, double* right);
+
 // Largest distance of the inner control points from the chord: bounds the curve's deviation
 // from the chord (convex hull property).
 double flatness(const std::vector<DPoint>& control);
