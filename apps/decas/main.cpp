@@ -200,6 +200,10 @@ int do_run_chords(const RunArgs& args) {
     if (!std::isfinite(tolerance) || tolerance <= 0) {
         throw decas::InputError("--chord-tolerance " + decas::format_number(tolerance, 6) + ": must be a number > 0 (BLU)");
     }
+    if (tolerance < decas::kMinChordTolerance) {
+        throw decas::InputError("--chord-tolerance " + decas::format_number(tolerance, 6) + ": finer than the finest taken, " +
+                                decas::format_number(decas::kMinChordTolerance, 6) + " BLU");
+    }
     decas::OutputSet outputs({args.input});
     const std::string steps_name = output_name(args.steps, args.input, ".steps.txt");
     const std::string report_name = output_name(args.report, args.input, ".report.json");

@@ -167,9 +167,9 @@ TEST(Chords, BresenhamLineStaysWithinHalfAStepOfTheLine) {
     EXPECT_EQ(position, to);
 }
 
-TEST(Chords, ToleranceMustBePositive) {
+TEST(Chords, ToleranceMustBeAtLeastTheFinestTaken) {
     const Path path = example_path();
-    for (double bad : {0.0, -0.1, std::nan(""), HUGE_VAL}) {
+    for (double bad : {0.0, -0.1, std::nan(""), HUGE_VAL, 1e-300, 0.999 * kMinChordTolerance}) {
         EXPECT_THROW(segment_chords(path.segments[0], bad), std::invalid_argument);
         EXPECT_THROW(run_chords(path, bad), std::invalid_argument);
     }

@@ -16,8 +16,9 @@ namespace {
 std::int64_t magnitude(std::int64_t value) { return value < 0 ? -value : value; }
 
 void check_tolerance(double tolerance) {
-    if (!std::isfinite(tolerance) || tolerance <= 0) {
-        throw std::invalid_argument("chord tolerance " + std::to_string(tolerance) + " is not a finite number > 0");
+    if (!std::isfinite(tolerance) || tolerance < kMinChordTolerance) {
+        throw std::invalid_argument("chord tolerance " + std::to_string(tolerance) + " is not a finite number >= " +
+                                    std::to_string(kMinChordTolerance));
     }
 }
 

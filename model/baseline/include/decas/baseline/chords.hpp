@@ -16,8 +16,8 @@
 // segment's own end is an integer and stays exact. Chords whose rounded ends coincide are not
 // sent.
 //
-// Errors: segment_chords and run_chords throw std::invalid_argument when the tolerance is not
-// a finite number > 0 (the command checks it first and reports an InputError). Nothing else,
+// Errors: every function taking a tolerance throws std::invalid_argument when it is not a
+// finite number >= kMinChordTolerance (the command checks it first and reports an InputError). Nothing else,
 // barring std::bad_alloc.
 #pragma once
 
@@ -30,6 +30,10 @@
 namespace decas {
 
 constexpr double kDefaultChordTolerance = 0.1;  // BLU
+// The finest tolerance taken: a thousandth of a step, 100 times finer than the default and
+// still far above the double rounding of coordinates up to 2^23 (below it the chord count,
+// which grows as 1 / sqrt(tolerance), makes runs of no use that never end).
+constexpr double kMinChordTolerance = 0.001;  // BLU
 constexpr int kDeviationPieces = 16;
 
 // The chords of one segment.
