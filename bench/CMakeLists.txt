@@ -7,3 +7,15 @@ if(benchmark_FOUND)
 else()
   message(STATUS "Google Benchmark not found: decas_bench_model is not built")
 endif()
+
+# decas against the chord baseline on the same paths (docs/performance.md, "decas against
+# chords"); with the simulation layer it also compares each verilated core with the model.
+add_executable(decas_bench_vs_chords bench_vs_chords.cpp)
+target_link_libraries(decas_bench_vs_chords PRIVATE decas_kernel decas_formats decas_analysis decas_baseline
+                      decas_import decas_test_support)
+target_compile_definitions(decas_bench_vs_chords PRIVATE DECAS_BENCH_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
+target_compile_options(decas_bench_vs_chords PRIVATE -Wall -Wextra -Wpedantic)
+if(TARGET decas_sim)
+  target_link_libraries(decas_bench_vs_chords PRIVATE decas_sim)
+  target_compile_definitions(decas_bench_vs_chords PRIVATE DECAS_BENCH_WITH_VERILATOR)
+endif()
