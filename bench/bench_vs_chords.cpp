@@ -258,7 +258,7 @@ int main(int argc, char** argv) {
         std::printf("\nAims (issue 13), per set:\n");
         for (const auto& [name, t] : sets) {
             std::printf("%-8s accuracy: decas within the lattice limit 0.5 sqrt(axes) on every path: %s (max error - limit "
-                        "at most %+.3f BLU); chords above it on every path: %s (max error - limit at least %+.3f BLU); "
+                        "at most %+.4f BLU); chords above it on every path: %s (max error - limit at least %+.4f BLU); "
                         "both land: %s\n",
                         name.c_str(), verdict(t.decas_within_lattice), t.decas_margin, verdict(t.chords_above_lattice),
                         t.chords_margin, verdict(t.both_land));

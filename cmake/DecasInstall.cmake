@@ -1,7 +1,7 @@
 # DecasInstall.cmake -- `cmake --install`: the command, the libraries and their headers, the
 # generated constants, the RTL sources, and a CMake package so that another project can write
 #   find_package(decas REQUIRED)  target_link_libraries(app PRIVATE decas::kernel decas::import)
-# (decas::kernel, decas::geometry, decas::formats, decas::analysis, decas::import).
+# (decas::kernel, decas::geometry, decas::formats, decas::analysis, decas::baseline, decas::import).
 include(CMakePackageConfigHelpers)
 
 get_property(decas_libraries GLOBAL PROPERTY DECAS_INSTALLED_LIBRARIES)

@@ -1,8 +1,9 @@
-# The reference model, as four libraries (model/README.md):
+# The reference model, as five libraries (model/README.md):
 #   kernel    the bit-exact arithmetic the RTL mirrors (no file formats, no floating point)
 #   geometry  floating-point Bezier math shared by the analysis and the importers
 #   formats   decas-path/1, decas-steps/1, decas-report/1, atomic file output
 #   analysis  measuring step streams against curves, the plot
+#   baseline  the chord baseline decas is measured against (chords + Bresenham lines)
 function(decas_library name)
   cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(decas_${name} STATIC ${arg_SOURCES})
