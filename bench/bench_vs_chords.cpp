@@ -182,7 +182,11 @@ void print_core_table() {
         decas::RunOptions options;
         options.mode = core.params.mode;
         try {
-            if (decas::verilator_backend::select_core(path, options) != core.name) continue;
+            const std::string selected = decas::verilator_backend::select_core(path, options);
+            if (selected != core.name) {
+                std::printf("%-16s skipped: a path of its degree and axes runs on %s\n", core.name.c_str(), selected.c_str());
+                continue;
+            }
             decas::RunResult model, rtl;
             const double model_s = seconds_per_call([&] { model = decas::run_path(path, options); });
             const double rtl_s = seconds_per_call([&] { rtl = decas::verilator_backend::run_path(path, options); });

@@ -165,6 +165,7 @@ TEST(Chords, BresenhamLineStaysWithinHalfAStepOfTheLine) {
         }
     }
     EXPECT_EQ(position, to);
+    EXPECT_THROW(step_line({0, 0}, {1}, 0, tick, records), std::invalid_argument);
 }
 
 TEST(Chords, ToleranceMustBeAtLeastTheFinestTaken) {

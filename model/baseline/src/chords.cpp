@@ -167,6 +167,9 @@ SegmentChords segment_chords(const Segment& segment, double tolerance) {
 }
 
 void step_line(const Point& from, const Point& to, int segment, std::uint64_t& tick, std::vector<StepRecord>& out) {
+    if (from.size() != to.size() || from.size() > static_cast<std::size_t>(kMaxAxes)) {
+        throw std::invalid_argument("step_line: end points of different or too many axes");
+    }
     const int axes = static_cast<int>(from.size());
     std::int64_t delta[kMaxAxes] = {};
     std::int64_t error[kMaxAxes] = {};

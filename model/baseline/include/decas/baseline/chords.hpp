@@ -17,7 +17,9 @@
 // sent.
 //
 // Errors: every function taking a tolerance throws std::invalid_argument when it is not a
-// finite number >= kMinChordTolerance (the command checks it first and reports an InputError). Nothing else,
+// finite number >= kMinChordTolerance (the command checks it first and reports an InputError);
+// chord_deviation_bound throws it unless 0 <= u0 < u1 <= 1, step_line when its points differ
+// in axes or have more than kMaxAxes. Nothing else,
 // barring std::bad_alloc.
 #pragma once
 
