@@ -140,6 +140,30 @@ TEST(Chords, ChordEndsAreTheCurvePointsRoundedToTheLattice) {
     }
 }
 
+// The flat de Casteljau split the bound stands on: the halves are the curve over [0, u], [u, 1].
+TEST(Chords, SplitAtGivesTheTwoStretchesOfTheCurve) {
+    const Path path = random_path(5, 3, {9}, 500);
+    const Segment& segment = path.segments[0];
+    const std::vector<DPoint> control = to_dpoints(segment);
+    std::vector<double> flat, left(30), right(30);
+    for (const auto& p : control) flat.insert(flat.end(), p.begin(), p.end());
+    const double u = 0.3;
+    split_at(flat.data(), 9, 3, u, left.data(), right.data());
+    std::vector<DPoint> left_points, right_points;
+    for (int k = 0; k <= 9; ++k) {
+        left_points.push_back({left[3 * k], left[3 * k + 1], left[3 * k + 2]});
+        right_points.push_back({right[3 * k], right[3 * k + 1], right[3 * k + 2]});
+    }
+    for (double t : {0.0, 0.25, 0.5, 0.9, 1.0}) {
+        const DPoint on_left = bezier_point(left_points, t), on_right = bezier_point(right_points, t);
+        const DPoint exact_left = bezier_point(segment, u * t), exact_right = bezier_point(segment, u + (1 - u) * t);
+        for (int a = 0; a < 3; ++a) {
+            EXPECT_NEAR(on_left[a], exact_left[a], 1e-6) << t;
+            EXPECT_NEAR(on_right[a], exact_right[a], 1e-6) << t;
+        }
+    }
+}
+
 TEST(Chords, LinesAndStillSegments) {
     Segment line{{{0, 0}, {1000, -7}}};
     EXPECT_EQ(segment_chords(line, 0.1).ends, (std::vector<Point>{{0, 0}, {1000, -7}}));
