@@ -14,9 +14,11 @@
 //   M_MAX   1 .. DECAS_CORE_MAX_M (30), default 20. Largest m of a segment (2^m iterations).
 //   MODE    DECAS_MODE_EXACT (0, default) or DECAS_MODE_PAPER (1).
 // Derived (docs/algorithm.md 4.5; same formulas as decas::CoreConfig in the model):
-//   S = DEGREE*M_MAX, X_WIDTH = S+1, DIFF_WIDTH = S+2, paper accumulator M_MAX bits and
+//   S = DEGREE*M_MAX, X_WIDTH = S+1, DIFF_WIDTH = S+2 (D_1), D_t (t >= 2) exact_diff_width(t)
+//   bits (docs/algorithm.md 4.5.1), paper accumulator M_MAX bits and
 //   integrand M_MAX+2 bits in the image (its register: PAPER_INTEGRAND_REG_WIDTH, wider when
-//   2*DEGREE >= 2^M_MAX), WORDS_PER_SEGMENT = 1 + AXES*(DEGREE+1)*ceil((S+2)/WB) (exact)
+//   2*DEGREE >= 2^M_MAX), WORDS_PER_SEGMENT = 1 + AXES*(words of X, D_1 .. D_N) (exact; X and
+//   D_t take ceil(W/WB) words, X those of D_1)
 //   or 1 + AXES*DEGREE*(DEGREE+1)/2*ceil((M_MAX+2)/WB) (paper), WB = DECAS_LOAD_WORD_BITS (32).
 `default_nettype none
 `include "decas_defs.vh"
@@ -51,7 +53,7 @@ module decas_core #(
     localparam integer IB = 32;                                 // width of a Verilog integer (genvar comparisons)
     localparam integer S = DEGREE * M_MAX;                      // largest binary point s
     localparam integer X_WIDTH /*verilator public*/ = S + 1;    // X register
-    localparam integer DIFF_WIDTH /*verilator public*/ = S + 2; // D_1 .. D_N registers
+    localparam integer DIFF_WIDTH /*verilator public*/ = S + 2; // D_1 register
     localparam integer PAPER_ACC_WIDTH /*verilator public*/ = M_MAX;        // accumulator
     localparam integer PAPER_INTEGRAND_WIDTH /*verilator public*/ = M_MAX + 2;  // integrand (image)
     // Integrand register: wide enough that an update of a checked value, |Y| <= 2^M_MAX plus a
@@ -61,11 +63,88 @@ module decas_core #(
         ($clog2(PAPER_INTEGRAND_REG_BOUND + 1) + 1 > M_MAX + 2) ? $clog2(PAPER_INTEGRAND_REG_BOUND + 1) + 1
                                                                 : M_MAX + 2;
     localparam integer INTEGRATORS_PER_AXIS /*verilator public*/ = DEGREE * (DEGREE + 1) / 2;
-    localparam integer WORDS_PER_DIFF = (DIFF_WIDTH + WB - 1) / WB;             // exact register
+    // Exact mode, D_t for t >= 2 (docs/algorithm.md 4.5.1): floor(log2 R_t) of the bound
+    // R_t = 2^((N-t+1)M + t-1) * (N-1)!/(N-t)! * (1 + (t-1) 2^(1-M))^(N-t) on |D_t|, N = DEGREE,
+    // M = M_MAX, as mant * 2^e with mant < 2^32 rounded upwards at every step. Same computation
+    // as decas::CoreConfig::diff_width (model/kernel/src/core_config.cpp).
+    function integer exact_bound_log2;  // t = reg_index
+        input integer reg_index;
+        reg [63:0] mant;
+        integer e, i, k;
+        begin
+            mant = 64'd1;
+            e = (DEGREE - reg_index + 1) * M_MAX + reg_index - 1;
+            for (i = 1; i < DEGREE; i = i + 1) begin
+                if (i >= DEGREE - reg_index + 1) mant = mant * i[7:0];
+                for (k = 0; k < 8; k = k + 1)
+                    if (mant >= 64'h1_0000_0000) begin mant = (mant + 64'd1) >> 1; e = e + 1; end
+            end
+            for (i = 0; i < DEGREE - reg_index; i = i + 1) begin
+                mant = mant * ((64'd1 << (M_MAX - 1)) + {32'd0, reg_index[31:0]} - 64'd1);
+                e = e - (M_MAX - 1);
+                for (k = 0; k < 32; k = k + 1)
+                    if (mant >= 64'h1_0000_0000) begin mant = (mant + 64'd1) >> 1; e = e + 1; end
+            end
+            for (k = 1; k < 32; k = k + 1) if (mant >= (64'd1 << k)) e = e + 1;
+            exact_bound_log2 = e;
+        end
+    endfunction
+    // W_t: D_1 is S+2 bits; D_t the bound's width floor(log2 R_t) + 2, capped at W_{t-1}.
+    function integer exact_diff_width;  // t = reg_index
+        input integer reg_index;
+        integer k;
+        begin
+            exact_diff_width = S + 2;
+            for (k = 2; k <= reg_index; k = k + 1)
+                if (exact_bound_log2(k) + 2 < exact_diff_width) exact_diff_width = exact_bound_log2(k) + 2;
+        end
+    endfunction
+    // Image words of exact register t (t = 0 is X, which takes the words of D_1), and where the
+    // register starts within an axis's part of the image.
+    function integer exact_reg_words;  // t = reg_index
+        input integer reg_index;
+        begin
+            exact_reg_words = (exact_diff_width(reg_index == 0 ? 1 : reg_index) + WB - 1) / WB;
+        end
+    endfunction
+    function integer exact_reg_word_offset;  // t = reg_index
+        input integer reg_index;
+        integer k;
+        begin
+            exact_reg_word_offset = 0;
+            for (k = 0; k < reg_index; k = k + 1) exact_reg_word_offset = exact_reg_word_offset + exact_reg_words(k);
+        end
+    endfunction
+    // Where D_t starts in an axis's i_init (X first, then D_1 .. D_N at their widths).
+    function integer exact_init_lsb;  // t = reg_index
+        input integer reg_index;
+        integer k;
+        begin
+            exact_init_lsb = X_WIDTH;
+            for (k = 1; k < reg_index; k = k + 1) exact_init_lsb = exact_init_lsb + exact_diff_width(k);
+        end
+    endfunction
+    // W_t at [16*(t-1) +: 16], t = 1 .. n (n = DEGREE), for decas_exact_axis
+    function [16*DEGREE-1:0] exact_diff_widths;
+        input integer n;
+        integer k;
+        /* verilator lint_off UNUSEDSIGNAL */ // a width is at most S+2 <= 452: 16 bits suffice
+        integer w;
+        /* verilator lint_on UNUSEDSIGNAL */
+        begin
+            exact_diff_widths = {(16*DEGREE){1'b0}};
+            for (k = 1; k <= n; k = k + 1) begin
+                w = exact_diff_width(k);
+                exact_diff_widths[16*(k-1) +: 16] = w[15:0];
+            end
+        end
+    endfunction
+    localparam integer EXACT_WORDS_PER_AXIS = exact_reg_word_offset(DEGREE + 1);
+    localparam integer EXACT_INIT_WIDTH = exact_init_lsb(DEGREE + 1);
     localparam integer WORDS_PER_INTEGRAND = (PAPER_INTEGRAND_WIDTH + WB - 1) / WB;
     localparam integer WORDS_PER_SEGMENT /*verilator public*/ =
         (MODE == `DECAS_MODE_PAPER) ? 1 + AXES * INTEGRATORS_PER_AXIS * WORDS_PER_INTEGRAND
-                                    : 1 + AXES * (DEGREE + 1) * WORDS_PER_DIFF;
+                                    : 1 + AXES * EXACT_WORDS_PER_AXIS;
 
     // ---------------------------------------------------------------- parameter checks
     generate
@@ -271,13 +350,14 @@ module decas_core #(
             // would lose steps is not performed (halted), and the fault says why.
             assign vel_bad = r_active & (|axis_vel_bad);
             for (a = 0; a < AXES; a = a + 1) begin : g_axis
-                wire [X_WIDTH+DEGREE*DIFF_WIDTH-1:0] init;
-                assign init[X_WIDTH-1:0] = image[WB * (1 + (a*(DEGREE+1)) * WORDS_PER_DIFF) +: X_WIDTH];
+                wire [EXACT_INIT_WIDTH-1:0] init;
+                assign init[X_WIDTH-1:0] = image[WB * (1 + a * EXACT_WORDS_PER_AXIS) +: X_WIDTH];
                 for (t = 1; t <= DEGREE; t = t + 1) begin : g_reg
-                    assign init[X_WIDTH + (t-1)*DIFF_WIDTH +: DIFF_WIDTH] =
-                        image[WB * (1 + (a*(DEGREE+1) + t) * WORDS_PER_DIFF) +: DIFF_WIDTH];
+                    assign init[exact_init_lsb(t) +: exact_diff_width(t)] =
+                        image[WB * (1 + a * EXACT_WORDS_PER_AXIS + exact_reg_word_offset(t)) +: exact_diff_width(t)];
                 end
-                decas_exact_axis #(.N(DEGREE), .M_MAX(M_MAX), .XW(X_WIDTH), .DW(DIFF_WIDTH)) u_axis (
+                decas_exact_axis #(.N(DEGREE), .M_MAX(M_MAX), .XW(X_WIDTH), .DW(DIFF_WIDTH),
+                                   .DWS(exact_diff_widths(DEGREE)), .IW(EXACT_INIT_WIDTH)) u_axis (
                     .i_clk     (i_clk),
                     .i_reset   (i_reset),
                     .i_load    (activate),
@@ -450,7 +530,7 @@ module decas_core #(
     // at and above s are free). Then the signed o_step of each segment's o_ticks add up to
     // P_d - P_0 at its o_seg_last. Bounded (BMC), see docs/formal.md.
     generate
-        if (MODE != `DECAS_MODE_EXACT || AXES != 1 || DEGREE > 2 || WORDS_PER_DIFF != 1) begin : g_formal_landing
+        if (MODE != `DECAS_MODE_EXACT || AXES != 1 || DEGREE > 2 || exact_reg_words(1) != 1) begin : g_formal_landing
             $error("decas_core: DECAS_FORMAL_CORE_LANDING needs exact mode, AXES = 1, DEGREE <= 2, S + 2 <= 32");
             decas_formal_core_landing_unsupported u_illegal ();
         end

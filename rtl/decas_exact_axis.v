@@ -1,8 +1,12 @@
 // decas_exact_axis -- one axis of the exact mode (docs/algorithm.md section 4).
 //
-// Registers X (= D_0, XW bits) and D_1 .. D_N (DW bits each), loaded in parallel from the
-// segment image at activation. One iteration (i_iter) updates all of them from the old values:
-//   X <- X + D_1,  D_t <- D_t + D_{t+1} (t = 1 .. N-1),  D_N unchanged   (mod 2^width).
+// Registers X (= D_0, XW bits) and D_1 .. D_N (D_t is W_t bits, W_1 = DW), loaded in parallel
+// from the segment image at activation. One iteration (i_iter) updates all of them from the old
+// values:
+//   X <- X + D_1,  D_t <- D_t + D_{t+1} (t = 1 .. N-1),  D_N unchanged   (mod 2^width),
+// with D_{t+1} sign-extended from W_{t+1} to W_t bits. Section 4.5.1 proves that under the
+// velocity rule D_t (t >= 2) always fits signed in W_t bits when W_t < W_{t-1}, so this is
+// bit-exact with full-width registers.
 // The step of the iteration is X[s] xor X'[s], s = N*m, selected by the one-hot i_m_onehot
 // (bit m set); the direction is the sign of the old D_1 (1 = negative). o_step/o_dir are
 // combinational from the registers: the core registers them at the iteration's edge.
@@ -11,24 +15,28 @@
 // more than one step, which bit s alone would not see. It uses two per-segment constants of the
 // core, i_hi_mask (bits s .. DW-2 set) and i_unit (2^s), so no shifter is needed here.
 //
-// Parameters (the core derives the widths, docs/algorithm.md section 4.5):
+// Parameters (the core derives the widths, docs/algorithm.md sections 4.5, 4.5.1):
 //   N       scale degree (the core's DEGREE), number of difference registers D_1 .. D_N
 //   M_MAX   largest m; bit s = N*m of X exists for every m <= M_MAX
 //   XW      width of X, N*M_MAX + 1
-//   DW      width of D_1 .. D_N, N*M_MAX + 2
+//   DW      width of D_1, N*M_MAX + 2
+//   DWS     W_t of D_t at [16*(t-1) +: 16], t = 1 .. N (W_1 = DW, W_t <= W_{t-1}, W_t >= 2)
+//   IW      width of i_init, XW + W_1 + .. + W_N
 `default_nettype none
 
 module decas_exact_axis #(
-    parameter integer N     = 3,    // scale degree (DEGREE)
-    parameter integer M_MAX = 20,   // largest m
-    parameter integer XW    = 61,   // X width = N*M_MAX + 1
-    parameter integer DW    = 62    // D width = N*M_MAX + 2
+    parameter integer      N     = 3,    // scale degree (DEGREE)
+    parameter integer      M_MAX = 20,   // largest m
+    parameter integer      XW    = 61,   // X width = N*M_MAX + 1
+    parameter integer      DW    = 62,   // D_1 width = N*M_MAX + 2
+    parameter [16*N-1:0]   DWS   = 48'h0019_002C_003E,  // W_3, W_2, W_1 of (3, 20)
+    parameter integer      IW    = 192   // width of i_init, XW + W_1 + .. + W_N
 ) (
     input  wire                  i_clk,
     input  wire                  i_reset,     // synchronous: clears the registers
     input  wire                  i_load,      // load i_init (activation of a segment)
     input  wire                  i_iter,      // perform one iteration (ignored when i_load)
-    input  wire [XW+N*DW-1:0]    i_init,      // X at [XW-1:0], D_t at [XW+(t-1)*DW +: DW]
+    input  wire [IW-1:0]         i_init,       // X at [XW-1:0], D_t at [init_lsb(t) +: W_t]
     input  wire [M_MAX:0]        i_m_onehot,  // bit m set: m of the active segment
     input  wire [DW-2:0]         i_hi_mask,   // bits s .. DW-2 set (s = N*m of the active segment)
     input  wire [DW-1:0]         i_unit,      // 2^s
@@ -36,30 +44,77 @@ module decas_exact_axis #(
     output wire                  o_dir,       // 1 = negative direction (only meaningful with o_step)
     output wire                  o_vel_bad    // D_1 outside [-2^s, 2^s] (combinational)
 );
+    function integer width_of;  // W_t of D_t, t = reg_index
+        input integer reg_index;
+        begin
+            width_of = {16'd0, DWS[16*(reg_index-1) +: 16]};
+        end
+    endfunction
+    function integer init_lsb;  // where D_t starts in i_init, t = reg_index
+        input integer reg_index;
+        integer k;
+        begin
+            init_lsb = XW;
+            for (k = 1; k < reg_index; k = k + 1) init_lsb = init_lsb + width_of(k);
+        end
+    endfunction
+    function integer widths_ok;  // of D_1 .. D_n
+        input integer n;
+        integer k;
+        begin
+            widths_ok = (width_of(1) == DW) ? 1 : 0;
+            for (k = 2; k <= n; k = k + 1)
+                if (width_of(k) < 2 || width_of(k) > width_of(k - 1)) widths_ok = 0;
+        end
+    endfunction
     generate
-        if (XW != N * M_MAX + 1 || DW != N * M_MAX + 2) begin : g_bad_widths
+        if (XW != N * M_MAX + 1 || DW != N * M_MAX + 2 || widths_ok(N) == 0 || IW != init_lsb(N + 1)) begin : g_bad_widths
             $error("decas_exact_axis: widths inconsistent with N and M_MAX");
             decas_illegal_parameter_exact_axis_widths u_illegal ();
         end
     endgenerate
 
+    // D_1 .. D_N, laid out like i_init: D_t at [init_lsb(t) +: W_t].
+    wire [IW-1:XW] regs;
+    wire [DW-1:0] d1 = regs[XW +: DW];
     reg  [XW-1:0] r_x;
-    reg  [DW-1:0] r_d [1:N];
-    wire [XW-1:0] x_next = r_x + r_d[1][XW-1:0];
+    wire [XW-1:0] x_next = r_x + d1[XW-1:0];
 
-    integer t;
     always @(posedge i_clk) begin
-        if (i_reset) begin
-            r_x <= {XW{1'b0}};
-            for (t = 1; t <= N; t = t + 1) r_d[t] <= {DW{1'b0}};
-        end else if (i_load) begin
-            r_x <= i_init[XW-1:0];
-            for (t = 1; t <= N; t = t + 1) r_d[t] <= i_init[XW + (t-1)*DW +: DW];
-        end else if (i_iter) begin
-            r_x <= x_next;
-            for (t = 1; t < N; t = t + 1) r_d[t] <= r_d[t] + r_d[t+1];
-        end
+        if (i_reset)     r_x <= {XW{1'b0}};
+        else if (i_load) r_x <= i_init[XW-1:0];
+        else if (i_iter) r_x <= x_next;
     end
+
+    genvar t;
+    generate
+        for (t = 1; t <= N; t = t + 1) begin : g_d
+            localparam integer W = width_of(t);
+            reg [W-1:0] r;
+            assign regs[init_lsb(t) +: W] = r;
+            if (t < N) begin : g_add
+                // D_{t+1}, sign-extended from its W_{t+1} bits to the W bits of D_t
+                localparam integer WN = width_of(t + 1);
+                wire [WN-1:0] next_d = regs[init_lsb(t + 1) +: WN];
+                wire [W-1:0]  next_ext;
+                if (WN == W) begin : g_same
+                    assign next_ext = next_d;
+                end else begin : g_ext
+                    assign next_ext = {{(W-WN){next_d[WN-1]}}, next_d};
+                end
+                always @(posedge i_clk) begin
+                    if (i_reset)     r <= {W{1'b0}};
+                    else if (i_load) r <= i_init[init_lsb(t) +: W];
+                    else if (i_iter) r <= r + next_ext;
+                end
+            end else begin : g_const
+                always @(posedge i_clk) begin
+                    if (i_reset)     r <= {W{1'b0}};
+                    else if (i_load) r <= i_init[init_lsb(t) +: W];
+                end
+            end
+        end
+    endgenerate
 
     // Candidates for the step: bit N*m of X xor X' for m = 0 .. M_MAX (m = 0 is never selected
     // by a legal header; it is bit 0 to keep the vector regular).
@@ -76,13 +131,13 @@ module decas_exact_axis #(
         .i_onehot(i_m_onehot),
         .o_bit   (o_step)
     );
-    assign o_dir = r_d[1][DW-1];
+    assign o_dir = d1[DW-1];
 
     // D_1 in [-2^s, 2^s - 1] <=> bits s .. DW-1 all equal (a sign extension): no two adjacent
     // bits at or above s differ. D_1 = 2^s (a full-speed move up) is the one value above.
-    wire [DW-2:0] d1_bit_change = r_d[1][DW-1:1] ^ r_d[1][DW-2:0];  // bit i: D_1[i+1] != D_1[i]
+    wire [DW-2:0] d1_bit_change = d1[DW-1:1] ^ d1[DW-2:0];  // bit i: D_1[i+1] != D_1[i]
     wire d1_sign_extended = ~|(d1_bit_change & i_hi_mask);
-    wire d1_is_unit       = (r_d[1] == i_unit);
+    wire d1_is_unit       = (d1 == i_unit);
     assign o_vel_bad = ~(d1_sign_extended | d1_is_unit);
 
 `ifdef FORMAL
@@ -118,7 +173,7 @@ module decas_exact_axis #(
     wire f_constants_match = (|i_m_onehot[M_MAX:1]) && i_unit == f_unit_of_m
                              && i_hi_mask == ~(f_unit_of_m[DW-2:0] - 1'b1);
     always @(*) if (f_past_valid && f_constants_match)
-        assert(o_vel_bad == ($signed(r_d[1]) > $signed(f_unit_of_m) || $signed(r_d[1]) < -$signed(f_unit_of_m)));
+        assert(o_vel_bad == ($signed(d1) > $signed(f_unit_of_m) || $signed(d1) < -$signed(f_unit_of_m)));
 
 `ifdef DECAS_FORMAL_EXACT_AXIS
     generate
@@ -217,11 +272,11 @@ module decas_exact_axis #(
         assume(f_in_a2 * $signed({1'b0, f_in_d}) <= f_in_2m);
         // the image: X(0) = 2^s P0 + 2^(s-1), D_1(0), D_2 (mod the register widths)
         assume((i_init[XW-1:0] & f_in_low) == ({{(XW-1){1'b0}}, 1'b1} << (f_in_s - 1'b1)));
-        assume(i_init[XW +: DW] == f_in_q1[DW-1:0]);
+        assume(i_init[XW +: DW] == f_in_q1[DW-1:0]);  // D_1 is DW bits
     end
     generate
         if (N >= 2) begin : g_formal_d2_init
-            always @(*) if (i_load && !i_reset) assume(i_init[XW + DW +: DW] == f_in_d2[DW-1:0]);
+            always @(*) if (i_load && !i_reset) assume(i_init[init_lsb(2) +: width_of(2)] == f_in_d2[width_of(2)-1:0]);
         end
     endgenerate
     // After the load: the active segment's m on i_m_onehot and its constants on i_hi_mask and
@@ -258,9 +313,10 @@ module decas_exact_axis #(
         assert(f_a1 * $signed({1'b0, f_d}) <= f_2m && f_a2 * $signed({1'b0, f_d}) <= f_2m);
         assert((f_x0 & f_low) == ({{(XW-1){1'b0}}, 1'b1} << (f_s - 1'b1)));
         assert(f_j <= f_len);
-        // the registers hold the exact forward differences of the segment (mod their widths)
+        // the registers hold the exact forward differences of the segment (mod their widths;
+        // D_2 sign-extended is D_2 itself: W_2 is wide enough, section 4.5.1)
         assert(r_x == f_x0 + f_q_j[XW-1:0]);
-        assert(r_d[1] == f_d1_j[DW-1:0]);
+        assert(d1 == f_d1_j[DW-1:0]);
         // the step counter is the lattice position floor(B(u_j) + 1/2) - P0
         assert(f_pos == f_lattice(f_m, f_q_j));
         if (f_j < f_len) begin
@@ -277,7 +333,8 @@ module decas_exact_axis #(
     end
     generate
         if (N >= 2) begin : g_formal_d2
-            always @(*) if (f_past_valid && f_loaded && !i_reset) assert(r_d[2] == f_d2[DW-1:0]);
+            wire signed [DW-1:0] f_d2_reg = $signed(regs[init_lsb(2) +: width_of(2)]);  // sign-extended
+            always @(*) if (f_past_valid && f_loaded && !i_reset) assert(f_d2_reg == f_d2[DW-1:0]);
         end
     endgenerate
 

@@ -387,7 +387,7 @@ TEST_P(Lock, CheckerCatchesACorruptedImage) {
     StimulusOptions stim;
     stim.corrupt_first_image = [&](std::vector<std::uint32_t>& image) {
         if (core().mode == Mode::Exact) {
-            const int words = CoreConfig::words_for(config.diff_width());
+            const int words = config.words_of_register(0);  // X comes first
             const int bit = core().degree * m - 1;  // D_1 of axis 0, bit s-1
             image[static_cast<std::size_t>(1 + words + bit / 32)] ^= std::uint32_t{1} << (bit % 32);
         } else {

@@ -1,6 +1,7 @@
 // core_config.cpp -- RTL core parameters, derived widths, and the segment image.
 #include "decas/kernel/core_config.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -8,8 +9,50 @@
 
 namespace decas {
 
+namespace {
+
+// floor(log2 R_t) for R_t = 2^((N-t+1)M + t-1) * (N-1)!/(N-t)! * (1 + (t-1) 2^(1-M))^(N-t), the
+// bound of docs/algorithm.md 4.5.1 on |D_t(j)|. R_t is carried as mant * 2^exp with mant < 2^32,
+// every rounding upwards, so the result is never below floor(log2 R_t). rtl/decas_core.v
+// (function exact_bound_log2) computes the same thing the same way; the lockstep compares them.
+int exact_bound_log2(int n, int m_max, int t) {
+    std::uint64_t mant = 1;
+    int exp = (n - t + 1) * m_max + t - 1;
+    const auto normalize = [&] {
+        while (mant >= (std::uint64_t{1} << 32)) {
+            mant = (mant + 1) >> 1;  // ceil(mant / 2)
+            ++exp;
+        }
+    };
+    for (int i = n - t + 1; i <= n - 1; ++i) {
+        mant *= static_cast<std::uint64_t>(i);
+        normalize();
+    }
+    for (int k = 0; k < n - t; ++k) {  // (2^(M-1) + t - 1) / 2^(M-1), N - t times
+        mant *= (std::uint64_t{1} << (m_max - 1)) + static_cast<std::uint64_t>(t - 1);
+        exp -= m_max - 1;
+        normalize();
+    }
+    int top = 0;
+    while ((mant >> (top + 1)) != 0) ++top;
+    return exp + top;
+}
+
+}  // namespace
+
+int CoreConfig::diff_width(int t) const {
+    if (t < 1 || t > degree) throw std::logic_error("diff_width: t outside 1 .. degree");
+    int width = binary_point_max() + 2;
+    for (int k = 2; k <= t; ++k) width = std::min(width, exact_bound_log2(degree, m_max, k) + 2);
+    return width;
+}
+
 int CoreConfig::words_per_segment() const {
-    if (mode == Mode::Exact) return 1 + axes * (degree + 1) * words_for(diff_width());
+    if (mode == Mode::Exact) {
+        int words = 0;
+        for (int t = 0; t <= degree; ++t) words += words_of_register(t);
+        return 1 + axes * words;
+    }
     return 1 + axes * integrators_per_axis() * words_for(paper_integrand_width());
 }
 
@@ -21,7 +64,7 @@ void CoreConfig::validate() const {
 
 bool CoreConfig::exact_d1_within_velocity_rule(const WideInt& d1, int m) const {
     if (m < kMinM || m > m_max) throw std::logic_error("exact_d1_within_velocity_rule: m outside 1 .. M_MAX");
-    const WideInt held = d1.wrapped(diff_width());
+    const WideInt held = d1.wrapped(diff_width(1));
     const WideInt unit = WideInt::power_of_two(degree * m);
     // -2^s <= held <= 2^s, with the comparisons as signed differences (no wrap at these widths)
     return !(unit - held).negative() && !(held + unit).negative();
@@ -63,11 +106,10 @@ std::vector<std::uint32_t> make_load_image(const Segment& segment, int m, std::u
     image.push_back(image_header(m, d, tag));
     if (core.mode == Mode::Exact) {
         const ExactSetup setup = make_exact_setup(segment, m, core.degree);
-        const int words = CoreConfig::words_for(core.diff_width());
         for (int a = 0; a < core.axes; ++a) {
             for (int t = 0; t <= core.degree; ++t) {
                 const WideInt value = (a < segment_axes && t <= d) ? setup.diffs[a][t] : WideInt(0);
-                append_words(image, value, words);
+                append_words(image, value, core.words_of_register(t));
             }
         }
     } else {

@@ -19,7 +19,13 @@ struct CoreConfig {
 
     int binary_point_max() const { return degree * m_max; }          // S = N * M_MAX
     int x_width() const { return binary_point_max() + 1; }           // X register
-    int diff_width() const { return binary_point_max() + 2; }        // D_1 .. D_N registers
+    // Width of the exact-mode register D_t, t = 1 .. degree (docs/algorithm.md 4.5.1): D_1 is
+    // S+2 bits (its sign and the velocity check are read); D_t, t >= 2, is the smallest width
+    // that provably holds every value D_t takes under the velocity rule, capped at W_{t-1}.
+    // Throws std::logic_error for t outside 1 .. degree.
+    int diff_width(int t) const;
+    // Words of register t of the image (t = 0 is X, which takes the words of D_1).
+    int words_of_register(int t) const { return words_for(diff_width(t == 0 ? 1 : t)); }
     int paper_accumulator_width() const { return m_max; }
     int paper_integrand_width() const { return m_max + 2; }  // in the image
     // The integrand register (RTL PAPER_INTEGRAND_REG_WIDTH): the smallest width >= M_MAX+2 that
@@ -39,7 +45,7 @@ struct CoreConfig {
     // Whether a segment (degree, m) runs on this core.
     bool holds(int segment_degree, int m) const { return segment_degree <= degree && m <= m_max; }
     // The exact-mode velocity check of the core (docs/rtl.md, "Faults"): the D_1 register as the
-    // RTL holds it (d1 modulo 2^diff_width(), read as a signed number) lies in [-2^s, 2^s],
+    // RTL holds it (d1 modulo 2^diff_width(1), read as a signed number) lies in [-2^s, 2^s],
     // s = degree * m. False means the core raises DECAS_FAULT_VELOCITY instead of iterating.
     // Precondition: 1 <= m <= m_max (std::logic_error otherwise).
     bool exact_d1_within_velocity_rule(const WideInt& d1, int m) const;
