@@ -95,8 +95,11 @@ module decas_core #(
         integer k;
         begin
             exact_diff_width = S + 2;
-            for (k = 2; k <= reg_index; k = k + 1)
-                if (exact_bound_log2(k) + 2 < exact_diff_width) exact_diff_width = exact_bound_log2(k) + 2;
+            // Illegal parameters stop elaboration below; do not spend minutes (Yosys evaluates
+            // these functions slowly) on widths that are never used.
+            if (DEGREE >= 1 && DEGREE <= `DECAS_MAX_DEGREE && M_MAX >= `DECAS_MIN_M && M_MAX <= `DECAS_CORE_MAX_M)
+                for (k = 2; k <= reg_index; k = k + 1)
+                    if (exact_bound_log2(k) + 2 < exact_diff_width) exact_diff_width = exact_bound_log2(k) + 2;
         end
     endfunction
     // Image words of exact register t (t = 0 is X, which takes the words of D_1), and where the
