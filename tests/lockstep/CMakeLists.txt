@@ -13,7 +13,7 @@ target_compile_options(decas_lockstep PRIVATE -Wall -Wextra)
 
 # Lockstep tests: every case on every verilated core.
 add_executable(decas_lockstep_tests test_lockstep.cpp test_backend.cpp)
-target_link_libraries(decas_lockstep_tests PRIVATE decas_lockstep decas_sim decas_formats GTest::gtest GTest::gtest_main)
+target_link_libraries(decas_lockstep_tests PRIVATE decas_lockstep decas_sim decas_formats decas_import GTest::gtest GTest::gtest_main)
 target_compile_definitions(decas_lockstep_tests PRIVATE DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
 target_compile_options(decas_lockstep_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(decas_lockstep_tests TEST_PREFIX "lockstep." DISCOVERY_TIMEOUT 60
@@ -21,7 +21,7 @@ gtest_discover_tests(decas_lockstep_tests TEST_PREFIX "lockstep." DISCOVERY_TIME
 
 # `decas run --backend verilator` against `--backend model`, byte for byte on the step files.
 add_executable(decas_cli_backend_tests test_cli_backend.cpp)
-target_link_libraries(decas_cli_backend_tests PRIVATE decas_kernel decas_formats decas_test_support GTest::gtest)
+target_link_libraries(decas_cli_backend_tests PRIVATE decas_kernel decas_formats decas_import decas_test_support GTest::gtest)
 target_compile_options(decas_cli_backend_tests PRIVATE -Wall -Wextra)
 add_test(NAME lockstep.cli_backend
          COMMAND decas_cli_backend_tests --decas $<TARGET_FILE:decas> --examples ${DECAS_EXAMPLES_DIR}
@@ -53,4 +53,26 @@ target_compile_definitions(decas_synth_top_tests PRIVATE DECAS_SYNTH_TOP_DEGREE=
 # -Wall -Wextra on the test only: the Verilator-generated sources are not warning-free with them.
 set_source_files_properties(test_synth_top.cpp PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
 gtest_discover_tests(decas_synth_top_tests TEST_PREFIX "lockstep.synth_top." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 LABELS verilator)
+
+# The governed core (rtl/decas_governed_core.v: decas_core + the feed governor), verilated for
+# three cores into one executable, in lockstep with the model (InterfaceModel +
+# decas::governor::Governor) every clock.
+add_executable(decas_governed_tests test_governed.cpp)
+foreach(governed_set IN ITEMS "3,3,8" "5,2,10" "7,3,8")
+  string(REPLACE "," ";" governed_params "${governed_set}")
+  list(GET governed_params 0 governed_degree)
+  list(GET governed_params 1 governed_axes)
+  list(GET governed_params 2 governed_m_max)
+  verilate(decas_governed_tests
+    PREFIX Vdecas_governed_core_d${governed_degree}_a${governed_axes}_m${governed_m_max}
+    SOURCES ${DECAS_RTL_DIR}/decas_governed_core.v
+    VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
+                   --top-module decas_governed_core -GDEGREE=${governed_degree} -GAXES=${governed_axes}
+                   -GM_MAX=${governed_m_max}
+    OPT_SLOW -O1)
+endforeach()
+target_link_libraries(decas_governed_tests PRIVATE decas_lockstep decas_governor GTest::gtest GTest::gtest_main)
+set_source_files_properties(test_governed.cpp PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
+gtest_discover_tests(decas_governed_tests TEST_PREFIX "lockstep.governed." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 LABELS verilator)

@@ -172,6 +172,7 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
         active_.reset();
     }
     events_.last_iteration = iterate && last;
+    events_.activated = activate;
     if (accept) accept_word(in.ld_last);
     out_ = next;
     return out_;

@@ -72,6 +72,7 @@ struct EdgeEvents {
     bool last_iteration = false;      // a segment's last iteration was performed
     bool reset_on_activation = false; // a reset came at an edge that would have activated an image
     bool frame_rejected = false;      // a load frame was rejected
+    bool activated = false;           // an image became active (the core's o_activate)
 };
 
 class InterfaceModel {
@@ -104,6 +105,9 @@ public:
     };
     const Where& last_iteration() const { return last_; }
     bool idle() const { return !active_ && !pending_ && loading_.empty(); }
+    // The cascade of the active segment (its registers are the core's before the coming
+    // edge), or nullptr while no segment is active.
+    const Cascade* active_cascade() const { return active_ ? active_->cascade.get() : nullptr; }
     std::uint64_t overflows() const { return overflows_; }
     bool faulted() const { return out_.fault; }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "decas/formats/io.hpp"
+#include "decas/import/import.hpp"
 #include "decas/kernel/defs.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/path.hpp"
@@ -59,9 +60,10 @@ inline std::vector<std::filesystem::path> example_paths(const std::filesystem::p
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) return files;
     for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-        // decas-text/1 jobs are .json too: only decas-path/1 files are paths.
-        if (entry.is_regular_file() && entry.path().extension() == ".json" &&
-            read_text_file(entry.path().string()).find("\"decas-path/1\"") != std::string::npos) {
+        // decas-text/1 jobs are .json too: the importers' own detection tells the paths.
+        if (!entry.is_regular_file() || entry.path().extension() != ".json") continue;
+        const std::string name = entry.path().string();
+        if (import::detect_input_kind(name, read_text_file(name)) == import::InputKind::PathJson) {
             files.push_back(entry.path());
         }
     }
