@@ -55,24 +55,10 @@ set_source_files_properties(test_synth_top.cpp PROPERTIES COMPILE_OPTIONS "-Wall
 gtest_discover_tests(decas_synth_top_tests TEST_PREFIX "lockstep.synth_top." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 LABELS verilator)
 
-# The governed core (rtl/decas_governed_core.v: decas_core + the feed governor), verilated for
-# three cores into one executable, in lockstep with the model (InterfaceModel +
-# decas::governor::Governor) every clock.
+# The governed cores of the simulation layer (decas_governed_core: decas_core + the feed
+# governor) in lockstep with the model (InterfaceModel + decas::governor::Governor) every clock.
 add_executable(decas_governed_tests test_governed.cpp)
-foreach(governed_set IN ITEMS "3,3,8" "5,2,10" "7,3,8")
-  string(REPLACE "," ";" governed_params "${governed_set}")
-  list(GET governed_params 0 governed_degree)
-  list(GET governed_params 1 governed_axes)
-  list(GET governed_params 2 governed_m_max)
-  verilate(decas_governed_tests
-    PREFIX Vdecas_governed_core_d${governed_degree}_a${governed_axes}_m${governed_m_max}
-    SOURCES ${DECAS_RTL_DIR}/decas_governed_core.v
-    VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
-                   --top-module decas_governed_core -GDEGREE=${governed_degree} -GAXES=${governed_axes}
-                   -GM_MAX=${governed_m_max}
-    OPT_SLOW -O1)
-endforeach()
-target_link_libraries(decas_governed_tests PRIVATE decas_lockstep decas_governor GTest::gtest GTest::gtest_main)
-set_source_files_properties(test_governed.cpp PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
+target_link_libraries(decas_governed_tests PRIVATE decas_lockstep decas_sim decas_governor GTest::gtest GTest::gtest_main)
+target_compile_options(decas_governed_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(decas_governed_tests TEST_PREFIX "lockstep.governed." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 LABELS verilator)

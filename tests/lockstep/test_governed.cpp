@@ -16,14 +16,11 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <verilated.h>
 
-#include "Vdecas_governed_core_d3_a3_m8.h"
-#include "Vdecas_governed_core_d5_a2_m10.h"
-#include "Vdecas_governed_core_d7_a3_m8.h"
 #include "decas/governor/governor.hpp"
 #include "decas/kernel/cascade.hpp"
 #include "decas/kernel/core_config.hpp"
+#include "decas/sim/governed.hpp"
 #include "lockstep.hpp"
 
 namespace decas::tb {
@@ -35,18 +32,6 @@ using governor::SegmentProfile;
 
 constexpr std::size_t kTraceClocks = 24;  // clocks kept for the message of a mismatch
 
-// A verilated governed core and its parameters.
-template <class V, int Degree, int Axes, int MMax>
-struct GovernedCore {
-    using Top = V;
-    static constexpr int kDegree = Degree;
-    static constexpr int kAxes = Axes;
-    static constexpr int kMMax = MMax;
-    static CoreParams params() { return CoreParams{Degree, Axes, MMax, Mode::Exact}; }
-};
-using CoreD3A3 = GovernedCore<Vdecas_governed_core_d3_a3_m8, 3, 3, 8>;
-using CoreD5A2 = GovernedCore<Vdecas_governed_core_d5_a2_m10, 5, 2, 10>;
-using CoreD7A3 = GovernedCore<Vdecas_governed_core_d7_a3_m8, 7, 3, 8>;
 
 // One segment of a governed run: the core's job and the governor's profile.
 struct GovernedJob {
@@ -74,25 +59,11 @@ struct BenchStats {
     }
 };
 
-template <class Core>
 class GovernedBench {
 public:
-    using Top = typename Core::Top;
-    static constexpr int kDegree = Core::kDegree;
-    static constexpr int kAxes = Core::kAxes;
-    static constexpr int kMMax = Core::kMMax;
-    static CoreParams core_params() { return Core::params(); }
-
-    GovernedBench(const BenchOptions& options, std::uint64_t seed)
-        : options_(options), rng_(seed), context_(std::make_unique<VerilatedContext>()), model_(core_params()),
-          governor_(GovernorConfig{kAxes}) {
-        context_->randReset(0);
-        top_ = std::make_unique<Top>(context_.get(), "governed");
-        top_->i_clk = 0;
-        top_->i_reset = 1;
-        top_->eval();
-    }
-    ~GovernedBench() { top_->final(); }
+    GovernedBench(sim::GovernedDut& dut, const BenchOptions& options, std::uint64_t seed)
+        : dut_(dut), kAxes(dut.params().axes), options_(options), rng_(seed), model_(dut.params()),
+          governor_(GovernorConfig{kAxes}) {}
 
     // Streams `jobs` (profile frame, then image frame, per segment) and compares every clock
     // until everything has run. Returns false on a mismatch (failure()).
@@ -123,7 +94,7 @@ public:
             quiet = (idle || governor_.fault()) ? quiet + 1 : 0;
             if (quiet > 64) break;
         }
-        std::printf("[governed d%d_a%d_m%d] %s\n", kDegree, kAxes, kMMax, stats_.summary().c_str());
+        std::printf("[%s] %s\n", dut_.name().c_str(), stats_.summary().c_str());
         if (stats_.clocks >= max_clocks) return fail("the run did not finish in " + std::to_string(max_clocks) + " clocks");
         if (options_.reset_probability == 0 && !governor_.fault() && stats_.segments < total)
             return fail(std::to_string(total - stats_.segments) + " segments did not run");
@@ -132,7 +103,6 @@ public:
 
     const BenchStats& stats() const { return stats_; }
     const std::string& failure() const { return failure_; }
-    Top& top() { return *top_; }
     const Governor& governor() const { return governor_; }
 
 private:
@@ -191,24 +161,27 @@ private:
         // The loader offers its next word on its port when that port is ready (from the RTL).
         const bool offer = !sending_.empty() && std::bernoulli_distribution(options_.valid_probability)(rng_);
         const Word* word = offer ? &sending_.front() : nullptr;
-        top_->i_reset = reset;
-        top_->i_ld_valid = word && !word->to_governor;
-        top_->i_ld_data = word && !word->to_governor ? word->data : 0;
-        top_->i_ld_last = word && !word->to_governor && word->last;
-        top_->i_gv_valid = word && word->to_governor;
-        top_->i_gv_data = word && word->to_governor ? word->data : 0;
-        top_->i_gv_last = word && word->to_governor && word->last;
-        top_->eval();
-        in.ld_valid = top_->i_ld_valid;
-        in.ld_data = top_->i_ld_data;
-        in.ld_last = top_->i_ld_last;
+        sim::GovernedInputs gin;
+        gin.reset = reset;
+        gin.ld_valid = word && !word->to_governor;
+        gin.ld_data = gin.ld_valid ? word->data : 0;
+        gin.ld_last = gin.ld_valid && word->last;
+        gin.gv_valid = word && word->to_governor;
+        gin.gv_data = gin.gv_valid ? word->data : 0;
+        gin.gv_last = gin.gv_valid && word->last;
+        dut_.set_inputs(gin);
+        dut_.eval();
+        const sim::GovernedOutputs before = dut_.outputs();
+        in.ld_valid = gin.ld_valid;
+        in.ld_data = gin.ld_data;
+        in.ld_last = gin.ld_last;
 
         // The model governor's view of the core before the edge.
         const bool busy = model_.busy();
         std::vector<std::int64_t> x(static_cast<std::size_t>(kAxes), 0);
         if (const Cascade* c = model_.active_cascade()) {
             for (int a = 0; a < kAxes && a < c->axes(); ++a) {
-                x[static_cast<std::size_t>(a)] = governor::normalize_d1(c->exact_register(a, 1), kDegree * c->m());
+                x[static_cast<std::size_t>(a)] = governor::normalize_d1(c->exact_register(a, 1), dut_.params().degree * c->m());
             }
         }
         const bool fire = !reset && governor_.fire();
@@ -224,37 +197,33 @@ private:
 
         // Before the edge: the governor's decision and registers, the handshakes.
         if (!reset) {
-            if ((top_->o_ce != 0) != fire)
+            if (before.ce != fire)
                 return fail(std::string("o_ce: expected ") + (fire ? "1" : "0") + ", actual " +
-                            std::to_string(top_->o_ce) + "; " + where());
-            if (static_cast<std::uint64_t>(top_->o_feed) != governor_.feed())
+                            (before.ce ? "1" : "0") + "; " + where());
+            if (before.feed != governor_.feed())
                 return fail("o_feed (V): expected " + std::to_string(governor_.feed()) + ", actual " +
-                            std::to_string(static_cast<std::uint64_t>(top_->o_feed)) + "; " + where());
-            const std::int64_t rtl_budget = sign_extend(static_cast<std::uint64_t>(top_->o_budget),
-                                                        GovernorConfig{kAxes}.budget_width());
+                            std::to_string(before.feed) + "; " + where());
+            const std::int64_t rtl_budget = sign_extend(before.budget, GovernorConfig{kAxes}.budget_width());
             if (rtl_budget != governor_.budget())
                 return fail("o_budget (B): expected " + std::to_string(governor_.budget()) + ", actual " +
                             std::to_string(rtl_budget) + "; " + where());
             if (governor_.running()) {
                 ++stats_.running_clocks;
-                if (static_cast<std::int64_t>(top_->o_norm) != governor_.norm())
+                if (static_cast<std::int64_t>(before.norm) != governor_.norm())
                     return fail("o_norm (c): expected " + std::to_string(governor_.norm()) + ", actual " +
-                                std::to_string(static_cast<std::uint64_t>(top_->o_norm)) + "; " + where());
+                                std::to_string(before.norm) + "; " + where());
             }
-            if ((top_->o_gv_ready != 0) != gv_ready)
-                return fail(std::string("o_gv_ready: expected ") + (gv_ready ? "1" : "0"));
-            if ((top_->o_ld_ready != 0) != model_.ld_ready(in))
-                return fail(std::string("o_ld_ready: expected ") + (model_.ld_ready(in) ? "1" : "0"));
-            if ((top_->o_busy != 0) != busy) return fail(std::string("o_busy: expected ") + (busy ? "1" : "0"));
+            if (before.gv_ready != gv_ready) return fail(std::string("o_gv_ready: expected ") + (gv_ready ? "1" : "0"));
+            const std::string handshake = check_before_edge(model_, in, before.core);
+            if (!handshake.empty()) return fail(handshake + "; " + where());
             if (governor_.budget() == GovernorConfig{kAxes}.budget_cap()) ++stats_.saturations;
         }
-        const bool gv_accept = word && word->to_governor && top_->o_gv_ready && !reset;
-        const bool ld_accept = word && !word->to_governor && top_->o_ld_ready && !reset;
+        const bool gv_accept = word && word->to_governor && before.gv_ready && !reset;
+        const bool ld_accept = word && !word->to_governor && before.core.ld_ready && !reset;
         if (ld_accept && word->job) model_.push_job(word->job);
 
         // The edge.
-        top_->i_clk = 1;
-        top_->eval();
+        dut_.tick();
         const Expected& exp = model_.edge(in);
         if (reset) {
             governor_ = Governor(GovernorConfig{kAxes});
@@ -268,27 +237,17 @@ private:
         if (model_.events().last_iteration && !model_.busy() && !sending_.empty()) ++stats_.underruns;
 
         // After the edge: the core's registered outputs.
-        DutOutputs out;
-        out.tick = top_->o_tick;
-        out.step = top_->o_step;
-        out.dir = top_->o_dir;
-        out.tag = top_->o_tag;
-        out.seg_last = top_->o_seg_last;
-        out.fault = top_->o_fault;
-        out.fault_code = top_->o_fault_code;
-        out.ld_errors = top_->o_ld_errors;
+        const sim::GovernedOutputs after = dut_.outputs();
         int steps = 0;
-        const std::string diff = check_after_edge(kAxes, exp, out, &steps);
+        const std::string diff = check_after_edge(kAxes, exp, after.core, &steps);
         if (!diff.empty()) return fail(diff + "; " + where());
-        if ((top_->o_gv_fault != 0) != governor_.fault())
+        if (after.gv_fault != governor_.fault())
             return fail(std::string("o_gv_fault: expected ") + (governor_.fault() ? "1" : "0"));
         if (exp.tick) {
             ++stats_.iterations;
             stats_.steps += static_cast<std::uint64_t>(steps);
             if (exp.seg_last) ++stats_.segments;
         }
-        top_->i_clk = 0;
-        top_->eval();
         ++stats_.clocks;
         return true;
     }
@@ -299,10 +258,10 @@ private:
         return static_cast<std::int64_t>(value ^ sign) - static_cast<std::int64_t>(sign);
     }
 
+    sim::GovernedDut& dut_;
+    const int kAxes;
     BenchOptions options_;
     std::mt19937_64 rng_;
-    std::unique_ptr<VerilatedContext> context_;
-    std::unique_ptr<Top> top_;
     InterfaceModel model_;
     Governor governor_;
     std::deque<Word> sending_;
@@ -332,13 +291,11 @@ SegmentProfile random_profile(std::mt19937_64& rng, int m, int axes) {
     return p;
 }
 
-template <class Core>
-std::deque<GovernedJob> random_jobs(std::uint64_t seed, int count, int m_min) {
+std::deque<GovernedJob> random_jobs(const CoreParams& core_params, std::uint64_t seed, int count, int m_min) {
     std::mt19937_64 rng(seed);
     SegmentOptions options;
     options.kind = SegmentKind::Random;
-    options.m_cap = std::min(Core::kMMax, 7);
-    const CoreParams core_params = Core::params();
+    options.m_cap = std::min(core_params.m_max, 7);
     const CoreConfig config = to_config(core_params);
     std::deque<GovernedJob> jobs;
     for (int i = 0; i < count; ++i) {
@@ -350,53 +307,61 @@ std::deque<GovernedJob> random_jobs(std::uint64_t seed, int count, int m_min) {
         job->tag = static_cast<std::uint32_t>(i) & kTagMask;
         job->image = make_load_image(spec.segment, spec.m, job->tag, config);
         job->rtl_header = job->image[0];
-        jobs.push_back(GovernedJob{job, random_profile(rng, spec.m, Core::kAxes)});
+        jobs.push_back(GovernedJob{job, random_profile(rng, spec.m, core_params.axes)});
     }
     return jobs;
 }
 
-template <class Core>
-class GovernedCoreTest : public ::testing::Test {};
-using GovernedCores = ::testing::Types<CoreD3A3, CoreD5A2, CoreD7A3>;
-class CoreNames {
-public:
-    template <class Core>
-    static std::string GetName(int) {
-        return "d" + std::to_string(Core::kDegree) + "_a" + std::to_string(Core::kAxes) + "_m" + std::to_string(Core::kMMax);
-    }
+class GovernedCoreTest : public ::testing::TestWithParam<const sim::GovernedCoreInfo*> {
+protected:
+    std::unique_ptr<sim::GovernedDut> make() const { return GetParam()->make(); }
+    CoreParams params() const { return GetParam()->params; }
 };
-TYPED_TEST_SUITE(GovernedCoreTest, GovernedCores, CoreNames);
 
-TYPED_TEST(GovernedCoreTest, RandomSegmentsAndProfilesMatchEveryClock) {
+TEST_P(GovernedCoreTest, RandomSegmentsAndProfilesMatchEveryClock) {
     BenchOptions options;
     options.valid_probability = 0.9;
-    GovernedBench<TypeParam> bench(options, 1);
-    const bool ok = bench.run(random_jobs<TypeParam>(20261215, 60, 5), 20'000'000);
+    auto dut = make();
+    GovernedBench bench(*dut, options, 1);
+    const bool ok = bench.run(random_jobs(params(), 20261215, 60, 5), 20'000'000);
     EXPECT_TRUE(ok) << bench.failure();
     EXPECT_GT(bench.stats().iterations, 0U);
     EXPECT_GT(bench.stats().running_clocks, 0U);
 }
 
-TYPED_TEST(GovernedCoreTest, ResetsAndLoadGapsMatchEveryClock) {
+TEST_P(GovernedCoreTest, ResetsAndLoadGapsMatchEveryClock) {
     BenchOptions options;
     options.valid_probability = 0.3;
     options.reset_probability = 0.0005;
-    GovernedBench<TypeParam> bench(options, 2);
-    const bool ok = bench.run(random_jobs<TypeParam>(7, 40, 5), 20'000'000);
+    auto dut = make();
+    GovernedBench bench(*dut, options, 2);
+    const bool ok = bench.run(random_jobs(params(), 7, 40, 5), 20'000'000);
     EXPECT_TRUE(ok) << bench.failure();
     EXPECT_GT(bench.stats().iterations, 0U);
 }
 
-TYPED_TEST(GovernedCoreTest, AnImageWithoutAProfileIsAGovernorFault) {
+TEST_P(GovernedCoreTest, AnImageWithoutAProfileIsAGovernorFault) {
     BenchOptions options;
     options.send_profiles = false;
-    GovernedBench<TypeParam> bench(options, 3);
-    const bool ok = bench.run(random_jobs<TypeParam>(11, 2, 5), 200'000);
+    auto dut = make();
+    GovernedBench bench(*dut, options, 3);
+    const bool ok = bench.run(random_jobs(params(), 11, 2, 5), 200'000);
     EXPECT_TRUE(ok) << bench.failure();
     EXPECT_TRUE(bench.governor().fault());
     EXPECT_EQ(bench.stats().fires, 0U);
     EXPECT_GT(bench.stats().clocks, 0U);
 }
+
+std::vector<const sim::GovernedCoreInfo*> all_governed_cores() {
+    std::vector<const sim::GovernedCoreInfo*> cores;
+    for (const auto& info : sim::governed_cores()) cores.push_back(&info);
+    return cores;
+}
+INSTANTIATE_TEST_SUITE_P(Governed, GovernedCoreTest, ::testing::ValuesIn(all_governed_cores()),
+                         [](const ::testing::TestParamInfo<const sim::GovernedCoreInfo*>& info) { return info.param->name; });
+
+// An empty registry would make the suite above vacuous.
+TEST(GovernedCores, AtLeastThreeAreVerilated) { EXPECT_GE(sim::governed_cores().size(), 3U); }
 
 }  // namespace
 }  // namespace decas::tb
