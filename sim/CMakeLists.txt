@@ -217,7 +217,7 @@ const std::vector<CoreInfo>& verilated_cores() {
 add_library(decas_sim STATIC src/cores.cpp src/trace.cpp src/verilator_backend.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/cores_registry.cpp ${CMAKE_CURRENT_BINARY_DIR}/governed_registry.cpp)
 add_library(decas::sim ALIAS decas_sim)
-target_link_libraries(decas_sim PUBLIC decas_sim_config decas_kernel)
+target_link_libraries(decas_sim PUBLIC decas_sim_config decas_kernel decas_governor)
 foreach(name IN LISTS decas_vcore_names)
   target_link_libraries(decas_sim PUBLIC decas_vcore_${name})
 endforeach()

@@ -2,15 +2,18 @@
 #include "decas/sim/verilator_backend.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "decas/kernel/core_config.hpp"
 #include "decas/kernel/plan.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/sim/cores.hpp"
+#include "decas/sim/governed.hpp"
 
 namespace decas::verilator_backend {
 
@@ -160,6 +163,137 @@ RunResult run_path(const Path& path, const RunOptions& options) {
     }
     dut->close_trace();
     result.total_iterations = tick;
+    return result;
+}
+
+std::string available_governed_cores() {
+    std::ostringstream out;
+    out << "(DEGREE, AXES, M_MAX) =";
+    bool first = true;
+    for (const sim::GovernedCoreInfo& core : sim::governed_cores()) {
+        out << (first ? " " : ", ") << "(" << core.params.degree << ", " << core.params.axes << ", " << core.params.m_max
+            << ")";
+        first = false;
+    }
+    if (first) out << " none";
+    return out.str();
+}
+
+governor::GovernedRun run_governed(const Path& path, const std::vector<int>& ms, const governor::GovernorPlan& plan) {
+    if (ms.size() != path.segments.size() || plan.profiles.size() != path.segments.size()) {
+        throw std::invalid_argument("verilator_backend::run_governed: one m and one profile per segment");
+    }
+    const int degree = path.max_degree();
+    const int axes = path.axis_count();
+    const int m = ms.empty() ? 1 : *std::max_element(ms.begin(), ms.end());
+    const sim::GovernedCoreInfo* info = nullptr;
+    for (const sim::GovernedCoreInfo& core : sim::governed_cores()) {
+        const sim::CoreParams& p = core.params;
+        if (p.axes != axes || p.degree < degree || p.m_max < m) continue;
+        if (info == nullptr || p.degree < info->params.degree) info = &core;
+    }
+    if (info == nullptr) {
+        throw InputError("--backend verilator with --feed: no verilated governed core has " + std::to_string(axes) +
+                         " axes (the governor's norm is bit-exact only with the path's axes), degree >= " +
+                         std::to_string(degree) + " and M_MAX >= " + std::to_string(m) +
+                         "; available: " + available_governed_cores());
+    }
+    const CoreConfig config = info->config();
+
+    governor::GovernedRun result;
+    result.run.mode = Mode::Exact;
+    result.run.segments = segment_timings(path, ms);
+    if (path.segments.empty()) return result;
+
+    std::unique_ptr<sim::GovernedDut> dut = info->make();
+    const std::string trace = sim::trace_file_from_env("decas_" + info->name);
+    if (!trace.empty() && !dut->open_trace(trace)) {
+        throw InternalError("DECAS_TRACE is set but the verilated cores were built without tracing");
+    }
+    dut->reset(2);
+    const auto fail = [&](const std::string& what) {
+        dut->flush_trace();
+        throw InternalError("verilated governed core " + info->name + ": " + what);
+    };
+
+    const std::size_t count = path.segments.size();
+    // The loader: segment `profile_of` is the next profile to send, `image_of` the next image;
+    // an image goes only after its own profile (so the governor has it at the activation).
+    std::size_t profile_of = 0, profile_word = 0, image_of = 0, image_word = 0;
+    std::vector<std::uint32_t> profile = governor::profile_words(plan.profiles[0]);
+    std::vector<std::uint32_t> image = make_load_image(path.segments[0], ms[0], 0, config);
+    std::size_t running = 0;  // segment of the next o_tick
+    std::uint64_t clock = 0;  // loop clocks
+    std::optional<std::uint64_t> first_busy;
+    std::uint64_t iterations = 0;
+    bool segment_started = false;  // the running segment's first o_tick was seen
+    // No fire for this long while busy means the governor is stuck (a feed of one register
+    // unit per clock still fires within 2^(CF+SH) clocks per 2^-CF BLU; the plan's feeds are
+    // far above that): bound the run by its planned time instead.
+    const double planned_clocks = plan.plan.ideal_time * plan.request.clock_hz;
+    const std::uint64_t clock_limit = static_cast<std::uint64_t>(std::min(4.0 * planned_clocks + 1e6, 1e15));
+
+    while (running < count) {
+        sim::GovernedInputs in;
+        const bool send_profile = profile_of < count;
+        in.gv_valid = send_profile;
+        in.gv_data = send_profile ? profile[profile_word] : 0;
+        in.gv_last = send_profile && profile_word + 1 == profile.size();
+        const bool send_image = image_of < count && image_of < profile_of;
+        in.ld_valid = send_image;
+        in.ld_data = send_image ? image[image_word] : 0;
+        in.ld_last = send_image && image_word + 1 == image.size();
+        dut->set_inputs(in);
+        dut->eval();
+        const sim::GovernedOutputs before = dut->outputs();
+        if (before.core.busy && !first_busy) first_busy = clock;
+        dut->tick();
+        const sim::GovernedOutputs out = dut->outputs();
+        if (send_profile && before.gv_ready && ++profile_word == profile.size()) {
+            profile_word = 0;
+            if (++profile_of < count) profile = governor::profile_words(plan.profiles[profile_of]);
+        }
+        if (send_image && before.core.ld_ready && ++image_word == image.size()) {
+            image_word = 0;
+            if (++image_of < count) {
+                image = make_load_image(path.segments[image_of], ms[image_of], static_cast<std::uint32_t>(image_of & kTagMask),
+                                        config);
+            }
+        }
+        ++clock;
+        if (out.core.ld_errors != 0 || out.gv_ld_errors != 0) fail("a load frame was rejected");
+        if (out.core.fault) fail(std::string("o_fault (") + fault_code_name(out.core.fault_code) + ") in segment " + std::to_string(running));
+        if (out.gv_fault) fail("governor fault " + std::to_string(out.gv_fault_code) + " in segment " + std::to_string(running));
+        if (first_busy && !out.core.busy && !out.core.tick && running < count) {
+            throw InputError("--backend verilator with --feed: the load stream could not keep up: the core ran out of "
+                             "segments before segment " + std::to_string(running) + " (an underrun; the model assumes "
+                             "the queue never runs dry): lower --feed or raise --clock-hz");
+        }
+        if (clock > clock_limit) fail("no progress after " + std::to_string(clock) + " clocks in segment " + std::to_string(running));
+        if (!out.core.tick) continue;
+        if (out.core.tag != (running & kTagMask)) fail("o_tag " + std::to_string(out.core.tag) + ", expected segment " + std::to_string(running));
+        if ((out.core.step >> axes) != 0) fail("stepped an axis the path does not have");
+        const std::uint64_t tick = clock - 1 - *first_busy;
+        if (!segment_started) result.run.segments[running].first_tick = tick;
+        segment_started = true;
+        if (out.core.step != 0) {
+            StepRecord record;
+            record.tick = tick;
+            record.segment = static_cast<int>(running);
+            for (int a = 0; a < axes; ++a) {
+                if ((out.core.step >> a) & 1U) record.step[static_cast<std::size_t>(a)] = ((out.core.dir >> a) & 1U) ? -1 : 1;
+            }
+            result.run.steps.push_back(record);
+        }
+        ++iterations;
+        result.clocks = tick + 1;
+        if (out.core.seg_last) {
+            ++running;
+            segment_started = false;
+        }
+    }
+    dut->close_trace();
+    result.run.total_iterations = iterations;
     return result;
 }
 

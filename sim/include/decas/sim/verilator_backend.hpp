@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "decas/governor/governor.hpp"
 #include "decas/kernel/path.hpp"
 #include "decas/kernel/run.hpp"
 
@@ -17,6 +18,20 @@ namespace decas::verilator_backend {
 // available ones) or the m plan fails, std::runtime_error if the core misbehaves (o_fault,
 // wrong tag, a stall). With DECAS_TRACE=<file> in the environment the run is traced.
 RunResult run_path(const Path& path, const RunOptions& options);
+
+// `decas run --feed --backend verilator`: runs `path` (m of every segment in `ms`) on the
+// smallest verilated governed core (decas_governed_core, by DEGREE) with exactly the path's
+// axes (the governor's norm is bit-exact only then, docs/governor.md) and M_MAX >= every m,
+// streaming each segment's governor profile (plan.profiles) and image as soon as the core
+// takes them. The result equals decas::governor::run_governed(path, ms, plan): ticks are
+// clocks from the first clock with the first segment active. Throws InputError when no
+// governed core fits (the message lists them) or when the load stream cannot keep up (an
+// underrun: the core went idle before the last segment; lower the feed or raise --clock-hz),
+// std::runtime_error if the core misbehaves (a fault, a wrong tag, no progress).
+governor::GovernedRun run_governed(const Path& path, const std::vector<int>& ms, const governor::GovernorPlan& plan);
+
+// The governed cores: "(DEGREE, AXES, M_MAX) = (3, 3, 20), ...".
+std::string available_governed_cores();
 
 // The name of the core run_path would use (e.g. "d3_a3_exact"); throws like run_path.
 std::string select_core(const Path& path, const RunOptions& options);
