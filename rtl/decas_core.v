@@ -45,7 +45,11 @@ module decas_core #(
     output wire              o_pending,    // a complete next image waits in the shadow buffer
     output reg               o_fault,      // sticky: a fault stopped the core (o_fault_code says why); cleared only by i_reset
     output reg  [`DECAS_FAULT_CODE_BITS-1:0] o_fault_code, // DECAS_FAULT_*: paper overflow, bad m, bad degree, velocity
-    output reg  [`DECAS_LD_ERROR_COUNT_BITS-1:0] o_ld_errors // rejected load frames (saturating); cleared only by i_reset
+    output reg  [`DECAS_LD_ERROR_COUNT_BITS-1:0] o_ld_errors, // rejected load frames (saturating); cleared only by i_reset
+    // For the feed governor (docs/governor.md), combinational from registers except o_activate:
+    output wire              o_activate,   // a pending image becomes active at this edge (depends on i_ce)
+    output wire [AXES*(DEGREE*M_MAX+2)-1:0] o_d1,  // exact mode: D_1 of axis a at [a*DIFF_WIDTH +: DIFF_WIDTH]; 0 in paper mode
+    output wire [M_MAX:0]    o_m_onehot    // bit m of the active (or last) segment set; 0 after reset
 );
     // ---------------------------------------------------------------- derived sizes
     localparam integer WB = `DECAS_LOAD_WORD_BITS;
@@ -257,6 +261,8 @@ module decas_core #(
     wire iterate = r_active & i_ce & ~halted;
     assign activate = pending & (~r_active | (iterate & last)) & ~halted;
     assign o_busy   = r_active;
+    assign o_activate = activate;
+    assign o_m_onehot = r_m_onehot;
     localparam integer FB = `DECAS_FAULT_CODE_BITS;
     localparam [31:0] FAULT_NONE_32  = `DECAS_FAULT_NONE;
     localparam [31:0] FAULT_PAPER_32 = `DECAS_FAULT_PAPER_OVERFLOW;
@@ -326,6 +332,7 @@ module decas_core #(
                 );
             end
             assign vel_bad = 1'b0;  // paper mode has its own check (the integrand overflow)
+            assign o_d1 = {(AXES*DIFF_WIDTH){1'b0}};  // no D_1 registers in paper mode
         end else begin : g_exact
             // Per-segment constants of the velocity check (s = DEGREE*m), decoded from the
             // header like the one-hot m: bit i of the mask is set for i >= s, the unit is 2^s.
@@ -371,7 +378,8 @@ module decas_core #(
                     .i_unit    (r_unit),
                     .o_step    (step[a]),
                     .o_dir     (dir[a]),
-                    .o_vel_bad (axis_vel_bad[a])
+                    .o_vel_bad (axis_vel_bad[a]),
+                    .o_d1      (o_d1[a*DIFF_WIDTH +: DIFF_WIDTH])
                 );
                 assign over[a] = 1'b0;
             end

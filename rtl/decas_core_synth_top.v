@@ -137,6 +137,11 @@ module decas_core_synth_top #(
     wire [`DECAS_FAULT_CODE_BITS-1:0] fault_code;
     /* verilator lint_on UNUSEDSIGNAL */
     wire [`DECAS_LD_ERROR_COUNT_BITS-1:0] ld_errors;
+    /* verilator lint_off UNUSEDSIGNAL */ // the feed governor's inputs: this wrapper has no governor (decas_governed_synth_top has)
+    wire                          unused_activate;
+    wire [AXES*(DEGREE*M_MAX+2)-1:0] unused_d1;
+    wire [M_MAX:0]                unused_m_onehot;
+    /* verilator lint_on UNUSEDSIGNAL */
     /* verilator lint_off UNUSEDSIGNAL */ // reserved host link, not used by this wrapper yet
     wire        unused_uart_rx = i_uart_rx;
     /* verilator lint_on UNUSEDSIGNAL */
@@ -158,7 +163,10 @@ module decas_core_synth_top #(
         .o_pending (o_pending),
         .o_fault   (fault),
         .o_fault_code(fault_code),
-        .o_ld_errors (ld_errors)
+        .o_ld_errors (ld_errors),
+        .o_activate  (unused_activate),
+        .o_d1        (unused_d1),
+        .o_m_onehot  (unused_m_onehot)
     );
 
     assign o_ld_ready    = core_ready & ~r_word_valid;

@@ -14,6 +14,7 @@
 // rule of docs/algorithm.md 4.3 broken by the image): the next iteration could move the axis by
 // more than one step, which bit s alone would not see. It uses two per-segment constants of the
 // core, i_hi_mask (bits s .. DW-2 set) and i_unit (2^s), so no shifter is needed here.
+// o_d1 is the D_1 register as held (the feed governor's norm samples it, docs/governor.md 2).
 //
 // Parameters (the core derives the widths, docs/algorithm.md sections 4.5, 4.5.1):
 //   N       scale degree (the core's DEGREE), number of difference registers D_1 .. D_N
@@ -42,7 +43,8 @@ module decas_exact_axis #(
     input  wire [DW-1:0]         i_unit,      // 2^s
     output wire                  o_step,      // this iteration steps the axis
     output wire                  o_dir,       // 1 = negative direction (only meaningful with o_step)
-    output wire                  o_vel_bad    // D_1 outside [-2^s, 2^s] (combinational)
+    output wire                  o_vel_bad,   // D_1 outside [-2^s, 2^s] (combinational)
+    output wire [DW-1:0]         o_d1         // the D_1 register (for the feed governor's norm)
 );
     function integer width_of;  // W_t of D_t, t = reg_index
         input integer reg_index;
@@ -132,6 +134,7 @@ module decas_exact_axis #(
         .o_bit   (o_step)
     );
     assign o_dir = d1[DW-1];
+    assign o_d1  = d1;
 
     // D_1 in [-2^s, 2^s - 1] <=> bits s .. DW-1 all equal (a sign extension): no two adjacent
     // bits at or above s differ. D_1 = 2^s (a full-speed move up) is the one value above.

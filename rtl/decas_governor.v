@@ -1,0 +1,390 @@
+// decas_governor -- the feed governor of the exact-mode core (docs/governor.md, sections 1-4).
+//
+// Decides, clock by clock, whether the core iterates (o_ce, wired to the core's i_ce), so that
+// the tool moves along the exact curve at the commanded feed with trapezoid ramps:
+//   * the norm pipeline (decas_gov_norm, section 2) turns the core's D_1 registers into the
+//     path length c of an iteration, P clocks after the sample;
+//   * the budget B grows by the feed V each clock and is charged the exact c of every fired
+//     iteration when its sample leaves the pipeline (F[P]); o_ce fires when B covers the
+//     iterations in flight and the next one, B >= (n+1) c 2^SH (section 3);
+//   * V ramps by a towards the target T (cruise Vc, exit Vx from iteration kd on);
+//   * the segment profiles (section 4) arrive through their own double-buffered load port
+//     (decas_load_buffer, DECAS_GOV_PROFILE_WORDS words) and become active with the image
+//     (i_activate); no profile pending at an activation is a sticky fault.
+// Everything here is additions, comparisons, constant shifts and muxes: the one product,
+// (n+1) c, is a shift-add of c by the few bits of n+1, computed one clock ahead from the value
+// the norm register takes next (o_norm_next), so o_ce is a comparison of registers (see
+// "Decision" below; the formal block proves it equal to the formula of section 3).
+//
+// States, every clock (section 3, priority from the top):
+//   hold     o_fault, i_core_fault, !i_enable: nothing moves (V, B, F, n, k, warm), no fire
+//   idle     !i_busy: V, B, F, n, k <- 0, warm <- P; no fire
+//   warm-up  warm > 0: warm <- warm - 1; no fire
+//   running  (a profile is valid: it always is here, an activation without one faults)
+// and at any state, on i_activate: the pending profile becomes active, k <- 0; none pending
+// raises o_fault (DECAS_GOV_FAULT_NO_PROFILE) at that edge.
+//
+// Parameters (as decas_core; the widths of section 1 are derived):
+//   DEGREE  1 .. DECAS_MAX_DEGREE: the core's DEGREE (binary point s = DEGREE*m)
+//   AXES    1 .. DECAS_MAX_AXES
+//   M_MAX   DECAS_MIN_M .. DECAS_CORE_MAX_M
+// Derived (docs/governor.md 1): NW = CF+AXES+2, P = 1+(AXES-1)n, VW = CF+AXES+SH,
+// BW = VW + clog2(P+2) + 1, CAP = 2^(BW-1) - 1; k is M_MAX+2 bits.
+`default_nettype none
+`include "decas_defs.vh"
+
+module decas_governor #(
+    parameter integer DEGREE = 3,   // the core's DEGREE
+    parameter integer AXES   = 3,   // the core's AXES
+    parameter integer M_MAX  = 20   // the core's M_MAX
+) (
+    input  wire              i_clk,
+    input  wire              i_reset,      // synchronous, active high: clears every register
+    input  wire              i_enable,     // low: hold (nothing moves, no fire); activations are still served
+    // profile load port (docs/governor.md 4; framing as the core's image, docs/rtl.md)
+    input  wire              i_gv_valid,
+    output wire              o_gv_ready,   // = !o_gv_pending && !i_reset
+    input  wire [`DECAS_LOAD_WORD_BITS-1:0] i_gv_data,
+    input  wire              i_gv_last,    // with i_gv_data: the profile's last (7th) word
+    output wire              o_gv_pending, // a complete profile waits for the next activation
+    // from the core (exact mode)
+    input  wire              i_busy,       // the core's o_busy
+    input  wire              i_activate,   // the core's o_activate (combinational, depends on o_ce)
+    input  wire              i_core_fault, // the core's o_fault: hold
+    input  wire [AXES*(DEGREE*M_MAX+2)-1:0] i_d1,  // the core's o_d1
+    input  wire [M_MAX:0]    i_m_onehot,   // the core's o_m_onehot
+    // decision and status
+    output wire              o_ce,         // iterate at this edge (combinational from registers)
+    output reg               o_fault,      // sticky: a segment was activated with no profile pending
+    output reg  [`DECAS_FAULT_CODE_BITS-1:0] o_fault_code,  // DECAS_GOV_FAULT_*
+    output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+`DECAS_GOV_BUDGET_SHIFT-1:0] o_feed,  // V (VW bits)
+    output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+`DECAS_GOV_BUDGET_SHIFT
+                 + $clog2(1 + (AXES-1)*`DECAS_GOV_CORDIC_STAGES + 2):0] o_budget,       // B (BW bits, signed)
+    output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+1:0] o_norm,  // c, the norm register (NW bits, >= 0)
+    output reg  [`DECAS_LD_ERROR_COUNT_BITS-1:0] o_ld_errors  // rejected profile frames (saturating)
+);
+    // ---------------------------------------------------------------- sizes (section 1)
+    localparam integer WB = `DECAS_LOAD_WORD_BITS;
+    localparam integer CF = `DECAS_GOV_NORM_FRAC_BITS;
+    localparam integer NS = `DECAS_GOV_CORDIC_STAGES;
+    localparam integer SH = `DECAS_GOV_BUDGET_SHIFT;
+    localparam integer PW_WORDS = `DECAS_GOV_PROFILE_WORDS;
+    localparam integer NW /*verilator public*/ = CF + AXES + 2;
+    localparam integer P  /*verilator public*/ = 1 + (AXES - 1) * NS;
+    localparam integer VW /*verilator public*/ = CF + AXES + SH;
+    localparam integer BW /*verilator public*/ = VW + $clog2(P + 2) + 1;
+    localparam integer NB = $clog2(P + 1);         // n, warm: 0 .. P
+    localparam integer MB = $clog2(P + 3);         // multipliers n+1 .. n+2 <= P+2
+    localparam integer QW = NW - 1 + MB;           // (n+2) c < 2^QW (c < 2^(NW-1))
+    localparam integer HW = BW - SH;               // floor(B / 2^SH), signed
+    localparam integer KW = M_MAX + 2;             // k: at most 2^M_MAX + 1 fires per segment
+    localparam integer FB = `DECAS_FAULT_CODE_BITS;
+    localparam [31:0] P_32 = P;
+    localparam [31:0] FAULT_NONE_32 = `DECAS_GOV_FAULT_NONE;
+    localparam [31:0] FAULT_NO_PROFILE_32 = `DECAS_GOV_FAULT_NO_PROFILE;
+    localparam [FB-1:0] FAULT_NONE = FAULT_NONE_32[FB-1:0];
+    localparam [FB-1:0] FAULT_NO_PROFILE = FAULT_NO_PROFILE_32[FB-1:0];
+
+    generate
+        if (DEGREE < 1 || DEGREE > `DECAS_MAX_DEGREE) begin : g_bad_degree
+            $error("decas_governor: DEGREE must be 1 .. DECAS_MAX_DEGREE");
+            decas_illegal_parameter_DEGREE u_illegal ();
+        end
+        if (AXES < 1 || AXES > `DECAS_MAX_AXES) begin : g_bad_axes
+            $error("decas_governor: AXES must be 1 .. DECAS_MAX_AXES");
+            decas_illegal_parameter_AXES u_illegal ();
+        end
+        if (M_MAX < `DECAS_MIN_M || M_MAX > `DECAS_CORE_MAX_M) begin : g_bad_m_max
+            $error("decas_governor: M_MAX must be DECAS_MIN_M .. DECAS_CORE_MAX_M");
+            decas_illegal_parameter_M_MAX u_illegal ();
+        end
+        // the profile layout of section 4: V, a in two words each, kd in one, k fits kd's word
+        if (PW_WORDS != 7 || VW > 2 * WB || KW > WB) begin : g_bad_profile_layout
+            $error("decas_governor: the profile layout of docs/governor.md 4 does not fit the constants");
+            decas_illegal_governor_profile_layout u_illegal ();
+        end
+    endgenerate
+
+    // ---------------------------------------------------------------- profile double buffer
+`ifdef FORMAL
+    wire [$clog2(PW_WORDS)-1:0] f_gv_count;
+    wire                        f_gv_skip;
+`endif
+    wire                      gv_pending;
+    wire                      gv_error;
+    /* verilator lint_off UNUSEDSIGNAL */ // the words' bits above VW (and above k's width in kd's word are compared, not dropped) are ignored
+    wire [WB*PW_WORDS-1:0]    profile;
+    /* verilator lint_on UNUSEDSIGNAL */
+    wire                      take = i_activate & gv_pending;
+    decas_load_buffer #(.WORDS(PW_WORDS), .WORD_BITS(WB)) u_profile (
+        .i_clk    (i_clk),
+        .i_reset  (i_reset),
+        .i_valid  (i_gv_valid),
+        .o_ready  (o_gv_ready),
+        .i_data   (i_gv_data),
+        .i_last   (i_gv_last),
+        .i_take   (take),
+        .o_pending(gv_pending),
+        .o_image  (profile),
+        .o_error  (gv_error)
+`ifdef FORMAL
+        ,
+        .f_count  (f_gv_count),
+        .f_skip   (f_gv_skip)
+`endif
+    );
+    assign o_gv_pending = gv_pending;
+    wire [VW-1:0] new_vc  = profile[0*WB +: VW];   // words 0-1
+    wire [VW-1:0] new_vx  = profile[2*WB +: VW];   // words 2-3
+    wire [VW-1:0] new_acc = profile[4*WB +: VW];   // words 4-5
+    wire [WB-1:0] new_kd  = profile[6*WB +: WB];   // word 6
+
+    // ---------------------------------------------------------------- norm (section 2)
+    wire [NW-1:0] c;
+    wire [NW-1:0] c_next;
+    decas_gov_norm #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX)) u_norm (
+        .i_clk      (i_clk),
+        .i_reset    (i_reset),
+        .i_d1       (i_d1),
+        .i_m_onehot (i_m_onehot),
+        .o_norm     (c),
+        .o_norm_next(c_next)
+    );
+    assign o_norm = c;
+
+    // ---------------------------------------------------------------- registers
+    reg               r_valid;        // a profile is active
+    reg  [VW-1:0]     r_vc, r_vx, r_acc;
+    reg  [WB-1:0]     r_kd;
+    reg  [VW-1:0]     r_v;            // V
+    reg  signed [BW-1:0] r_b;         // B
+    reg  [P:1]        r_f;            // F[1..P]: fired 1 .. P clocks ago
+    reg  [NB-1:0]     r_n;            // F[1] + .. + F[P]
+    reg  [KW-1:0]     r_k;            // fires in the active segment
+    reg  [NB-1:0]     r_warm;         // clocks left before the pipeline is fresh
+    reg  [QW-1:0]     r_q0, r_q1;     // (n - F[1] + 1) c and (n - F[1] + 2) c (see Decision)
+
+    wire hold    = o_fault | i_core_fault | ~i_enable | (i_busy & (r_warm == {NB{1'b0}}) & ~r_valid);
+    wire idle    = ~hold & ~i_busy;
+    wire warming = ~hold & i_busy & (r_warm != {NB{1'b0}});
+    wire running = ~hold & i_busy & (r_warm == {NB{1'b0}});
+
+    // ---------------------------------------------------------------- decision
+    // fire = B >= (n+1) c 2^SH  <=>  floor(B / 2^SH) >= (n+1) c. With n = (n - F[1]) + F[1],
+    // (n+1) c is r_q0 (F[1] = 0) or r_q1 (F[1] = 1), both registered at the last edge from the
+    // base n - F[1] and the c of this clock (then c_next), so fire is a compare of registers.
+    wire signed [HW-1:0] b_hi = r_b[BW-1:SH];
+    localparam integer CW = (HW > QW + 1 ? HW : QW + 1) + 1;   // signed compare width
+    wire signed [CW-1:0] b_hi_w = {{(CW-HW){b_hi[HW-1]}}, b_hi};
+    wire signed [CW-1:0] q0_w = {{(CW-QW){1'b0}}, r_q0};
+    wire signed [CW-1:0] q1_w = {{(CW-QW){1'b0}}, r_q1};
+    wire covers = r_f[1] ? (b_hi_w >= q1_w) : (b_hi_w >= q0_w);
+    wire fire = running & covers;
+    assign o_ce = fire;
+
+    // The base n - F[1] of the next clock (n' - F'[1]): running n - F[P] (F'[1] = fire),
+    // idle 0 (F' = 0), otherwise F holds: n - F[1].
+    wire [NB-1:0] base_next = running ? r_n - {{(NB-1){1'b0}}, r_f[P]}
+                            : idle    ? {NB{1'b0}}
+                            :           r_n - {{(NB-1){1'b0}}, r_f[1]};
+    // (base+1) c_next and (base+2) c_next: shift-add of c_next by the MB bits of the multiplier
+    wire [MB-1:0] mul0 = {{(MB-NB){1'b0}}, base_next} + {{(MB-1){1'b0}}, 1'b1};
+    wire [MB-1:0] mul1 = {{(MB-NB){1'b0}}, base_next} + {{(MB-2){1'b0}}, 2'd2};
+    reg  [QW-1:0] q0_next, q1_next;
+    integer q;
+    always @(*) begin
+        q0_next = {QW{1'b0}};
+        q1_next = {QW{1'b0}};
+        for (q = 0; q < MB; q = q + 1) begin
+            if (mul0[q]) q0_next = q0_next + ({{(QW-NW+1){1'b0}}, c_next[NW-2:0]} << q);
+            if (mul1[q]) q1_next = q1_next + ({{(QW-NW+1){1'b0}}, c_next[NW-2:0]} << q);
+        end
+    end
+    /* verilator lint_off UNUSEDSIGNAL */ // the norm's sign bit is always 0 (formal: decas_gov_norm)
+    wire unused_c_sign = c_next[NW-1];
+    /* verilator lint_on UNUSEDSIGNAL */
+
+    // ---------------------------------------------------------------- budget, ramp
+    // B + V - charge 2^SH, saturated at CAP (and at -CAP-1, which operation never reaches:
+    // docs/governor.md 3), computed two bits wider than B.
+    localparam integer EW = BW + 2;
+    wire [NW-1:0] charge = r_f[P] ? c : {NW{1'b0}};
+    wire signed [EW-1:0] b_sum = $signed({{2{r_b[BW-1]}}, r_b})
+                               + $signed({{(EW-VW){1'b0}}, r_v})
+                               - $signed({{(EW-NW-SH){1'b0}}, charge, {SH{1'b0}}});
+    localparam signed [EW-1:0] CAP_W = {{3{1'b0}}, {(BW-1){1'b1}}};   // 2^(BW-1) - 1
+    localparam signed [EW-1:0] FLOOR_W = -CAP_W - 1;
+    wire signed [BW-1:0] b_clamped = (b_sum > CAP_W) ? CAP_W[BW-1:0]
+                                   : (b_sum < FLOOR_W) ? FLOOR_W[BW-1:0] : b_sum[BW-1:0];
+
+    // T = Vx from iteration kd on, else Vc; V moves towards T by at most a, without overshoot.
+    wire [WB-1:0]  k_w = {{(WB-KW){1'b0}}, r_k};
+    wire [VW-1:0]  target = (k_w >= r_kd) ? r_vx : r_vc;
+    wire [VW:0]    v_up   = {1'b0, r_v} + {1'b0, r_acc};
+    wire [VW:0]    v_down = {1'b0, r_v} - {1'b0, r_acc};   // negative: bit VW set
+    wire [VW-1:0]  v_next = (r_v < target) ? ((v_up > {1'b0, target}) ? target : v_up[VW-1:0])
+                          : (r_v > target) ? ((v_down[VW] || v_down[VW-1:0] < target) ? target : v_down[VW-1:0])
+                          : r_v;
+
+    // F[1] <- fire, F[i+1] <- F[i]
+    wire [P:1] f_shifted;
+    generate
+        if (P == 1) begin : g_f1
+            assign f_shifted = fire;
+        end else begin : g_fp
+            assign f_shifted = {r_f[P-1:1], fire};
+        end
+    endgenerate
+
+    always @(posedge i_clk) begin
+        if (i_reset) begin
+            r_valid <= 1'b0;
+            r_vc    <= {VW{1'b0}};
+            r_vx    <= {VW{1'b0}};
+            r_acc   <= {VW{1'b0}};
+            r_kd    <= {WB{1'b0}};
+            r_v     <= {VW{1'b0}};
+            r_b     <= {BW{1'b0}};
+            r_f     <= {P{1'b0}};
+            r_n     <= {NB{1'b0}};
+            r_k     <= {KW{1'b0}};
+            r_warm  <= P_32[NB-1:0];
+            r_q0    <= {QW{1'b0}};
+            r_q1    <= {QW{1'b0}};
+            o_fault      <= 1'b0;
+            o_fault_code <= FAULT_NONE;
+            o_ld_errors  <= {`DECAS_LD_ERROR_COUNT_BITS{1'b0}};
+        end else begin
+            if (gv_error && ~&o_ld_errors) o_ld_errors <= o_ld_errors + 1'b1;
+            r_q0 <= q0_next;
+            r_q1 <= q1_next;
+            if (idle) begin
+                r_v    <= {VW{1'b0}};
+                r_b    <= {BW{1'b0}};
+                r_f    <= {P{1'b0}};
+                r_n    <= {NB{1'b0}};
+                r_k    <= {KW{1'b0}};
+                r_warm <= P_32[NB-1:0];
+            end else if (warming) begin
+                r_warm <= r_warm - 1'b1;
+            end else if (running) begin
+                r_b <= b_clamped;
+                r_v <= v_next;
+                r_f <= f_shifted;
+                r_n <= r_n + {{(NB-1){1'b0}}, fire} - {{(NB-1){1'b0}}, r_f[P]};
+                if (fire && ~&r_k) r_k <= r_k + 1'b1;   // saturation: unreachable (<= 2^M_MAX + 1)
+            end
+            // activation, in every state: the pending profile becomes the segment's
+            if (i_activate) begin
+                r_k <= {KW{1'b0}};
+                if (gv_pending) begin
+                    r_valid <= 1'b1;
+                    r_vc    <= new_vc;
+                    r_vx    <= new_vx;
+                    r_acc   <= new_acc;
+                    r_kd    <= new_kd;
+                end else if (!o_fault) begin
+                    o_fault      <= 1'b1;
+                    o_fault_code <= FAULT_NO_PROFILE;
+                end
+            end
+        end
+    end
+    assign o_feed   = r_v;
+    assign o_budget = r_b;
+
+`ifdef FORMAL
+    // ------------------------------------------------------------------------------------------
+    // Formal properties (docs/formal.md). DECAS_FORMAL_GOVERNOR: this module is the top under
+    // test with free core inputs (i_busy, i_activate, i_d1, ... any sequence; i_activate only
+    // as the core can raise it: not while busy unless the governor fires).
+    reg f_past_valid = 1'b0;
+    always @(posedge i_clk) f_past_valid <= 1'b1;
+`ifdef DECAS_FORMAL_GOVERNOR
+    always @(*) if (!f_past_valid) assume(i_reset);
+    // the core activates while busy only on an iteration edge (decas_core: activate while
+    // r_active needs iterate, i.e. i_ce)
+    always @(*) if (i_busy && i_activate) assume(fire);
+`endif
+
+    // popcount of F
+    reg [NB-1:0] f_ones;
+    integer f_i;
+    always @(*) begin
+        f_ones = {NB{1'b0}};
+        for (f_i = 1; f_i <= P; f_i = f_i + 1) f_ones = f_ones + {{(NB-1){1'b0}}, r_f[f_i]};
+    end
+    localparam integer FW = BW + QW + 4;   // wide enough for every product below
+    wire signed [FW-1:0] f_c    = {{(FW-NW){1'b0}}, c};
+    wire signed [FW-1:0] f_n    = {{(FW-NB){1'b0}}, r_n};
+    wire signed [FW-1:0] f_f1   = {{(FW-1){1'b0}}, r_f[1]};
+    wire signed [FW-1:0] f_need = ((f_n + 1) * f_c) <<< SH;   // (n+1) c 2^SH
+    wire signed [FW-1:0] f_b    = r_b;
+    wire signed [FW-1:0] f_q0   = {{(FW-QW){1'b0}}, r_q0};
+    wire signed [FW-1:0] f_q1   = {{(FW-QW){1'b0}}, r_q1};
+
+    always @(*) if (f_past_valid) begin
+        // n is the number of iterations in flight
+        assert(r_n == f_ones);
+        assert(r_warm <= P_32[NB-1:0]);
+        // the registered products are (n+1) c for the F[1] of this clock
+        assert(!c[NW-1]);
+        assert(f_q0 == (f_n - f_f1 + 1) * f_c);
+        assert(f_q1 == (f_n - f_f1 + 2) * f_c);
+        // the decision is the formula of docs/governor.md 3
+        assert(fire == (running && f_b >= f_need));
+        // no fire while idle, warming up, without a valid profile, after a fault, disabled
+        if (!i_busy || r_warm != 0 || !r_valid || o_fault || i_core_fault || !i_enable) assert(!o_ce);
+        // the fault code says why exactly when there is a fault
+        assert(o_fault == (o_fault_code != FAULT_NONE));
+        if (o_fault) assert(o_fault_code == FAULT_NO_PROFILE);
+        // B within [-CAP-1, CAP]: the wide sum is saturated, never wrapped
+        if (b_sum > CAP_W) assert(b_clamped == CAP_W[BW-1:0]);
+        // a profile was taken before any fire (the k counter never saturates in operation)
+        if (running) assert(r_valid);
+    end
+
+    always @(posedge i_clk) if (f_past_valid && !$past(i_reset)) begin
+        // sticky fault, raised only by an activation without a pending profile
+        if ($past(o_fault)) assert(o_fault && o_fault_code == $past(o_fault_code));
+        if (!$past(o_fault) && o_fault) assert($past(i_activate && !gv_pending));
+        if ($past(i_activate && !gv_pending)) assert(o_fault);
+        // V moves towards T by at most a and never past it; it changes only while running
+        // (idle clears it)
+        if ($past(running)) begin
+            if ($past(r_v) <= $past(target)) assert(r_v >= $past(r_v) && r_v <= $past(target));
+            if ($past(r_v) >= $past(target)) assert(r_v <= $past(r_v) && r_v >= $past(target));
+            assert({1'b0, r_v} <= {1'b0, $past(r_v)} + {1'b0, $past(r_acc)});
+            assert({1'b0, $past(r_v)} <= {1'b0, r_v} + {1'b0, $past(r_acc)});
+            // B grows by V minus the charge of the fire P clocks ago (saturated at CAP)
+            assert(r_b == $past(b_clamped));
+            if ($past(b_sum) <= CAP_W && $past(b_sum) >= FLOOR_W) assert($signed({{2{r_b[BW-1]}}, r_b}) == $past(b_sum));
+        end else if ($past(idle)) begin
+            assert(r_v == 0 && r_b == 0 && r_n == 0 && r_f == 0 && r_warm == P_32[NB-1:0]);
+        end else begin
+            assert(r_v == $past(r_v) && r_b == $past(r_b) && r_f == $past(r_f) && r_n == $past(r_n));
+            if ($past(warming)) assert(r_warm == $past(r_warm) - 1'b1);
+            else                assert(r_warm == $past(r_warm));
+        end
+        // F shifts the decision in while running
+        if ($past(running)) assert(r_f[1] == $past(fire));
+        // k: fires since the activation
+        if ($past(i_activate)) assert(r_k == 0);
+        else if ($past(running && fire && ~&r_k)) assert(r_k == $past(r_k) + 1'b1);
+        else if (!$past(idle)) assert(r_k == $past(r_k));
+        // the profile changes only at an activation with one pending
+        if (!$past(take)) assert(r_vc == $past(r_vc) && r_vx == $past(r_vx) && r_acc == $past(r_acc) && r_kd == $past(r_kd));
+        // warm-up: after a busy rise from idle there are P clocks without a fire
+        if ($past(idle) && i_busy) assert(r_warm == P_32[NB-1:0]);
+    end
+
+    always @(*) if (f_past_valid && !i_reset) begin
+        cover(fire);
+        cover(fire && r_f[1]);
+        cover(o_fault);
+        cover(running && !fire && r_v != 0);
+    end
+`endif
+endmodule
+
+`default_nettype wire
