@@ -204,6 +204,10 @@ struct Bench {
     sc_signal<uint32_t> i_ld_data{"i_ld_data", 0};
     sc_signal<bool> o_ld_ready, o_tick, o_seg_last, o_busy, o_pending, o_fault;
     sc_signal<uint32_t> o_step, o_dir, o_tag, o_fault_code, o_ld_errors;
+    // The feed governor's taps of the core (docs/governor.md): bound, not checked here.
+    sc_signal<bool> o_activate;
+    sc_signal<sc_bv<3 * (3 * DECAS_SC_M_MAX + 2)>> o_d1;
+    sc_signal<uint32_t> o_m_onehot;
     V dut;
     ModelCore model;
     Loader loader;
@@ -232,6 +236,9 @@ struct Bench {
         dut.o_fault(o_fault);
         dut.o_fault_code(o_fault_code);
         dut.o_ld_errors(o_ld_errors);
+        dut.o_activate(o_activate);
+        dut.o_d1(o_d1);
+        dut.o_m_onehot(o_m_onehot);
 
         model.clk(clk);
         model.i_reset(i_reset);
