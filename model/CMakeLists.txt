@@ -4,6 +4,7 @@
 #   formats   decas-path/1, decas-steps/1, decas-report/1, atomic file output
 #   analysis  measuring step streams against curves, the plot
 #   planner   the feed governor's path planner: arc length, junction speeds, trapezoid profiles
+#   governor  the feed governor clock by clock (bit-exact with the RTL), its registers, governed runs
 #   baseline  the chord baseline decas is measured against (chords + Bresenham lines)
 function(decas_library name)
   cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
@@ -23,4 +24,5 @@ add_subdirectory(geometry)
 add_subdirectory(formats)
 add_subdirectory(analysis)
 add_subdirectory(planner)
+add_subdirectory(governor)
 add_subdirectory(baseline)

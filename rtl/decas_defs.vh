@@ -50,4 +50,16 @@
 // Width of the core's saturating count of rejected load frames (o_ld_errors).
 `define DECAS_LD_ERROR_COUNT_BITS 8
 
+// Feed governor (docs/governor.md)
+`define DECAS_GOV_NORM_FRAC_BITS 20  // the norm works in units of 2^-20 BLU
+`define DECAS_GOV_CORDIC_STAGES 8  // rotations per CORDIC of the norm
+`define DECAS_GOV_BUDGET_SHIFT 28  // the budget and the feed have this many more fraction bits than the norm
+`define DECAS_GOV_GAIN_Q16_1 107921  // round(K^1 2^16), K the gain of one CORDIC of DECAS_GOV_CORDIC_STAGES stages
+`define DECAS_GOV_GAIN_Q16_2 177718  // round(K^2 2^16)
+`define DECAS_GOV_GAIN_Q16_3 292656  // round(K^3 2^16)
+`define DECAS_GOV_GAIN_Q16_4 481930  // round(K^4 2^16)
+`define DECAS_GOV_PROFILE_WORDS 7  // load words of one segment's governor profile
+`define DECAS_GOV_FAULT_NONE 0  // o_fault_code of the governor: no fault
+`define DECAS_GOV_FAULT_NO_PROFILE 1  // a segment became active with no profile pending
+
 `endif

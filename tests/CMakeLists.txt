@@ -2,6 +2,7 @@
 #   support/   decas_test_support: random segments, the mode figures (tests and bench/ link it)
 #   model/     the kernel, formats and analysis libraries
 #   planner/   the feed planner (decas_planner): arc length, junctions, profiles
+#   governor/  the feed governor (decas_governor): norm, registers, host rounding, governed runs
 #   import/    the importers, and the command on the import examples
 #   cli/       the decas command end to end, and the layering checks
 #   lockstep/  the Verilator and SystemC lockstep benches, the soak, the verilator backend
@@ -16,6 +17,7 @@ target_compile_options(decas_test_support PRIVATE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(model)
 add_subdirectory(planner)
+add_subdirectory(governor)
 add_subdirectory(import)
 add_subdirectory(cli)
 if(TARGET decas_sim)

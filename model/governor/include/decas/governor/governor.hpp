@@ -2,15 +2,24 @@
 // feed plan to the governor's registers, the governor clock by clock (bit-exact with
 // rtl/decas_governor.v), and a governed run of a whole path (tick = clock).
 //
-// API CONTRACT (written before the implementation; the CLI, the lockstep and the RTL build on
-// it). Keep names and meanings; add what is missing.
+// Errors: GovernorConfig::validate and the Governor/GovernorControl/NormPipeline constructors
+// throw std::invalid_argument for axes outside 1 .. kMaxAxes; Governor::push_profile and
+// GovernorControl::push_profile throw std::logic_error when a profile is already pending (the
+// RTL's load port is not ready then); norm_of throws std::invalid_argument for a vector of
+// 0 or more than kMaxAxes entries or an entry outside 0 .. 2^CF; normalize_d1 throws
+// std::invalid_argument for a negative binary point. plan_governor throws decas::InputError for
+// bad options (below) and std::invalid_argument for `ms` not one per segment; run_governed throws
+// std::invalid_argument when `ms` or the plan does not match the path, and
+// decas::InternalError if the governed run does not end (a profile that never fires).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "decas/kernel/defs.hpp"
 #include "decas/kernel/path.hpp"
 #include "decas/kernel/run.hpp"
 #include "decas/kernel/wide_int.hpp"
@@ -18,14 +27,28 @@
 
 namespace decas::governor {
 
+// Constants of rtl/decas_defs.vh (docs/governor.md section 1).
+inline constexpr int kNormFracBits = DECAS_GOV_NORM_FRAC_BITS;   // CF
+inline constexpr int kCordicStages = DECAS_GOV_CORDIC_STAGES;    // n
+inline constexpr int kBudgetShift = DECAS_GOV_BUDGET_SHIFT;      // SH
+inline constexpr int kProfileWords = DECAS_GOV_PROFILE_WORDS;
+// GAIN_Q16_j = round(K^j 2^16), j = 1 .. 4: kGainQ16[j - 1].
+inline constexpr std::array<std::int64_t, 4> kGainQ16 = {DECAS_GOV_GAIN_Q16_1, DECAS_GOV_GAIN_Q16_2,
+                                                         DECAS_GOV_GAIN_Q16_3, DECAS_GOV_GAIN_Q16_4};
+// The governor's o_fault_code.
+enum class GovernorFault : int { None = DECAS_GOV_FAULT_NONE, NoProfile = DECAS_GOV_FAULT_NO_PROFILE };
+
+// K = prod_{i < stages} sqrt(1 + 2^-2i), the gain of one vectoring CORDIC. Throws nothing.
+double cordic_gain(int stages = kCordicStages);
+
 // The governor's parameters and derived widths (docs/governor.md section 1). Only AXES matters:
 // the norm is floor(|displacement| 2^CF) per axis, independent of the scale degree.
 struct GovernorConfig {
     int axes = 3;
-    int norm_width() const;     // NW
+    int norm_width() const;     // NW = CF + A + 2
     int latency() const;        // P = 1 + (axes - 1) * n
-    int feed_width() const;     // VW
-    int budget_width() const;   // BW
+    int feed_width() const;     // VW = CF + A + SH
+    int budget_width() const;   // BW = CF + A + SH + clog2(P + 2) + 1
     std::int64_t budget_cap() const;  // 2^(BW-1) - 1
     double gain() const;        // G = K^(axes-1), what the host scales feeds by
     void validate() const;      // std::invalid_argument outside 1 .. kMaxAxes
@@ -39,13 +62,89 @@ struct SegmentProfile {
     std::uint32_t decel_iteration = 0; // kd
     bool operator==(const SegmentProfile&) const = default;
 };
-// The 7 load words of a profile (docs/governor.md section 4).
+// The 7 load words of a profile (docs/governor.md section 4): Vc, Vx, a low word first, kd.
 std::vector<std::uint32_t> profile_words(const SegmentProfile& profile);
 
-// Normalized norm input of one axis: floor(|d1| 2^CF / 2^s), s = binary point of the segment.
+// Normalized norm input of one axis: floor(|d1| 2^CF / 2^s), s = binary point of the segment;
+// precisely bits s-CF .. s of |d1| (CF + 1 bits, what the RTL takes), which is that floor
+// whenever |d1| <= 2^s (the velocity rule).
 std::int64_t normalize_d1(const WideInt& d1, int binary_point);
-// The pipeline's result for one sample (what c holds P clocks later): x has one entry per axis.
+// The pipeline's result for one sample (what c holds P clocks later): x has one entry per axis,
+// each in 0 .. 2^CF. Units of 2^-CF BLU times the gain G.
 std::int64_t norm_of(const std::vector<std::int64_t>& x);
+std::int64_t norm_of(const std::int64_t* x, int axes);
+
+// The norm pipeline (docs/governor.md section 2) with every stage register: a sample enters
+// stage register 0 at a clock edge; P edges later output() holds norm_of(sample). All registers
+// are 0 after construction/reset (the norm of a zero sample).
+class NormPipeline {
+public:
+    explicit NormPipeline(const GovernorConfig& config);
+    void reset();
+    void clock(const std::int64_t* x);       // x: one normalized D_1 per axis
+    std::int64_t output() const;             // c
+    // Stage registers, for comparison: CORDIC j (1 .. A-1) stage i (0 .. n-1): (x, y) after it.
+    std::int64_t cordic_x(int j, int stage) const;
+    std::int64_t cordic_y(int j, int stage) const;
+    std::int64_t sample(int axis) const;     // stage register 0
+private:
+    int axes_;
+    int stages_;
+    std::vector<std::int64_t> x0_;           // stage register 0, one per axis
+    std::vector<std::int64_t> cx_, cy_;      // [(j-1) * n + i]
+    // delay_[j] holds x_j delayed; delay line of axis j has (j-1) n registers after stage 0.
+    std::vector<std::vector<std::int64_t>> delay_;
+};
+
+// The governor's registers after the norm pipeline (docs/governor.md section 3): budget, feed,
+// ramp, fire history, segment iteration count, warm-up, profile double buffer, fault. The norm
+// output c is an input here; Governor adds the pipeline.
+class GovernorControl {
+public:
+    explicit GovernorControl(const GovernorConfig& config);
+    void reset();
+    void push_profile(const SegmentProfile& profile);  // std::logic_error when one is pending
+    bool profile_pending() const { return pending_valid_; }
+    // The decision of this clock (o_ce) from the registers, the core's o_busy and the norm
+    // output c: low unless running (busy, warmed up, a valid profile, no fault).
+    bool fire(bool busy, std::int64_t c) const;
+    // One clock edge.
+    void clock(bool busy, bool activate, std::int64_t c);
+
+    std::uint64_t feed() const { return feed_; }                // V
+    std::int64_t budget() const { return budget_; }             // B
+    std::uint64_t fired_history() const { return fired_; }      // bit i-1 = F[i]
+    int in_flight() const { return in_flight_; }                // n
+    std::uint64_t segment_iterations() const { return k_; }     // k
+    int warm() const { return warm_; }
+    bool fault() const { return fault_code_ != 0; }
+    int fault_code() const { return fault_code_; }
+    std::optional<SegmentProfile> active_profile() const;
+    bool running(bool busy) const { return busy && warm_ == 0 && active_valid_ && fault_code_ == 0; }
+    std::uint64_t target_feed() const;                          // T
+
+    // Bulk clocks (run_governed's skip). quiet_clocks(c): how many clocks from now can pass with
+    // nothing but B changing (no fire, no charge, V at its target, running with busy high),
+    // assuming c stays as it is; saturates at 2^64-1. skip_quiet_clocks(count) performs them:
+    // exactly `count` clock() calls with busy high, activate low and this c. Precondition
+    // (std::logic_error): count <= quiet_clocks(c).
+    std::uint64_t quiet_clocks(std::int64_t c) const;
+    void skip_quiet_clocks(std::uint64_t count, std::int64_t c);
+
+private:
+    int latency_;
+    std::uint64_t history_mask_;
+    std::int64_t cap_;
+    std::uint64_t feed_ = 0;
+    std::int64_t budget_ = 0;
+    std::uint64_t fired_ = 0;
+    int in_flight_ = 0;
+    std::uint64_t k_ = 0;
+    int warm_ = 0;
+    SegmentProfile active_{}, pending_{};
+    bool active_valid_ = false, pending_valid_ = false;
+    int fault_code_ = 0;
+};
 
 // What the host asks for (decas run --feed --accel --clock-hz --rapid-feed).
 struct FeedRequest {
@@ -61,8 +160,16 @@ struct FeedRequest {
 struct FeedCap {
     int segment = 0;
     double requested = 0;   // BLU/s
-    double capped = 0;      // BLU/s, = clock_hz * the segment's shortest iteration
+    double capped = 0;      // BLU/s, = clock_hz * the segment's shortest iteration (with margin)
 };
+
+// The margin below the shortest iteration per clock at which the host caps a segment's feed.
+inline constexpr double kClockCapMargin = 0.02;
+
+// The feed that one iteration per clock sustains on `segment` run with 2^m iterations, BLU/s:
+// clock_hz * (1 - kClockCapMargin) * the smallest mean iteration length over 256 equal slices of
+// u (each slice's mean parametric speed by Simpson's rule, times 2^-m). 0 for a point segment.
+double clock_feed_cap(const Segment& segment, int m, double clock_hz);
 
 struct GovernorPlan {
     GovernorConfig config;
@@ -90,6 +197,9 @@ struct GovernedRun {
 };
 struct GovernedRunOptions {
     bool trace_iterations = false;  // fill iteration_clocks
+    // true: skip runs of clocks in which only B changes, in one go (same result). false: the
+    // reference, Governor (with its norm pipeline) clocked one clock at a time.
+    bool bulk_skip = true;
 };
 GovernedRun run_governed(const Path& path, const std::vector<int>& ms, const GovernorPlan& plan,
                          const GovernedRunOptions& options = {});
@@ -99,11 +209,13 @@ GovernedRun run_governed(const Path& path, const std::vector<int>& ms, const Gov
 class Governor {
 public:
     explicit Governor(const GovernorConfig& config);
+    void reset();
     // Queue a profile (the RTL's shadow buffer: at most one pending).
     void push_profile(const SegmentProfile& profile);
     bool profile_pending() const;
-    // The decision of this clock, from the registers (o_ce).
-    bool fire() const;
+    // The decision of this clock (o_ce), from the registers and the core's o_busy of this clock
+    // (o_ce is low while the core is not busy).
+    bool fire(bool busy) const;
     // One clock edge. busy/activate: the core's o_busy and o_activate this clock; x: the
     // normalized D_1 of every axis this clock (normalize_d1 of the core's registers).
     void clock(bool busy, bool activate, const std::vector<std::int64_t>& x);
@@ -112,11 +224,13 @@ public:
     std::int64_t budget() const;         // B
     std::int64_t norm() const;           // c
     bool fault() const;
+    int fault_code() const;              // GovernorFault
+    const GovernorControl& control() const { return control_; }
+    const NormPipeline& pipeline() const { return pipeline_; }
 private:
-    struct State;
-    std::vector<std::int64_t> pipeline_;  // implementation detail (the model helper decides)
     GovernorConfig config_;
-    // ... (helper adds the rest)
+    NormPipeline pipeline_;
+    GovernorControl control_;
 };
 
 }  // namespace decas::governor
