@@ -184,7 +184,7 @@ private:
                 x[static_cast<std::size_t>(a)] = governor::normalize_d1(c->exact_register(a, 1), dut_.params().degree * c->m());
             }
         }
-        const bool fire = !reset && governor_.fire();
+        const bool fire = !reset && governor_.fire(busy);
         in.ce = fire;
         const bool gv_ready = !reset && !governor_.profile_pending();
 
@@ -207,7 +207,7 @@ private:
             if (rtl_budget != governor_.budget())
                 return fail("o_budget (B): expected " + std::to_string(governor_.budget()) + ", actual " +
                             std::to_string(rtl_budget) + "; " + where());
-            if (governor_.running()) {
+            if (governor_.control().running(busy)) {
                 ++stats_.running_clocks;
                 if (static_cast<std::int64_t>(before.norm) != governor_.norm())
                     return fail("o_norm (c): expected " + std::to_string(governor_.norm()) + ", actual " +

@@ -78,7 +78,7 @@ SC_MODULE(ModelCore) {
                 x[static_cast<std::size_t>(a)] = decas::governor::normalize_d1(c->exact_register(a, 1), kDegree * c->m());
             }
         }
-        const bool fire = !in.reset && governor.fire();
+        const bool fire = !in.reset && governor.fire(busy);
         in.ce = fire;
         const bool profile_word = !in.reset && i_gv_valid.read() && gv_ready();
         model.edge(in);
@@ -231,7 +231,8 @@ SC_MODULE(Checker) {
         const int bw = GovernorConfig{kAxes}.budget_width();
         const std::uint64_t mask = bw >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bw) - 1;
         if (!model->i_reset.read()) {
-            if (o_ce.read() != g.fire()) return fail(std::string("o_ce: expected ") + (g.fire() ? "1" : "0"));
+            const bool fire = g.fire(model->model.busy());
+            if (o_ce.read() != fire) return fail(std::string("o_ce: expected ") + (fire ? "1" : "0"));
             if (o_feed.read() != g.feed()) return fail("o_feed: expected " + std::to_string(g.feed()) + ", actual " + std::to_string(o_feed.read()));
             if ((o_budget.read() & mask) != (static_cast<std::uint64_t>(g.budget()) & mask))
                 return fail("o_budget: expected " + std::to_string(g.budget()));
@@ -251,11 +252,13 @@ SC_MODULE(Checker) {
 
 struct Bench {
     sc_signal<bool> i_reset{"i_reset", true}, i_ld_valid{"i_ld_valid", false}, i_ld_last{"i_ld_last", false},
-        i_gv_valid{"i_gv_valid", false}, i_gv_last{"i_gv_last", false};
+        i_gv_valid{"i_gv_valid", false}, i_gv_last{"i_gv_last", false}, i_enable{"i_enable", true};
     sc_signal<uint32_t> i_ld_data{"i_ld_data", 0}, i_gv_data{"i_gv_data", 0};
-    sc_signal<bool> o_ld_ready, o_gv_ready, o_tick, o_seg_last, o_busy, o_pending, o_fault, o_ce, o_gv_fault;
+    sc_signal<bool> o_ld_ready, o_gv_ready, o_tick, o_seg_last, o_busy, o_pending, o_fault, o_ce, o_gv_fault, o_activate,
+        o_gv_pending;
     sc_signal<uint32_t> o_step, o_dir, o_tag, o_fault_code, o_ld_errors, o_gv_fault_code, o_gv_ld_errors;
-    sc_signal<uint64_t> o_feed, o_budget, o_norm;
+    sc_signal<uint64_t> o_feed, o_budget;
+    sc_signal<uint32_t> o_norm;  // NW = 25 bits for 3 axes
     Vsc_decas_governed_core_d3_a3 dut;
     ModelCore model;
     Loader loader;
@@ -273,6 +276,7 @@ struct Bench {
         dut.o_gv_ready(o_gv_ready);
         dut.i_gv_data(i_gv_data);
         dut.i_gv_last(i_gv_last);
+        dut.i_enable(i_enable);
         dut.o_tick(o_tick);
         dut.o_step(o_step);
         dut.o_dir(o_dir);
@@ -287,6 +291,8 @@ struct Bench {
         dut.o_feed(o_feed);
         dut.o_budget(o_budget);
         dut.o_norm(o_norm);
+        dut.o_activate(o_activate);
+        dut.o_gv_pending(o_gv_pending);
         dut.o_gv_fault(o_gv_fault);
         dut.o_gv_fault_code(o_gv_fault_code);
         dut.o_gv_ld_errors(o_gv_ld_errors);

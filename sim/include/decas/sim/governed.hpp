@@ -23,6 +23,7 @@ struct GovernedInputs {
     bool gv_valid = false;   // i_gv_valid: a word of a governor profile (docs/governor.md 4)
     std::uint32_t gv_data = 0;
     bool gv_last = false;
+    bool enable = true;      // i_enable: low holds the governor (nothing fires, nothing moves)
 };
 
 // Outputs. `core` as DutOutputs (its ld_ready, busy, pending: before the next edge); the

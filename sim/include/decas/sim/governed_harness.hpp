@@ -35,6 +35,7 @@ public:
         t.i_gv_valid = in.gv_valid ? 1 : 0;
         t.i_gv_data = in.gv_data;
         t.i_gv_last = in.gv_last ? 1 : 0;
+        t.i_enable = in.enable ? 1 : 0;
     }
     void eval() override { v_.eval(); }
     void tick() override { v_.tick(); }
