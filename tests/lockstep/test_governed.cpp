@@ -323,7 +323,7 @@ TEST_P(GovernedCoreTest, RandomSegmentsAndProfilesMatchEveryClock) {
     options.valid_probability = 0.9;
     auto dut = make();
     GovernedBench bench(*dut, options, 1);
-    const bool ok = bench.run(random_jobs(params(), 20261215, 60, 5), 20'000'000);
+    const bool ok = bench.run(random_jobs(params(), 20261215, 400, 5), 50'000'000);
     EXPECT_TRUE(ok) << bench.failure();
     EXPECT_GT(bench.stats().iterations, 0U);
     EXPECT_GT(bench.stats().running_clocks, 0U);
@@ -335,7 +335,7 @@ TEST_P(GovernedCoreTest, ResetsAndLoadGapsMatchEveryClock) {
     options.reset_probability = 0.0005;
     auto dut = make();
     GovernedBench bench(*dut, options, 2);
-    const bool ok = bench.run(random_jobs(params(), 7, 40, 5), 20'000'000);
+    const bool ok = bench.run(random_jobs(params(), 7, 200, 5), 50'000'000);
     EXPECT_TRUE(ok) << bench.failure();
     EXPECT_GT(bench.stats().iterations, 0U);
 }

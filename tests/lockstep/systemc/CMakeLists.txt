@@ -43,5 +43,5 @@ verilator_link_systemc(decas_sc_governed)
 target_link_libraries(decas_sc_governed PRIVATE decas_lockstep decas_kernel decas_governor)
 target_compile_definitions(decas_sc_governed PRIVATE DECAS_SC_GOV_M_MAX=${DECAS_SC_GOV_M_MAX}
                            SC_CPLUSPLUS=${DECAS_SYSTEMC_CPLUSPLUS})
-add_test(NAME lockstep.systemc_governed COMMAND decas_sc_governed --seed 1 --segments 60)
+add_test(NAME lockstep.systemc_governed COMMAND decas_sc_governed --seed 1 --segments 200)
 set_tests_properties(lockstep.systemc_governed PROPERTIES TIMEOUT 300 LABELS verilator)
