@@ -28,6 +28,10 @@ module decas_gov_cordic #(
     input  wire signed [W-1:0] i_y,      // any sign
     output wire signed [W-1:0] o_x,      // registered: x after the last stage
     output wire signed [W-1:0] o_x_next  // the value o_x takes at the next clock edge (combinational)
+`ifdef FORMAL
+    ,
+    output wire                f_bounded // formal only: the input and every stage's input obeyed the bound
+`endif
 );
     generate
         if (W < 4) begin : g_bad_w
@@ -84,14 +88,29 @@ module decas_gov_cordic #(
 `endif
     reg f_past_valid = 1'b0;
     always @(posedge i_clk) f_past_valid <= 1'b1;
-    always @(*) if (!i_reset) `DECAS_GC_ASSUME(!i_x[W-1]);
+    always @(*) if (f_past_valid && !i_reset) `DECAS_GC_ASSUME(!i_x[W-1]);
 
 `ifdef DECAS_FORMAL_GOV_CORDIC
     always @(*) if (!f_past_valid) assume(i_reset);
+`endif
+    // The input bound 0 <= i_x, |i_y| < 2^(W-3): assumed when this module is the top; inside
+    // decas_gov_norm it holds for the first CORDIC (x_0, x_1 < 2^(CF+1) <= 2^(W-3)). f_inb[i]:
+    // the input that stage i now holds was bounded (or the stage was reset), so the stage
+    // invariants below are inductive wherever the inputs obey the bound.
     localparam signed [W:0] F_IN_LIMIT = {{2{1'b0}}, 1'b1, {(W-2){1'b0}}} >>> 1;  // 2^(W-3)
     wire signed [W:0] f_ix = i_x;
     wire signed [W:0] f_iy = i_y;
-    always @(*) if (!i_reset) assume(f_ix < F_IN_LIMIT && f_iy < F_IN_LIMIT && -f_iy < F_IN_LIMIT);
+    wire f_in_bounded = f_ix >= 0 && f_ix < F_IN_LIMIT && f_iy < F_IN_LIMIT && -f_iy < F_IN_LIMIT;
+`ifdef DECAS_FORMAL_GOV_CORDIC
+    always @(*) if (!i_reset) assume(f_in_bounded);
+`endif
+    reg [STAGES-1:0] f_inb;
+    assign f_bounded = f_in_bounded && (&f_inb);
+    integer f_s;
+    always @(posedge i_clk) begin
+        f_inb[0] <= i_reset | f_in_bounded;
+        for (f_s = 1; f_s < STAGES; f_s = f_s + 1) f_inb[f_s] <= i_reset | f_inb[f_s - 1];
+    end
     // Per-stage bounds (sufficient, not tight): after stage 0 x <= 2^(W-2), |y| <= 2^(W-3);
     // stage i adds at most (|y| >> i) + 1 to x, and |y| stays <= max(|y|, x >> i) + 1.
     function [W+1:0] f_xb;  // bound on x after stage st
@@ -129,19 +148,21 @@ module decas_gov_cordic #(
             wire signed [W+1:0] f_x  = g_stage[i].r_x;
             wire signed [W+1:0] f_y  = g_stage[i].r_y;
             wire signed [W+1:0] f_ay = f_y < 0 ? -f_y : f_y;
-            always @(*) if (f_past_valid) begin
+            always @(*) if (f_past_valid && f_inb[i]) begin
                 // x >= 0 at every stage, and the bounds that keep the registers from wrapping
                 assert(f_x >= 0);
                 assert(f_x <= $signed(f_xb(i)) && f_ay <= $signed(f_yb(i)));
-                assert(f_xb(i) < ({{2{1'b0}}, 1'b1, {(W-1){1'b0}}}));  // 2^(W-1): representable
             end
+            // the bounds are representable: 2^(W-1) > x
+            always @(*) assert(f_xb(i) < ({{2{1'b0}}, 1'b1, {(W-1){1'b0}}}));
             if (i > 0) begin : g_grow
                 // x never decreases from stage to stage (the rotation only adds |y| >> i)
-                always @(posedge i_clk) if (f_past_valid && !$past(i_reset))
+                always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && f_inb[i])
                     assert(g_stage[i].r_x >= $past(g_stage[i-1].r_x));
             end
         end
     endgenerate
+`ifdef DECAS_FORMAL_GOV_CORDIC
     always @(*) if (f_past_valid) cover(o_x > 0 && g_stage[0].r_y != 0);
 `endif
 `undef DECAS_GC_ASSUME

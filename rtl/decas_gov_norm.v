@@ -63,18 +63,6 @@ module decas_gov_norm #(
         end
     endgenerate
 
-    // GAIN_Q16_j = round(K^j 2^16), j = 1 .. 4
-    function [GW-1:0] gain_q16;
-        input integer j;
-        begin
-            case (j)
-                1: gain_q16 = `DECAS_GOV_GAIN_Q16_1;
-                2: gain_q16 = `DECAS_GOV_GAIN_Q16_2;
-                3: gain_q16 = `DECAS_GOV_GAIN_Q16_3;
-                default: gain_q16 = `DECAS_GOV_GAIN_Q16_4;
-            endcase
-        end
-    endfunction
 
     // ---------------------------------------------------------------- 1. normalize
     wire [AXES*XW-1:0] x_new;
@@ -121,6 +109,10 @@ module decas_gov_norm #(
     assign r[0] = {{(NW-XW){1'b0}}, r_x[0 +: XW]};
     assign r_next[0] = i_reset ? {NW{1'b0}} : {{(NW-XW){1'b0}}, x_new[0 +: XW]};
     genvar j, k;
+`ifdef FORMAL
+    wire [AXES-1:0] f_bounded;   // CORDIC j's inputs obey its bound (bit 0 unused)
+    assign f_bounded[0] = 1'b1;
+`endif
     generate
         for (j = 1; j < AXES; j = j + 1) begin : g_axis
             wire signed [NW-1:0] y;
@@ -131,7 +123,10 @@ module decas_gov_norm #(
                 // stage t adds the shifted copies x_j << bit for the set bits with bit % L == t.
                 localparam integer L = (j - 1) * NS;
                 localparam integer PW = XW + GW;    // the product
-                localparam [GW-1:0] GAIN = gain_q16(j - 1);
+                // GAIN_Q16_(j-1) = round(K^(j-1) 2^16) (a conditional, not a function: Yosys
+                // 0.23 with -defer and -chparam crashes on a function call here)
+                localparam [GW-1:0] GAIN = (j == 2) ? `DECAS_GOV_GAIN_Q16_1 : (j == 3) ? `DECAS_GOV_GAIN_Q16_2
+                                         : (j == 4) ? `DECAS_GOV_GAIN_Q16_3 : `DECAS_GOV_GAIN_Q16_4;
                 reg [XW-1:0] d_x [1:L];
                 reg [PW-1:0] d_p [1:L];
                 for (k = 1; k <= L; k = k + 1) begin : g_stage
@@ -176,6 +171,10 @@ module decas_gov_norm #(
                 .i_y    (y),
                 .o_x    (r[j]),
                 .o_x_next(r_next[j])
+`ifdef FORMAL
+                ,
+                .f_bounded(f_bounded[j])
+`endif
             );
         end
     endgenerate
@@ -184,11 +183,26 @@ module decas_gov_norm #(
 
 `ifdef FORMAL
     // ------------------------------------------------------------------------------------------
-    // Formal properties (docs/formal.md): the normalized values and the norm are never negative
-    // (the CORDICs' interface rule i_x >= 0 is asserted inside them).
+    // Formal properties (docs/formal.md): the norm is never negative. For AXES <= 2 this is
+    // proved inside the governor jobs (the one CORDIC's inputs obey its bound, whose stage
+    // invariants then hold); for more axes the later CORDICs' inputs are not bounded by a
+    // property here, so it is not asserted (the CORDICs' interface rule i_x >= 0 is).
     reg f_past_valid = 1'b0;
     always @(posedge i_clk) f_past_valid <= 1'b1;
-    always @(*) if (f_past_valid) assert(!o_norm[NW-1]);
+`ifdef DECAS_FORMAL_GOV_NORM
+    always @(*) if (!f_past_valid) assume(i_reset);
+`endif
+    // o_norm_next is the value o_norm takes (the governor computes its products from it)
+    always @(posedge i_clk) if (f_past_valid) assert(o_norm == $past(o_norm_next));
+    generate
+        if (AXES <= 2) begin : g_formal_sign
+            always @(*) if (f_past_valid) assert(!o_norm[NW-1]);
+        end
+        if (AXES == 2) begin : g_formal_bounded
+            // x_0, x_1 < 2^(CF+1) = 2^(NW-3): the CORDIC's input bound, now and in its stages
+            always @(*) if (f_past_valid) assert(f_bounded[1]);
+        end
+    endgenerate
 `endif
 endmodule
 

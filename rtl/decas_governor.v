@@ -142,6 +142,7 @@ module decas_governor #(
     // ---------------------------------------------------------------- norm (section 2)
     wire [NW-1:0] c;
     wire [NW-1:0] c_next;
+`ifndef DECAS_FORMAL_GOVERNOR_FREE_NORM
     decas_gov_norm #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX)) u_norm (
         .i_clk      (i_clk),
         .i_reset    (i_reset),
@@ -150,6 +151,19 @@ module decas_governor #(
         .o_norm     (c),
         .o_norm_next(c_next)
     );
+`else
+    // Formal only (job governor_a2): the norm is any sequence of values >= 0 (the properties
+    // of the decision hold for every norm); decas_gov_norm is proved on its own (gov_norm_a2).
+    (* anyseq *) wire [NW-1:0] f_any_norm;
+    reg [NW-1:0] f_norm_reg;
+    assign c_next = i_reset ? {NW{1'b0}} : f_any_norm;
+    always @(*) assume(!f_any_norm[NW-1]);
+    always @(posedge i_clk) f_norm_reg <= c_next;
+    assign c = f_norm_reg;
+    /* verilator lint_off UNUSEDSIGNAL */
+    wire f_unused_core = &{1'b0, i_d1, i_m_onehot};
+    /* verilator lint_on UNUSEDSIGNAL */
+`endif
     assign o_norm = c;
 
     // ---------------------------------------------------------------- registers
@@ -301,6 +315,13 @@ module decas_governor #(
     reg f_past_valid = 1'b0;
     always @(posedge i_clk) f_past_valid <= 1'b1;
 `ifdef DECAS_FORMAL_GOVERNOR
+    generate
+        if (AXES > 2) begin : g_formal_axes
+            // the norm's sign (and so the products) is proved for one CORDIC only
+            $error("decas_governor: the formal harness covers AXES <= 2");
+            decas_formal_governor_axes_unsupported u_illegal ();
+        end
+    endgenerate
     always @(*) if (!f_past_valid) assume(i_reset);
     // the core activates while busy only on an iteration edge (decas_core: activate while
     // r_active needs iterate, i.e. i_ce)
@@ -315,13 +336,22 @@ module decas_governor #(
         for (f_i = 1; f_i <= P; f_i = f_i + 1) f_ones = f_ones + {{(NB-1){1'b0}}, r_f[f_i]};
     end
     localparam integer FW = BW + QW + 4;   // wide enough for every product below
-    wire signed [FW-1:0] f_c    = {{(FW-NW){1'b0}}, c};
-    wire signed [FW-1:0] f_n    = {{(FW-NB){1'b0}}, r_n};
-    wire signed [FW-1:0] f_f1   = {{(FW-1){1'b0}}, r_f[1]};
-    wire signed [FW-1:0] f_need = ((f_n + 1) * f_c) <<< SH;   // (n+1) c 2^SH
+    // small * c as shift-add over the MB bits of small (z3 is slow on multiplications, and
+    // on proving two differently built products equal)
+    function [QW-1:0] f_mul;
+        input [MB-1:0] small;
+        input [NW-2:0] cc;
+        integer k;
+        begin
+            f_mul = {QW{1'b0}};
+            for (k = 0; k < MB; k = k + 1) if (small[k]) f_mul = f_mul + ({{(QW-NW+1){1'b0}}, cc} << k);
+        end
+    endfunction
+    wire [MB-1:0]        f_n    = {{(MB-NB){1'b0}}, r_n};
+    wire [MB-1:0]        f_f1   = {{(MB-1){1'b0}}, r_f[1]};
+    wire [QW-1:0]        f_n1_c = f_mul(f_n + 1'b1, c[NW-2:0]);              // (n+1) c
+    wire signed [FW-1:0] f_need = {{(FW-QW-SH){1'b0}}, f_n1_c, {SH{1'b0}}};  // (n+1) c 2^SH
     wire signed [FW-1:0] f_b    = r_b;
-    wire signed [FW-1:0] f_q0   = {{(FW-QW){1'b0}}, r_q0};
-    wire signed [FW-1:0] f_q1   = {{(FW-QW){1'b0}}, r_q1};
 
     always @(*) if (f_past_valid) begin
         // n is the number of iterations in flight
@@ -329,8 +359,8 @@ module decas_governor #(
         assert(r_warm <= P_32[NB-1:0]);
         // the registered products are (n+1) c for the F[1] of this clock
         assert(!c[NW-1]);
-        assert(f_q0 == (f_n - f_f1 + 1) * f_c);
-        assert(f_q1 == (f_n - f_f1 + 2) * f_c);
+        assert(r_q0 == f_mul(f_n - f_f1 + 1'b1, c[NW-2:0]));
+        assert(r_q1 == f_mul(f_n - f_f1 + 2'd2, c[NW-2:0]));
         // the decision is the formula of docs/governor.md 3
         assert(fire == (running && f_b >= f_need));
         // no fire while idle, warming up, without a valid profile, after a fault, disabled
