@@ -1,7 +1,8 @@
 # RTL lint and synthesis tests (docs/rtl.md, docs/synthesis.md).
 #
 #   rtl_lint_*      verilator --lint-only -Wall on decas_core for several parameter sets, both
-#                   modes, and on the board wrapper decas_core_synth_top (needs verilator).
+#                   modes, on decas_governed_core (the core under the feed governor) for the
+#                   same sets, and on the board wrappers (needs verilator).
 #   rtl_reject_*    a bad parameter must stop elaboration (WILL_FAIL), in Verilator and Yosys.
 #   rtl_synth_*     Yosys synth_ice40 of decas_core (3,3) exact: fails on a latch or on more
 #                   logic cells than the UP5K has (needs yosys; ~10 s).
@@ -83,6 +84,22 @@ if(DECAS_WITH_VERILATOR)
           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       endforeach()
     endforeach()
+    # The governed core (decas_core exact + decas_governor, docs/governor.md) on every set.
+    foreach(set IN LISTS DECAS_LINT_SETS)
+      string(REPLACE ":" ";" p "${set}")
+      list(GET p 0 degree)
+      list(GET p 1 axes)
+      list(GET p 2 m_max)
+      add_test(NAME rtl_lint_governed_core_d${degree}_a${axes}_m${m_max}
+        COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR}
+                -GDEGREE=${degree} -GAXES=${axes} -GM_MAX=${m_max}
+                --top-module decas_governed_core ${DECAS_RTL_SOURCES}
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endforeach()
+    add_test(NAME rtl_lint_governed_synth_top
+      COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR}
+              --top-module decas_governed_synth_top ${DECAS_RTL_SOURCES}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     foreach(mode 0 1)
       add_test(NAME rtl_lint_synth_top_mode${mode}
         COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} -GMODE=${mode} -GCE_DIV=12
@@ -97,6 +114,14 @@ if(DECAS_WITH_VERILATOR)
                 --top-module decas_core ${DECAS_RTL_SOURCES}
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(rtl_reject_verilator_${bad_name} PROPERTIES WILL_FAIL TRUE)
+    endforeach()
+    foreach(bad DEGREE=0 AXES=7 M_MAX=31)
+      string(REPLACE "=" "_" bad_name "${bad}")
+      add_test(NAME rtl_reject_verilator_governed_${bad_name}
+        COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}
+                --top-module decas_governed_core ${DECAS_RTL_SOURCES}
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties(rtl_reject_verilator_governed_${bad_name} PROPERTIES WILL_FAIL TRUE)
     endforeach()
   else()
     message(STATUS "rtl: verilator not found, RTL lint tests skipped")
