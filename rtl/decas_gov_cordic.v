@@ -59,8 +59,16 @@ module decas_gov_cordic #(
             wire signed [W-1:0] y_in = stage_y[i];
             wire signed [W-1:0] x_sh = x_in >>> i;
             wire signed [W-1:0] y_sh = y_in >>> i;
-            wire signed [W-1:0] x_next = i_reset ? {W{1'b0}} : (!y_in[W-1] ? x_in + y_sh : x_in - y_sh);
-            wire signed [W-1:0] y_next = i_reset ? {W{1'b0}} : (!y_in[W-1] ? y_in - x_sh : y_in + x_sh);
+            // One adder per register: a - b = a + ~b + 1, the +1 as the carry into an extra low
+            // bit ({a, 1} + {b', c} has carry c into bit 1), so add and subtract share it.
+            wire neg = y_in[W-1];
+            wire [W:0] x_sum = {x_in, 1'b1} + {(neg ? ~y_sh : y_sh), neg};    // x -+ (y >>> i)
+            wire [W:0] y_sum = {y_in, 1'b1} + {(neg ? x_sh : ~x_sh), ~neg};   // y +- (x >>> i)
+            wire signed [W-1:0] x_next = i_reset ? {W{1'b0}} : x_sum[W:1];
+            wire signed [W-1:0] y_next = i_reset ? {W{1'b0}} : y_sum[W:1];
+            /* verilator lint_off UNUSEDSIGNAL */ // the extra low bits only carry the +1
+            wire unused_low = x_sum[0] ^ y_sum[0];
+            /* verilator lint_on UNUSEDSIGNAL */
             always @(posedge i_clk) begin
                 r_x <= x_next;
                 r_y <= y_next;

@@ -228,17 +228,24 @@ module decas_governor #(
                                - $signed({{(EW-NW-SH){1'b0}}, charge, {SH{1'b0}}});
     localparam signed [EW-1:0] CAP_W = {{3{1'b0}}, {(BW-1){1'b1}}};   // 2^(BW-1) - 1
     localparam signed [EW-1:0] FLOOR_W = -CAP_W - 1;
-    wire signed [BW-1:0] b_clamped = (b_sum > CAP_W) ? CAP_W[BW-1:0]
-                                   : (b_sum < FLOOR_W) ? FLOOR_W[BW-1:0] : b_sum[BW-1:0];
+    // saturation by bit tests: above CAP / below -CAP-1 exactly when the bits from BW-1 up are
+    // not a sign extension
+    wire b_high = ~b_sum[EW-1] & (|b_sum[EW-2:BW-1]);   // b_sum > CAP
+    wire b_low  =  b_sum[EW-1] & ~(&b_sum[EW-2:BW-1]);  // b_sum < -CAP-1
+    wire signed [BW-1:0] b_clamped = b_high ? CAP_W[BW-1:0] : b_low ? FLOOR_W[BW-1:0] : b_sum[BW-1:0];
 
     // T = Vx from iteration kd on, else Vc; V moves towards T by at most a, without overshoot.
     wire [WB-1:0]  k_w = {{(WB-KW){1'b0}}, r_k};
     wire [VW-1:0]  target = (k_w >= r_kd) ? r_vx : r_vc;
-    wire [VW:0]    v_up   = {1'b0, r_v} + {1'b0, r_acc};
-    wire [VW:0]    v_down = {1'b0, r_v} - {1'b0, r_acc};   // negative: bit VW set
-    wire [VW-1:0]  v_next = (r_v < target) ? ((v_up > {1'b0, target}) ? target : v_up[VW-1:0])
-                          : (r_v > target) ? ((v_down[VW] || v_down[VW-1:0] < target) ? target : v_down[VW-1:0])
-                          : r_v;
+    // V <- V + clamp(T - V, -a, a): min(V + a, T) below T, max(V - a, T) above, without wrap
+    wire signed [VW+1:0] v_dist = $signed({2'b00, target}) - $signed({2'b00, r_v});   // T - V
+    wire signed [VW+1:0] v_acc  = $signed({2'b00, r_acc});
+    wire signed [VW+1:0] v_step = (v_dist > v_acc) ? v_acc : (v_dist + v_acc < 0) ? -v_acc : v_dist;
+    wire signed [VW+1:0] v_sum  = $signed({2'b00, r_v}) + v_step;   // between V and T: VW bits
+    wire [VW-1:0]  v_next = v_sum[VW-1:0];
+    /* verilator lint_off UNUSEDSIGNAL */ // the sum lies between V and T, its top bits are 0
+    wire unused_v_top = &{1'b0, v_sum[VW+1:VW]};
+    /* verilator lint_on UNUSEDSIGNAL */
 
     // F[1] <- fire, F[i+1] <- F[i]
     wire [P:1] f_shifted;
