@@ -119,17 +119,20 @@ module decas_gov_norm #(
             if (j == 1) begin : g_first
                 assign y = {{(NW-XW){1'b0}}, r_x[XW +: XW]};
             end else begin : g_delayed
-                // x_j delayed L = (j-1)*NS clocks; the product x_j * GAIN accumulated on the way:
-                // stage t adds the shifted copies x_j << bit for the set bits with bit % L == t.
+                // y_j must meet r_{j-1}: L = (j-1)*NS clocks after stage register 0. The exact
+                // product x_j * GAIN is added up in the first KP of them, two shifted copies of
+                // x_j per clock (the gains have at most 10 set bits; any further ones would go
+                // into stage KP), then floor(product / 2^16) is delayed the remaining L - KP.
                 localparam integer L = (j - 1) * NS;
+                localparam integer KP = 5;
                 localparam integer PW = XW + GW;    // the product
                 // GAIN_Q16_(j-1) = round(K^(j-1) 2^16) (a conditional, not a function: Yosys
                 // 0.23 with -defer and -chparam crashes on a function call here)
                 localparam [GW-1:0] GAIN = (j == 2) ? `DECAS_GOV_GAIN_Q16_1 : (j == 3) ? `DECAS_GOV_GAIN_Q16_2
                                          : (j == 4) ? `DECAS_GOV_GAIN_Q16_3 : `DECAS_GOV_GAIN_Q16_4;
-                reg [XW-1:0] d_x [1:L];
-                reg [PW-1:0] d_p [1:L];
-                for (k = 1; k <= L; k = k + 1) begin : g_stage
+                reg [XW-1:0] d_x [1:KP];
+                reg [PW-1:0] d_p [1:KP];
+                for (k = 1; k <= KP; k = k + 1) begin : g_stage
                     wire [XW-1:0] x_in;
                     wire [PW-1:0] p_in;
                     if (k == 1) begin : g_head
@@ -139,13 +142,19 @@ module decas_gov_norm #(
                         assign x_in = d_x[k - 1];
                         assign p_in = d_p[k - 1];
                     end
-                    // the partial products of this stage: x << bit for the set bits with bit % L == k-1
+                    // this stage's copies x << q: the set bits q of rank 2(k-1), 2(k-1)+1 (rank:
+                    // set bits below q), and in stage KP all the rest
                     reg [PW-1:0] terms;
-                    integer q;
+                    integer q, rank;
                     always @(*) begin
                         terms = {PW{1'b0}};
+                        rank = 0;
                         for (q = 0; q < GW; q = q + 1)
-                            if (GAIN[q] && (q % L) == k - 1) terms = terms + ({{GW{1'b0}}, x_in} << q);
+                            if (GAIN[q]) begin
+                                if (rank / 2 == k - 1 || (k == KP && rank / 2 >= KP))
+                                    terms = terms + ({{GW{1'b0}}, x_in} << q);
+                                rank = rank + 1;
+                            end
                     end
                     always @(posedge i_clk) begin
                         if (i_reset) begin
@@ -158,11 +167,25 @@ module decas_gov_norm #(
                     end
                 end
                 // floor(x_j * GAIN / 2^16) < 2^(CF+1) * K^(j-1) < 2^(NW-1)
-                wire [PW+NW-1:0] prod = {{NW{1'b0}}, d_p[L]};
-                assign y = {1'b0, prod[16 +: NW-1]};
+                wire [PW+NW-1:0] prod = {{NW{1'b0}}, d_p[KP]};
+                wire [NW-1:0] y_prod = {1'b0, prod[16 +: NW-1]};
                 /* verilator lint_off UNUSEDSIGNAL */ // the fraction bits are dropped (floor), the bits above NW-2 are zero; the delayed x itself ends in the product
-                wire unused_prod = &{1'b0, prod, d_x[L]};
+                wire unused_prod = &{1'b0, prod, d_x[KP]};
                 /* verilator lint_on UNUSEDSIGNAL */
+                reg [NW-1:0] d_y [KP+1:L];
+                for (k = KP + 1; k <= L; k = k + 1) begin : g_delay
+                    wire [NW-1:0] y_in;
+                    if (k == KP + 1) begin : g_head
+                        assign y_in = y_prod;
+                    end else begin : g_chain
+                        assign y_in = d_y[k - 1];
+                    end
+                    always @(posedge i_clk) begin
+                        if (i_reset) d_y[k] <= {NW{1'b0}};
+                        else         d_y[k] <= y_in;
+                    end
+                end
+                assign y = d_y[L];
             end
             decas_gov_cordic #(.W(NW), .STAGES(NS)) u_cordic (
                 .i_clk  (i_clk),
