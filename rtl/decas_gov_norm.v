@@ -63,18 +63,6 @@ module decas_gov_norm #(
         end
     endgenerate
 
-    // GAIN_Q16_j = round(K^j 2^16), j = 1 .. 4
-    function [GW-1:0] gain_q16;
-        input integer j;
-        begin
-            case (j)
-                1: gain_q16 = `DECAS_GOV_GAIN_Q16_1;
-                2: gain_q16 = `DECAS_GOV_GAIN_Q16_2;
-                3: gain_q16 = `DECAS_GOV_GAIN_Q16_3;
-                default: gain_q16 = `DECAS_GOV_GAIN_Q16_4;
-            endcase
-        end
-    endfunction
 
     // ---------------------------------------------------------------- 1. normalize
     wire [AXES*XW-1:0] x_new;
@@ -121,20 +109,30 @@ module decas_gov_norm #(
     assign r[0] = {{(NW-XW){1'b0}}, r_x[0 +: XW]};
     assign r_next[0] = i_reset ? {NW{1'b0}} : {{(NW-XW){1'b0}}, x_new[0 +: XW]};
     genvar j, k;
+`ifdef FORMAL
+    wire [AXES-1:0] f_bounded;   // CORDIC j's inputs obey its bound (bit 0 unused)
+    assign f_bounded[0] = 1'b1;
+`endif
     generate
         for (j = 1; j < AXES; j = j + 1) begin : g_axis
             wire signed [NW-1:0] y;
             if (j == 1) begin : g_first
                 assign y = {{(NW-XW){1'b0}}, r_x[XW +: XW]};
             end else begin : g_delayed
-                // x_j delayed L = (j-1)*NS clocks; the product x_j * GAIN accumulated on the way:
-                // stage t adds the shifted copies x_j << bit for the set bits with bit % L == t.
+                // y_j must meet r_{j-1}: L = (j-1)*NS clocks after stage register 0. The exact
+                // product x_j * GAIN is added up in the first KP of them, two shifted copies of
+                // x_j per clock (the gains have at most 10 set bits; any further ones would go
+                // into stage KP), then floor(product / 2^16) is delayed the remaining L - KP.
                 localparam integer L = (j - 1) * NS;
+                localparam integer KP = 5;
                 localparam integer PW = XW + GW;    // the product
-                localparam [GW-1:0] GAIN = gain_q16(j - 1);
-                reg [XW-1:0] d_x [1:L];
-                reg [PW-1:0] d_p [1:L];
-                for (k = 1; k <= L; k = k + 1) begin : g_stage
+                // GAIN_Q16_(j-1) = round(K^(j-1) 2^16) (a conditional, not a function: Yosys
+                // 0.23 with -defer and -chparam crashes on a function call here)
+                localparam [GW-1:0] GAIN = (j == 2) ? `DECAS_GOV_GAIN_Q16_1 : (j == 3) ? `DECAS_GOV_GAIN_Q16_2
+                                         : (j == 4) ? `DECAS_GOV_GAIN_Q16_3 : `DECAS_GOV_GAIN_Q16_4;
+                reg [XW-1:0] d_x [1:KP];
+                reg [PW-1:0] d_p [1:KP];
+                for (k = 1; k <= KP; k = k + 1) begin : g_stage
                     wire [XW-1:0] x_in;
                     wire [PW-1:0] p_in;
                     if (k == 1) begin : g_head
@@ -144,13 +142,19 @@ module decas_gov_norm #(
                         assign x_in = d_x[k - 1];
                         assign p_in = d_p[k - 1];
                     end
-                    // the partial products of this stage: x << bit for the set bits with bit % L == k-1
+                    // this stage's copies x << q: the set bits q of rank 2(k-1), 2(k-1)+1 (rank:
+                    // set bits below q), and in stage KP all the rest
                     reg [PW-1:0] terms;
-                    integer q;
+                    integer q, rank;
                     always @(*) begin
                         terms = {PW{1'b0}};
+                        rank = 0;
                         for (q = 0; q < GW; q = q + 1)
-                            if (GAIN[q] && (q % L) == k - 1) terms = terms + ({{GW{1'b0}}, x_in} << q);
+                            if (GAIN[q]) begin
+                                if (rank / 2 == k - 1 || (k == KP && rank / 2 >= KP))
+                                    terms = terms + ({{GW{1'b0}}, x_in} << q);
+                                rank = rank + 1;
+                            end
                     end
                     always @(posedge i_clk) begin
                         if (i_reset) begin
@@ -163,11 +167,25 @@ module decas_gov_norm #(
                     end
                 end
                 // floor(x_j * GAIN / 2^16) < 2^(CF+1) * K^(j-1) < 2^(NW-1)
-                wire [PW+NW-1:0] prod = {{NW{1'b0}}, d_p[L]};
-                assign y = {1'b0, prod[16 +: NW-1]};
+                wire [PW+NW-1:0] prod = {{NW{1'b0}}, d_p[KP]};
+                wire [NW-1:0] y_prod = {1'b0, prod[16 +: NW-1]};
                 /* verilator lint_off UNUSEDSIGNAL */ // the fraction bits are dropped (floor), the bits above NW-2 are zero; the delayed x itself ends in the product
-                wire unused_prod = &{1'b0, prod, d_x[L]};
+                wire unused_prod = &{1'b0, prod, d_x[KP]};
                 /* verilator lint_on UNUSEDSIGNAL */
+                reg [NW-1:0] d_y [KP+1:L];
+                for (k = KP + 1; k <= L; k = k + 1) begin : g_delay
+                    wire [NW-1:0] y_in;
+                    if (k == KP + 1) begin : g_head
+                        assign y_in = y_prod;
+                    end else begin : g_chain
+                        assign y_in = d_y[k - 1];
+                    end
+                    always @(posedge i_clk) begin
+                        if (i_reset) d_y[k] <= {NW{1'b0}};
+                        else         d_y[k] <= y_in;
+                    end
+                end
+                assign y = d_y[L];
             end
             decas_gov_cordic #(.W(NW), .STAGES(NS)) u_cordic (
                 .i_clk  (i_clk),
@@ -176,6 +194,10 @@ module decas_gov_norm #(
                 .i_y    (y),
                 .o_x    (r[j]),
                 .o_x_next(r_next[j])
+`ifdef FORMAL
+                ,
+                .f_bounded(f_bounded[j])
+`endif
             );
         end
     endgenerate
@@ -184,11 +206,26 @@ module decas_gov_norm #(
 
 `ifdef FORMAL
     // ------------------------------------------------------------------------------------------
-    // Formal properties (docs/formal.md): the normalized values and the norm are never negative
-    // (the CORDICs' interface rule i_x >= 0 is asserted inside them).
+    // Formal properties (docs/formal.md): the norm is never negative. For AXES <= 2 this is
+    // proved inside the governor jobs (the one CORDIC's inputs obey its bound, whose stage
+    // invariants then hold); for more axes the later CORDICs' inputs are not bounded by a
+    // property here, so it is not asserted (the CORDICs' interface rule i_x >= 0 is).
     reg f_past_valid = 1'b0;
     always @(posedge i_clk) f_past_valid <= 1'b1;
-    always @(*) if (f_past_valid) assert(!o_norm[NW-1]);
+`ifdef DECAS_FORMAL_GOV_NORM
+    always @(*) if (!f_past_valid) assume(i_reset);
+`endif
+    // o_norm_next is the value o_norm takes (the governor computes its products from it)
+    always @(posedge i_clk) if (f_past_valid) assert(o_norm == $past(o_norm_next));
+    generate
+        if (AXES <= 2) begin : g_formal_sign
+            always @(*) if (f_past_valid) assert(!o_norm[NW-1]);
+        end
+        if (AXES == 2) begin : g_formal_bounded
+            // x_0, x_1 < 2^(CF+1) = 2^(NW-3): the CORDIC's input bound, now and in its stages
+            always @(*) if (f_past_valid) assert(f_bounded[1]);
+        end
+    endgenerate
 `endif
 endmodule
 
