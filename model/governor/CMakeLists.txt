@@ -3,4 +3,6 @@
 # rounding of a feed plan to its registers, governed runs. Above the kernel and the planner.
 decas_library(governor SOURCES
   src/governor.cpp
+  src/plan.cpp
+  src/run.cpp
   PUBLIC decas_kernel decas_planner)

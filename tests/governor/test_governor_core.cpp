@@ -262,12 +262,16 @@ TEST(GovernorControl, ActivateWithoutProfileFaults) {
 // skip_quiet_clocks(n) is n clocks with busy high, activate low and the same c.
 TEST(GovernorControl, SkipEqualsClockByClock) {
     std::mt19937_64 rng(3);
-    for (int trial = 0; trial < 300; ++trial) {
+    int ramping = 0;
+    for (int trial = 0; trial < 1000; ++trial) {
         GovernorConfig config;
         config.axes = 1 + trial % kMaxAxes;
         GovernorControl a(config);
-        const std::uint64_t v = static_cast<std::uint64_t>(uniform_int(rng, 1, std::int64_t{1} << 40));
-        a.push_profile(profile(v, v, static_cast<std::uint64_t>(uniform_int(rng, 1, std::int64_t{1} << 40)), 1000));
+        // Random cruise, exit, acceleration and decel iteration: skips start on either ramp or
+        // at the target.
+        const auto feed = [&] { return static_cast<std::uint64_t>(uniform_int(rng, 1, std::int64_t{1} << 40)); };
+        const std::uint64_t accel = static_cast<std::uint64_t>(uniform_int(rng, 1, std::int64_t{1} << uniform_int(rng, 0, 40)));
+        a.push_profile(profile(feed(), feed(), accel, static_cast<std::uint32_t>(uniform_int(rng, 0, 20))));
         a.clock(false, true, 0);
         // Random history: a few fires with random norms.
         for (int i = 0; i < config.latency() + uniform_int(rng, 0, 200); ++i) {
@@ -276,6 +280,7 @@ TEST(GovernorControl, SkipEqualsClockByClock) {
         const std::int64_t c = uniform_int(rng, 0, std::int64_t{1} << 20);
         const std::uint64_t quiet = a.quiet_clocks(c);
         GovernorControl b = a;
+        GovernorControl beyond = a;
         const std::uint64_t count = std::min<std::uint64_t>(quiet, 5000);
         for (std::uint64_t i = 0; i < count; ++i) {
             ASSERT_FALSE(b.fire(true, c));
@@ -287,14 +292,16 @@ TEST(GovernorControl, SkipEqualsClockByClock) {
         ASSERT_EQ(a.feed(), b.feed());
         ASSERT_EQ(a.in_flight(), b.in_flight());
         if (quiet == count && quiet > 0) {
-            // The quiet run ends with a fire or a charge (or V leaving its target).
+            // The quiet run ends with a fire, a charge, or the end of a ramp (V at T).
             const bool charge_due = ((a.fired_history() >> (config.latency() - 1)) & 1U) != 0;
-            EXPECT_TRUE(a.fire(true, c) || charge_due) << trial;
+            EXPECT_TRUE(a.fire(true, c) || charge_due || a.feed() == a.target_feed()) << trial;
         }
+        ramping += b.feed() != b.target_feed() || count > 0;
         if (quiet < std::numeric_limits<std::uint64_t>::max()) {
-            EXPECT_THROW(a.skip_quiet_clocks(quiet + 1, c), std::logic_error);
+            EXPECT_THROW(beyond.skip_quiet_clocks(quiet + 1, c), std::logic_error);
         }
     }
+    EXPECT_GT(ramping, 100);
 }
 
 TEST(Governor, PipelineFeedsTheControl) {

@@ -1,6 +1,7 @@
 // governor.cpp -- the feed governor's registers, clock by clock (docs/governor.md sections 1-4).
 #include "decas/governor/governor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -238,31 +239,88 @@ void GovernorControl::clock(bool busy, bool activate, std::int64_t c) {
     }
 }
 
+// The budget after `count` quiet clocks from now (before the saturation at CAP): the feed of
+// those clocks is V, V + a, .. on a rising ramp (V - a, .. falling), reaching T after
+// ramp_clocks() clocks; count <= ramp_clocks() when V != T.
+int128 GovernorControl::budget_after(std::uint64_t count) const {
+    // count (count - 1) / 2 without a 128-bit division; count <= ramp_clocks() <= 2^VW here.
+    const std::uint64_t half = count / 2, odd = count - 2 * half;  // count = 2 half + odd
+    const int128 pairs = odd != 0 ? static_cast<int128>(count) * half : static_cast<int128>(half) * (count - 1);
+    const int128 j = count;
+    const int128 ramp = pairs * static_cast<int128>(active_.accel);
+    const std::uint64_t target = target_feed();
+    const int128 sum = j * static_cast<int128>(feed_) + (feed_ < target ? ramp : feed_ > target ? -ramp : 0);
+    return static_cast<int128>(budget_) + sum;
+}
+
+std::uint64_t GovernorControl::ramp_clocks() const {
+    constexpr std::uint64_t kForever = std::numeric_limits<std::uint64_t>::max();
+    const std::uint64_t target = target_feed();
+    const std::uint64_t gap = feed_ < target ? target - feed_ : feed_ - target;
+    if (gap == 0) return kForever;
+    return (gap + active_.accel - 1) / active_.accel;  // a >= 1 on every valid profile
+}
+
 std::uint64_t GovernorControl::quiet_clocks(std::int64_t c) const {
     constexpr std::uint64_t kForever = std::numeric_limits<std::uint64_t>::max();
-    if (warm_ != 0 || !active_valid_ || fault_code_ != 0 || feed_ != target_feed()) return 0;
+    if (warm_ != 0 || !active_valid_ || fault_code_ != 0) return 0;
+    if (active_.accel == 0 && feed_ != target_feed()) return 0;  // a = 0: V never moves; step it
     // Clocks until F[P] is set: the oldest fire in flight reaches position P.
-    std::uint64_t to_charge = kForever;
+    std::uint64_t limit = kForever;
     if (fired_ != 0) {
         const int highest = 63 - __builtin_clzll(fired_);  // F[highest + 1]
-        to_charge = static_cast<std::uint64_t>(latency_ - 1 - highest);
+        limit = static_cast<std::uint64_t>(latency_ - 1 - highest);
     }
-    // Clocks until B >= (n + 1) c 2^SH, which never exceeds CAP (BW has room for P + 2 of them).
+    // A ramp ends after ramp_clocks(); up to there the budget follows budget_after.
+    limit = std::min(limit, ramp_clocks());
+    // Clocks until B >= (n + 1) c 2^SH, which never exceeds CAP (BW has room for P + 2 of them):
+    // the smallest j with budget_after(j) >= need (non-decreasing in j: V >= 0).
     const std::int64_t need = (static_cast<std::int64_t>(in_flight_) + 1) * c * (std::int64_t{1} << kBudgetShift);
-    std::uint64_t to_fire = 0;
-    if (budget_ < need) {
-        to_fire = feed_ == 0 ? kForever
-                             : (static_cast<std::uint64_t>(need - budget_) + feed_ - 1) / feed_;
+    if (budget_ >= need) return 0;
+    if (feed_ == target_feed()) {
+        if (feed_ == 0) return limit;
+        const std::uint64_t to_fire = (static_cast<std::uint64_t>(need - budget_) + feed_ - 1) / feed_;
+        return std::min(to_fire, limit);
     }
-    return to_fire < to_charge ? to_fire : to_charge;
+    if (budget_after(limit) < need) return limit;
+    // On a ramp: the root of B + j V +- a j (j - 1) / 2 = need in doubles, then exact steps to
+    // the smallest j; a binary search if the estimate is off by more than a few clocks.
+    const double a = static_cast<double>(active_.accel) * (feed_ < target_feed() ? 1.0 : -1.0);
+    const double b = static_cast<double>(feed_) - a / 2, gap = static_cast<double>(need - budget_);
+    const double disc = b * b + 2 * a * gap;
+    const double root = disc >= 0 ? (a > 0 ? (-b + std::sqrt(disc)) / a : 2 * gap / (b + std::sqrt(disc))) : 0;
+    if (std::isfinite(root) && root >= 1 && root < static_cast<double>(limit)) {
+        std::uint64_t j = static_cast<std::uint64_t>(root);
+        for (int step = 0; step < 4; ++step) {
+            const bool here = budget_after(j) >= need;
+            const bool before = budget_after(j - 1) >= need;
+            if (here && !before) return j;
+            if (before && j > 1) --j;
+            else if (!here && j < limit) ++j;
+            else break;
+        }
+    }
+    std::uint64_t low = 0, high = limit;  // budget_after(low) < need <= budget_after(high)
+    while (high - low > 1) {
+        const std::uint64_t middle = low + (high - low) / 2;
+        (budget_after(middle) >= need ? high : low) = middle;
+    }
+    return high;
 }
 
 void GovernorControl::skip_quiet_clocks(std::uint64_t count, std::int64_t c) {
     if (count == 0) return;
     if (count > quiet_clocks(c)) throw std::logic_error("governor: skip_quiet_clocks beyond the quiet clocks");
-    const std::uint64_t room = static_cast<std::uint64_t>(cap_ - budget_);  // budget_ <= cap_
-    budget_ = (feed_ != 0 && count >= room / feed_ + 1) ? cap_ : budget_ + static_cast<std::int64_t>(count * feed_);
-    if (budget_ > cap_) budget_ = cap_;
+    const int128 budget = budget_after(count);
+    budget_ = budget > cap_ ? cap_ : static_cast<std::int64_t>(budget);
+    const std::uint64_t target = target_feed();
+    if (count >= ramp_clocks()) {
+        feed_ = target;
+    } else if (feed_ < target) {
+        feed_ += count * active_.accel;
+    } else if (feed_ > target) {
+        feed_ -= count * active_.accel;
+    }
     fired_ = count >= 64 ? 0 : (fired_ << count) & history_mask_;
 }
 

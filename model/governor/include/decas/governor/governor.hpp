@@ -27,6 +27,8 @@
 
 namespace decas::governor {
 
+__extension__ typedef __int128 int128;  // GCC/Clang's 128-bit integer (an extension), for the bulk skip
+
 // Constants of rtl/decas_defs.vh (docs/governor.md section 1).
 inline constexpr int kNormFracBits = DECAS_GOV_NORM_FRAC_BITS;   // CF
 inline constexpr int kCordicStages = DECAS_GOV_CORDIC_STAGES;    // n
@@ -124,14 +126,17 @@ public:
     std::uint64_t target_feed() const;                          // T
 
     // Bulk clocks (run_governed's skip). quiet_clocks(c): how many clocks from now can pass with
-    // nothing but B changing (no fire, no charge, V at its target, running with busy high),
-    // assuming c stays as it is; saturates at 2^64-1. skip_quiet_clocks(count) performs them:
-    // exactly `count` clock() calls with busy high, activate low and this c. Precondition
-    // (std::logic_error): count <= quiet_clocks(c).
+    // nothing but B and V changing in closed form (running with busy high, no fire, no charge,
+    // V at its target or on a ramp that does not reach it before the last of them), assuming c
+    // stays as it is; 2^64-1 for ever. skip_quiet_clocks(count) performs them: exactly `count`
+    // clock() calls with busy high, activate low and this c. Precondition (std::logic_error):
+    // count <= quiet_clocks(c).
     std::uint64_t quiet_clocks(std::int64_t c) const;
     void skip_quiet_clocks(std::uint64_t count, std::int64_t c);
 
 private:
+    int128 budget_after(std::uint64_t count) const;  // B after count quiet clocks, unsaturated
+    std::uint64_t ramp_clocks() const;                  // clocks until V reaches T (2^64-1: it is there)
     int latency_;
     std::uint64_t history_mask_;
     std::int64_t cap_;
