@@ -57,8 +57,8 @@ gtest_discover_tests(decas_synth_top_tests TEST_PREFIX "lockstep.synth_top." DIS
 
 # The governed cores of the simulation layer (decas_governed_core: decas_core + the feed
 # governor) in lockstep with the model (InterfaceModel + decas::governor::Governor) every clock.
-add_executable(decas_governed_tests test_governed.cpp)
-target_link_libraries(decas_governed_tests PRIVATE decas_lockstep decas_sim decas_governor GTest::gtest GTest::gtest_main)
+add_executable(decas_governed_tests test_governed.cpp test_governed_backend.cpp)
+target_link_libraries(decas_governed_tests PRIVATE decas_lockstep decas_sim decas_governor decas_import GTest::gtest GTest::gtest_main)
 target_compile_options(decas_governed_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(decas_governed_tests TEST_PREFIX "lockstep.governed." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 LABELS verilator)
