@@ -198,7 +198,9 @@ module decas_governor #(
 
     // The base n - F[1] of the next clock (n' - F'[1]): running n - F[P] (F'[1] = fire),
     // idle 0 (F' = 0), otherwise F holds: n - F[1].
-    wire [NB-1:0] base_next = running ? r_n - {{(NB-1){1'b0}}, r_f[P]}
+    // (In reset: 0, and c_next is 0, so r_q0 = r_q1 = 0 after reset.)
+    wire [NB-1:0] base_next = i_reset ? {NB{1'b0}}
+                            : running ? r_n - {{(NB-1){1'b0}}, r_f[P]}
                             : idle    ? {NB{1'b0}}
                             :           r_n - {{(NB-1){1'b0}}, r_f[1]};
     // (base+1) c_next and (base+2) c_next: shift-add of c_next by the MB bits of the multiplier
@@ -247,6 +249,12 @@ module decas_governor #(
     wire unused_v_top = &{1'b0, v_sum[VW+1:VW]};
     /* verilator lint_on UNUSEDSIGNAL */
 
+    // the products, cleared by reset through c_next = 0 (no reset branch of their own)
+    always @(posedge i_clk) begin
+        r_q0 <= q0_next;
+        r_q1 <= q1_next;
+    end
+
     // F[1] <- fire, F[i+1] <- F[i]
     wire [P:1] f_shifted;
     generate
@@ -270,15 +278,11 @@ module decas_governor #(
             r_n     <= {NB{1'b0}};
             r_k     <= {KW{1'b0}};
             r_warm  <= P_32[NB-1:0];
-            r_q0    <= {QW{1'b0}};
-            r_q1    <= {QW{1'b0}};
             o_fault      <= 1'b0;
             o_fault_code <= FAULT_NONE;
             o_ld_errors  <= {`DECAS_LD_ERROR_COUNT_BITS{1'b0}};
         end else begin
             if (gv_error && ~&o_ld_errors) o_ld_errors <= o_ld_errors + 1'b1;
-            r_q0 <= q0_next;
-            r_q1 <= q1_next;
             if (idle) begin
                 r_v    <= {VW{1'b0}};
                 r_b    <= {BW{1'b0}};
@@ -355,10 +359,21 @@ module decas_governor #(
         end
     endfunction
     wire [MB-1:0]        f_n    = {{(MB-NB){1'b0}}, r_n};
-    wire [MB-1:0]        f_f1   = {{(MB-1){1'b0}}, r_f[1]};
     wire [QW-1:0]        f_n1_c = f_mul(f_n + 1'b1, c[NW-2:0]);              // (n+1) c
     wire signed [FW-1:0] f_need = {{(FW-QW-SH){1'b0}}, f_n1_c, {SH{1'b0}}};  // (n+1) c 2^SH
     wire signed [FW-1:0] f_b    = r_b;
+
+    // the base n - F[1] the products were registered with (the same expressions as the RTL's,
+    // so the solver sees the same shift-add; the link to n is a separate, linear assertion)
+    reg [NB-1:0] f_base;
+    always @(posedge i_clk) f_base <= base_next;
+    wire [MB-1:0] f_mul0 = {{(MB-NB){1'b0}}, f_base} + {{(MB-1){1'b0}}, 1'b1};
+    wire [MB-1:0] f_mul1 = {{(MB-NB){1'b0}}, f_base} + {{(MB-2){1'b0}}, 2'd2};
+    always @(*) if (f_past_valid) begin
+        assert(f_base == r_n - {{(NB-1){1'b0}}, r_f[1]});
+        assert(r_q0 == f_mul(f_mul0, c[NW-2:0]));
+        assert(r_q1 == f_mul(f_mul1, c[NW-2:0]));
+    end
 
     always @(*) if (f_past_valid) begin
         // n is the number of iterations in flight
@@ -366,8 +381,6 @@ module decas_governor #(
         assert(r_warm <= P_32[NB-1:0]);
         // the registered products are (n+1) c for the F[1] of this clock
         assert(!c[NW-1]);
-        assert(r_q0 == f_mul(f_n - f_f1 + 1'b1, c[NW-2:0]));
-        assert(r_q1 == f_mul(f_n - f_f1 + 2'd2, c[NW-2:0]));
         // the decision is the formula of docs/governor.md 3
         assert(fire == (running && f_b >= f_need));
         // no fire while idle, warming up, without a valid profile, after a fault, disabled
