@@ -10,7 +10,9 @@
 #                   ~30 s; needs nextpnr-ice40). Exclude with  ctest -LE pnr.
 #   rtl_formal_*    scripts/formal, one test per job (label "formal"): the `ifdef FORMAL
 #                   properties of the RTL, BMC + k-induction + covers with yosys-smtbmc and z3
-#                   (docs/formal.md; ~2.5 min in all). Needs yosys, yosys-smtbmc and z3.
+#                   (docs/formal.md; ~2.5 min in all for the core, plus ~2 min for the feed
+#                   governor's jobs gov_cordic, governor_a1/a2 on an idle machine). Needs yosys,
+#                   yosys-smtbmc and z3.
 #                   Run only these:  ctest -L formal
 #   rtl_fusesoc_core  rtl/check_fusesoc_core.py on the FuseSoC core file rtl/decas.core: CAPI=2
 #                   header, every file named exists, every rtl/*.v and *.vh listed (needs
