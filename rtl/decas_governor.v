@@ -198,7 +198,9 @@ module decas_governor #(
 
     // The base n - F[1] of the next clock (n' - F'[1]): running n - F[P] (F'[1] = fire),
     // idle 0 (F' = 0), otherwise F holds: n - F[1].
-    wire [NB-1:0] base_next = running ? r_n - {{(NB-1){1'b0}}, r_f[P]}
+    // (In reset: 0, and c_next is 0, so r_q0 = r_q1 = 0 after reset.)
+    wire [NB-1:0] base_next = i_reset ? {NB{1'b0}}
+                            : running ? r_n - {{(NB-1){1'b0}}, r_f[P]}
                             : idle    ? {NB{1'b0}}
                             :           r_n - {{(NB-1){1'b0}}, r_f[1]};
     // (base+1) c_next and (base+2) c_next: shift-add of c_next by the MB bits of the multiplier
@@ -235,8 +237,18 @@ module decas_governor #(
     wire signed [BW-1:0] b_clamped = b_high ? CAP_W[BW-1:0] : b_low ? FLOOR_W[BW-1:0] : b_sum[BW-1:0];
 
     // T = Vx from iteration kd on, else Vc; V moves towards T by at most a, without overshoot.
-    wire [WB-1:0]  k_w = {{(WB-KW){1'b0}}, r_k};
-    wire [VW-1:0]  target = (k_w >= r_kd) ? r_vx : r_vc;
+    // T is a register: its next value from the next k and profile (the same T as
+    // docs/governor.md 3 in every clock, proved below), so the 32-bit k >= kd compare is not
+    // in series with the ramp's adders.
+    wire [KW-1:0]  k_next  = (i_reset | i_activate | idle) ? {KW{1'b0}}
+                           : (running & fire & ~&r_k) ? r_k + 1'b1 : r_k;
+    wire [WB-1:0]  kd_next = (take & ~i_reset) ? new_kd : r_kd;
+    wire [VW-1:0]  vx_next = (take & ~i_reset) ? new_vx : r_vx;
+    wire [VW-1:0]  vc_next = (take & ~i_reset) ? new_vc : r_vc;
+    wire [WB-1:0]  k_next_w = {{(WB-KW){1'b0}}, k_next};
+    reg  [VW-1:0]  r_target;
+    always @(posedge i_clk) r_target <= i_reset ? {VW{1'b0}} : (k_next_w >= kd_next) ? vx_next : vc_next;
+    wire [VW-1:0]  target = r_target;
     // V <- V + clamp(T - V, -a, a): min(V + a, T) below T, max(V - a, T) above, without wrap
     wire signed [VW+1:0] v_dist = $signed({2'b00, target}) - $signed({2'b00, r_v});   // T - V
     wire signed [VW+1:0] v_acc  = $signed({2'b00, r_acc});
@@ -246,6 +258,12 @@ module decas_governor #(
     /* verilator lint_off UNUSEDSIGNAL */ // the sum lies between V and T, its top bits are 0
     wire unused_v_top = &{1'b0, v_sum[VW+1:VW]};
     /* verilator lint_on UNUSEDSIGNAL */
+
+    // the products, cleared by reset through c_next = 0 (no reset branch of their own)
+    always @(posedge i_clk) begin
+        r_q0 <= q0_next;
+        r_q1 <= q1_next;
+    end
 
     // F[1] <- fire, F[i+1] <- F[i]
     wire [P:1] f_shifted;
@@ -270,15 +288,11 @@ module decas_governor #(
             r_n     <= {NB{1'b0}};
             r_k     <= {KW{1'b0}};
             r_warm  <= P_32[NB-1:0];
-            r_q0    <= {QW{1'b0}};
-            r_q1    <= {QW{1'b0}};
             o_fault      <= 1'b0;
             o_fault_code <= FAULT_NONE;
             o_ld_errors  <= {`DECAS_LD_ERROR_COUNT_BITS{1'b0}};
         end else begin
             if (gv_error && ~&o_ld_errors) o_ld_errors <= o_ld_errors + 1'b1;
-            r_q0 <= q0_next;
-            r_q1 <= q1_next;
             if (idle) begin
                 r_v    <= {VW{1'b0}};
                 r_b    <= {BW{1'b0}};
@@ -355,19 +369,31 @@ module decas_governor #(
         end
     endfunction
     wire [MB-1:0]        f_n    = {{(MB-NB){1'b0}}, r_n};
-    wire [MB-1:0]        f_f1   = {{(MB-1){1'b0}}, r_f[1]};
     wire [QW-1:0]        f_n1_c = f_mul(f_n + 1'b1, c[NW-2:0]);              // (n+1) c
     wire signed [FW-1:0] f_need = {{(FW-QW-SH){1'b0}}, f_n1_c, {SH{1'b0}}};  // (n+1) c 2^SH
     wire signed [FW-1:0] f_b    = r_b;
 
+    // the base n - F[1] the products were registered with (the same expressions as the RTL's,
+    // so the solver sees the same shift-add; the link to n is a separate, linear assertion)
+    reg [NB-1:0] f_base;
+    always @(posedge i_clk) f_base <= base_next;
+    wire [MB-1:0] f_mul0 = {{(MB-NB){1'b0}}, f_base} + {{(MB-1){1'b0}}, 1'b1};
+    wire [MB-1:0] f_mul1 = {{(MB-NB){1'b0}}, f_base} + {{(MB-2){1'b0}}, 2'd2};
     always @(*) if (f_past_valid) begin
+        assert(f_base == r_n - {{(NB-1){1'b0}}, r_f[1]});
+        assert(r_q0 == f_mul(f_mul0, c[NW-2:0]));
+        assert(r_q1 == f_mul(f_mul1, c[NW-2:0]));
+    end
+
+    wire [WB-1:0] f_k_w = {{(WB-KW){1'b0}}, r_k};
+    always @(*) if (f_past_valid) begin
+        // the registered target is T = Vx if k >= kd else Vc of this clock
+        assert(target == ((f_k_w >= r_kd) ? r_vx : r_vc));
         // n is the number of iterations in flight
         assert(r_n == f_ones);
         assert(r_warm <= P_32[NB-1:0]);
         // the registered products are (n+1) c for the F[1] of this clock
         assert(!c[NW-1]);
-        assert(r_q0 == f_mul(f_n - f_f1 + 1'b1, c[NW-2:0]));
-        assert(r_q1 == f_mul(f_n - f_f1 + 2'd2, c[NW-2:0]));
         // the decision is the formula of docs/governor.md 3
         assert(fire == (running && f_b >= f_need));
         // no fire while idle, warming up, without a valid profile, after a fault, disabled
