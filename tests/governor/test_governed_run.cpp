@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "decas/governor/governor.hpp"
+#include "decas/kernel/cascade.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/plan.hpp"
 #include "decas/test/random_segments.hpp"
@@ -285,6 +286,30 @@ TEST(GovernedRun, SegmentsFollowWithoutAGap) {
     EXPECT_LE(static_cast<double>(segs[1].first_tick - last_of_first), 3 * spacing + 2);
     const WindowFigures f = window_figures(g, trajectory(g));
     EXPECT_LE(f.max_deviation, 0.01);
+}
+
+TEST(NormalizeD1, DoesNotDependOnTheScaleDegree) {
+    // run_governed runs each segment at its own degree; the RTL at DEGREE = N.
+    std::mt19937_64 rng(9);
+    int compared = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+        const int degree = 1 + trial % 4;
+        const Segment segment = random_segment(rng, degree, 3, 200);
+        const int m = plan_path(make_path({"x", "y", "z"}, {segment}), Mode::Exact, 0)[0];
+        const int scale = 7;
+        auto own = make_cascade(segment, Mode::Exact, m, 0);
+        auto wide = make_cascade(segment, Mode::Exact, m, scale);
+        while (!own->done()) {
+            for (int a = 0; a < 3; ++a) {
+                ASSERT_EQ(normalize_d1(own->exact_register(a, 1), degree * m),
+                          normalize_d1(wide->exact_register(a, 1), scale * m));
+                ++compared;
+            }
+            own->step();
+            wide->step();
+        }
+    }
+    EXPECT_GT(compared, 1000);
 }
 
 TEST(PlanGovernor, RegistersFollowTheHostRounding) {

@@ -233,6 +233,27 @@ TEST(GovernorControl, BudgetSaturatesAtTheCap) {
     EXPECT_EQ(gov.budget(), config.budget_cap());
 }
 
+TEST(GovernorControl, ACoreFaultFreezesTheRegisters) {
+    GovernorConfig config;
+    config.axes = 2;
+    GovernorControl gov(config);
+    gov.push_profile(profile(1000, 1000, 300, 100));
+    gov.clock(false, true, 0);
+    for (int i = 0; i < config.latency() + 2; ++i) gov.clock(true, false, 1 << 20);
+    const GovernorControl before = gov;
+    EXPECT_TRUE(gov.fire(true, 0));
+    EXPECT_FALSE(gov.fire(true, 0, true));
+    for (int i = 0; i < 10; ++i) gov.clock(i % 2 == 0, false, 0, true);  // busy or not: frozen
+    EXPECT_EQ(gov.feed(), before.feed());
+    EXPECT_EQ(gov.budget(), before.budget());
+    EXPECT_EQ(gov.warm(), before.warm());
+    EXPECT_EQ(gov.segment_iterations(), before.segment_iterations());
+    EXPECT_FALSE(gov.fault());
+    gov.clock(true, false, 1 << 20);  // the fault gone (reset of the core): running again
+    EXPECT_EQ(before.feed(), 600U);
+    EXPECT_EQ(gov.feed(), 900U);
+}
+
 TEST(GovernorControl, ActivateWithoutProfileFaults) {
     GovernorConfig config;
     config.axes = 3;
@@ -250,10 +271,14 @@ TEST(GovernorControl, ActivateWithoutProfileFaults) {
         EXPECT_FALSE(gov.fire(true, 0));
         gov.clock(true, false, 0);
     }
-    // A profile arriving late does not clear the fault; reset does.
+    // Frozen: idle does not clear the registers; a profile arriving late does not clear the
+    // fault; reset does.
+    const std::uint64_t feed = gov.feed();
     gov.push_profile(profile(1, 1, 1, 1));
     gov.clock(false, true, 0);
     EXPECT_TRUE(gov.fault());
+    EXPECT_EQ(gov.feed(), feed);
+    EXPECT_EQ(feed, std::uint64_t{1} << 20);
     gov.reset();
     EXPECT_FALSE(gov.fault());
     EXPECT_FALSE(gov.profile_pending());

@@ -194,13 +194,15 @@ std::uint64_t GovernorControl::target_feed() const {
     return k_ >= active_.decel_iteration ? active_.exit : active_.cruise;
 }
 
-bool GovernorControl::fire(bool busy, std::int64_t c) const {
-    if (!running(busy)) return false;
+bool GovernorControl::fire(bool busy, std::int64_t c, bool core_fault) const {
+    if (core_fault || !running(busy)) return false;
     return budget_ >= (static_cast<std::int64_t>(in_flight_) + 1) * c * (std::int64_t{1} << kBudgetShift);
 }
 
-void GovernorControl::clock(bool busy, bool activate, std::int64_t c) {
-    if (!busy) {
+void GovernorControl::clock(bool busy, bool activate, std::int64_t c, bool core_fault) {
+    if (core_fault || fault_code_ != 0) {
+        // hold: a fault (the core's or the governor's own) freezes the registers.
+    } else if (!busy) {
         feed_ = 0;
         budget_ = 0;
         fired_ = 0;
@@ -209,7 +211,7 @@ void GovernorControl::clock(bool busy, bool activate, std::int64_t c) {
         warm_ = latency_;
     } else if (warm_ > 0) {
         --warm_;
-    } else if (running(busy)) {
+    } else if (active_valid_) {
         const bool fired = fire(true, c);
         const bool charged = ((fired_ >> (latency_ - 1)) & 1U) != 0;  // F[P]
         const std::int64_t charge = charged ? c : 0;
@@ -226,7 +228,8 @@ void GovernorControl::clock(bool busy, bool activate, std::int64_t c) {
         }
         k_ += fired ? 1 : 0;
     }
-    // busy, warmed up, but no valid profile or faulted: nothing moves.
+    // (busy and warmed up without a valid profile cannot happen: the activation that made the
+    // core busy took a profile or faulted.)
     if (activate) {
         k_ = 0;
         if (pending_valid_) {
@@ -334,13 +337,13 @@ void Governor::reset() {
 }
 void Governor::push_profile(const SegmentProfile& profile) { control_.push_profile(profile); }
 bool Governor::profile_pending() const { return control_.profile_pending(); }
-bool Governor::fire(bool busy) const { return control_.fire(busy, pipeline_.output()); }
-void Governor::clock(bool busy, bool activate, const std::vector<std::int64_t>& x) {
+bool Governor::fire(bool busy, bool core_fault) const { return control_.fire(busy, pipeline_.output(), core_fault); }
+void Governor::clock(bool busy, bool activate, const std::vector<std::int64_t>& x, bool core_fault) {
     if (x.size() != static_cast<std::size_t>(config_.axes)) {
         throw std::invalid_argument("Governor::clock: " + std::to_string(x.size()) + " inputs for " +
                                     std::to_string(config_.axes) + " axes");
     }
-    control_.clock(busy, activate, pipeline_.output());
+    control_.clock(busy, activate, pipeline_.output(), core_fault);
     pipeline_.clock(x.data());
 }
 std::uint64_t Governor::feed() const { return control_.feed(); }

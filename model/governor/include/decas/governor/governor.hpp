@@ -107,11 +107,11 @@ public:
     void reset();
     void push_profile(const SegmentProfile& profile);  // std::logic_error when one is pending
     bool profile_pending() const { return pending_valid_; }
-    // The decision of this clock (o_ce) from the registers, the core's o_busy and the norm
-    // output c: low unless running (busy, warmed up, a valid profile, no fault).
-    bool fire(bool busy, std::int64_t c) const;
-    // One clock edge.
-    void clock(bool busy, bool activate, std::int64_t c);
+    // The decision of this clock (o_ce) from the registers, the core's o_busy and o_fault and
+    // the norm output c: low unless running (busy, warmed up, a valid profile, no fault).
+    bool fire(bool busy, std::int64_t c, bool core_fault = false) const;
+    // One clock edge. core_fault: the core's o_fault (a fault of either freezes the registers).
+    void clock(bool busy, bool activate, std::int64_t c, bool core_fault = false);
 
     std::uint64_t feed() const { return feed_; }                // V
     std::int64_t budget() const { return budget_; }             // B
@@ -218,12 +218,13 @@ public:
     // Queue a profile (the RTL's shadow buffer: at most one pending).
     void push_profile(const SegmentProfile& profile);
     bool profile_pending() const;
-    // The decision of this clock (o_ce), from the registers and the core's o_busy of this clock
-    // (o_ce is low while the core is not busy).
-    bool fire(bool busy) const;
-    // One clock edge. busy/activate: the core's o_busy and o_activate this clock; x: the
-    // normalized D_1 of every axis this clock (normalize_d1 of the core's registers).
-    void clock(bool busy, bool activate, const std::vector<std::int64_t>& x);
+    // The decision of this clock (o_ce), from the registers and the core's o_busy and o_fault
+    // of this clock (o_ce is low while the core is not busy or faulted).
+    bool fire(bool busy, bool core_fault = false) const;
+    // One clock edge. busy/activate/core_fault: the core's o_busy, o_activate and o_fault this
+    // clock; x: the normalized D_1 of every axis this clock (normalize_d1 of the core's
+    // registers).
+    void clock(bool busy, bool activate, const std::vector<std::int64_t>& x, bool core_fault = false);
     // Registers, for debugging and comparison.
     std::uint64_t feed() const;          // V
     std::int64_t budget() const;         // B
