@@ -178,6 +178,30 @@ TEST(GovernedRun, UniformFeedAlongAnUnevenCubic) {
     EXPECT_NEAR(decel_time / (feed / accel), 1.0, 0.02);
 }
 
+TEST(GovernedRun, UniformFeedAlongATangentContinuousChainOfCubicsAndAQuintic) {
+    // Joins where the tangents agree exactly; inside the segments the parametric speed varies
+    // 30x to 60x, and it jumps at the joins.
+    const Path path = make_path({"x", "y"}, {bezier({{0, 0}, {200, 0}, {4000, 3000}, {10000, 3000}}),
+                                             bezier({{10000, 3000}, {16000, 3000}, {16000, 9000}, {16000, 12000}}),
+                                             bezier({{16000, 12000}, {16000, 12100}, {10000, 20000}, {4000, 20000}}),
+                                             bezier({{4000, 20000}, {3000, 20000}, {0, 19000}, {-2000, 15000}, {-2000, 10000}, {-2000, 9900}})});
+    const double feed = 5000, clock_hz = 48e6;
+    const Governed g = govern(path, request(feed, 50000, clock_hz), 2);
+    for (std::size_t j = 1; j < path.segments.size(); ++j) {
+        ASSERT_EQ(g.plan.plan.junctions[j].feed, feed) << "join " << j << " is tangent-continuous";
+    }
+    const WindowFigures f = window_figures(g, trajectory(g));
+    std::printf("chain of 3 cubics and a quintic: %d windows, max deviation %.4f %%, rms %.4f %%, time %.6f s "
+                "against %.6f s planned\n",
+                f.windows, 100 * f.max_deviation, 100 * f.rms_deviation, static_cast<double>(g.run.clocks) / clock_hz,
+                g.plan.plan.ideal_time);
+    EXPECT_GT(f.windows, 1000);
+    EXPECT_LE(f.max_deviation, 0.01);
+    EXPECT_LE(f.rms_deviation, 0.003);
+    EXPECT_NEAR(static_cast<double>(g.run.clocks) / clock_hz / g.plan.plan.ideal_time, 1.0, 0.005);
+    expect_exact_landing(path, g.run);
+}
+
 TEST(GovernedRun, FeedCappedAtOneIterationPerClock) {
     // 1 BLU per clock asked: the planner caps the segment at the slowest iteration per clock.
     const Path path = uneven_cubic();
