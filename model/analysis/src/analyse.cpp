@@ -24,6 +24,9 @@ Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& o
     }
     const bool have_timing = steps.timings.size() == segment_count;
     const RunResult* run = options.run;
+    // A clock run's step ticks are clocks; the iteration of a step is found in the trace.
+    const std::vector<std::uint64_t>* clocks = steps.clock_ticks() ? options.iteration_clocks : nullptr;
+    const bool axis_errors = run && (!steps.clock_ticks() || clocks);
 
     Report report;
     report.mode = steps.mode ? mode_name(*steps.mode) : "unknown";
@@ -39,7 +42,12 @@ Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& o
     report.axis_names = path.axes;
     report.steps.assign(axes, 0);
     report.contour_trace.reserve(steps.steps.size());
-    if (run) report.max_axis_error = 0.0;
+    if (axis_errors) report.max_axis_error = 0.0;
+    if (steps.clock_hz) {
+        report.clock_hz = *steps.clock_hz;
+        report.time_s = steps.steps.empty() ? 0.0 : static_cast<double>(steps.steps.back().tick) / *steps.clock_hz;
+    }
+    std::uint64_t first_iteration = 0;  // of the segment, over the whole run
 
     DPoint position(path.start().begin(), path.start().end());
     std::size_t next = 0;
@@ -57,7 +65,7 @@ Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& o
             seg.source = (*options.notes)[i].source;
             seg.machine = (*options.notes)[i].machine;
         }
-        if (run) seg.axis_error = 0.0;
+        if (axis_errors) seg.axis_error = 0.0;
         const CurveDistance curve(segment);
         double u_hint = 0;
         while (next < steps.steps.size() && steps.steps[next].segment == static_cast<int>(i)) {
@@ -67,9 +75,15 @@ Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& o
                 report.steps[a] += record.step[a] != 0 ? 1 : 0;
             }
             ++seg.steps;
-            if (run) {
+            if (axis_errors) {
                 const SegmentTiming& t = run->segments[i];
-                u_hint = static_cast<double>(record.tick - t.first_tick + 1) / static_cast<double>(t.iterations);
+                std::uint64_t iteration = record.tick - t.first_tick;  // within the segment, from 0
+                if (clocks) {
+                    const auto begin = clocks->begin() + static_cast<std::ptrdiff_t>(first_iteration);
+                    const auto end = begin + static_cast<std::ptrdiff_t>(t.iterations);
+                    iteration = static_cast<std::uint64_t>(std::lower_bound(begin, end, record.tick) - begin);
+                }
+                u_hint = static_cast<double>(iteration + 1) / static_cast<double>(t.iterations);
                 const DPoint exact = bezier_point(segment, u_hint);
                 for (int a = 0; a < axes; ++a) seg.axis_error = std::max(*seg.axis_error, std::fabs(position[a] - exact[a]));
             }
@@ -83,14 +97,19 @@ Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& o
         }
         report.closure_error = std::max(report.closure_error, seg.closure);
         report.max_contour_error = std::max(report.max_contour_error, seg.contour_error);
-        if (run) report.max_axis_error = std::max(*report.max_axis_error, *seg.axis_error);
+        if (axis_errors) report.max_axis_error = std::max(*report.max_axis_error, *seg.axis_error);
+        if (run) first_iteration += run->segments[i].iterations;
         report.per_segment.push_back(seg);
     }
     if (options.progress) options.progress(steps.steps.size(), steps.steps.size());
     if (run) {
         report.iterations = run->total_iterations;
+    } else if (have_timing && steps.clock_ticks()) {
+        for (const SegmentTiming& t : steps.timings) report.iterations += t.iterations;
     } else if (have_timing) {
         report.iterations = steps.timings.back().first_tick + steps.timings.back().iterations;
+    } else if (steps.clock_ticks()) {
+        report.iterations = steps.steps.size();  // no timings: at least one iteration per step line
     } else {
         report.iterations = steps.steps.empty() ? 0 : steps.steps.back().tick + 1;
     }

@@ -41,7 +41,7 @@ struct Projector {
 // (SVG 2, honoured by browsers and Inkscape), so zooming in shows single steps with thin lines.
 std::string px(double pixels) { return fmt(pixels); }
 
-constexpr double kWidth = 1000, kPathHeight = 700, kErrorHeight = 220;
+constexpr double kWidth = 1000, kPathHeight = 700, kErrorHeight = 220, kFeedHeight = 240;
 
 struct Box {
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
@@ -70,8 +70,9 @@ std::string plot_header(const Path& path, const Report& report, const std::strin
     const double width = kWidth, path_height = kPathHeight, error_height = kErrorHeight;
     std::string svg;
     svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    const double feed_height = report.feed ? kFeedHeight : 0.0;
     svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(width) + "\" height=\"" +
-           fmt(path_height + error_height + 80) + "\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"13\">\n";
+           fmt(path_height + error_height + feed_height + 80) + "\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"13\">\n";
     svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
     svg += "<text x=\"10\" y=\"20\" font-size=\"15\" font-weight=\"bold\">" + xml_escape(title) + "</text>\n";
     svg += "<text x=\"10\" y=\"38\">closure error " + fmt(report.closure_error) + " BLU, max contour error " +
@@ -189,6 +190,54 @@ std::string contour_error_panel(const Path& path, const Report& report) {
     return svg;
 }
 
+// The third panel of a feed run: the speed along the path, measured over each window of arc
+// length (red dots), against the planned profile (blue line) and the planned window means
+// (blue circles), over arc length.
+std::string feed_panel(const FeedReport& feed) {
+    std::string svg;
+    const double top = 70 + kPathHeight + 20 + kErrorHeight;
+    const double plot_left = 70, plot_width = kWidth - 90, h = kFeedHeight - 50;
+    const double length = feed.profile_s.empty() ? 0.0 : feed.profile_s.back();
+    double vmax = 0;
+    for (double v : feed.profile_speed) vmax = std::max(vmax, v);
+    for (double v : feed.window_speed) vmax = std::max(vmax, v);
+    vmax = vmax > 0 ? vmax * 1.1 : 1.0;
+    auto xpix = [&](double s) { return plot_left + (length > 0 ? plot_width * s / length : 0.0); };
+    auto ypix = [&](double v) { return 20 + h - h * v / vmax; };
+    svg += "<g transform=\"translate(0," + fmt(top) + ")\">\n";
+    svg += "<text x=\"10\" y=\"0\">speed along the path (BLU/s) over arc length: measured per " + fmt(feed.window_length) +
+           " BLU window (red), planned profile (blue)";
+    if (feed.window_max_deviation) {
+        svg += "; cruise windows " + std::to_string(feed.windows) + ", max deviation " + fmt(100 * *feed.window_max_deviation) +
+               " %, rms " + fmt(100 * *feed.window_rms_deviation) + " %";
+    }
+    svg += "</text>\n";
+    svg += "<rect x=\"" + fmt(plot_left) + "\" y=\"20\" width=\"" + fmt(plot_width) + "\" height=\"" + fmt(h) +
+           "\" fill=\"none\" stroke=\"#444\"/>\n";
+    svg += "<text x=\"" + fmt(plot_left - 6) + "\" y=\"" + fmt(ypix(0) + 4) + "\" text-anchor=\"end\">0</text>\n";
+    svg += "<text x=\"" + fmt(plot_left - 6) + "\" y=\"" + fmt(ypix(vmax / 1.1) + 4) + "\" text-anchor=\"end\">" +
+           fmt(vmax / 1.1) + "</text>\n";
+    std::string line;
+    for (std::size_t k = 0; k < feed.profile_s.size(); ++k) {
+        line += fmt(xpix(feed.profile_s[k])) + "," + fmt(ypix(feed.profile_speed[k])) + " ";
+    }
+    svg += "<polyline points=\"" + line + "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"1.5\"/>\n";
+    // At most ~4000 marks: windows beyond that are shown every k-th.
+    const std::size_t n = feed.window_centre.size();
+    const std::size_t stride = std::max<std::size_t>(1, (n + 3999) / 4000);
+    for (std::size_t w = 0; w < n; w += stride) {
+        svg += "<circle cx=\"" + fmt(xpix(feed.window_centre[w])) + "\" cy=\"" + fmt(ypix(feed.window_planned[w])) +
+               "\" r=\"2.5\" fill=\"none\" stroke=\"#1f5fbf\"/>";
+        svg += "<circle cx=\"" + fmt(xpix(feed.window_centre[w])) + "\" cy=\"" + fmt(ypix(feed.window_speed[w])) +
+               "\" r=\"1.5\" fill=\"#d62728\"/>\n";
+    }
+    svg += "<text x=\"" + fmt(plot_left) + "\" y=\"" + fmt(h + 38) + "\">0 BLU</text>\n";
+    svg += "<text x=\"" + fmt(plot_left + plot_width) + "\" y=\"" + fmt(h + 38) + "\" text-anchor=\"end\">" + fmt(length) +
+           " BLU of arc length</text>\n";
+    svg += "</g>\n";
+    return svg;
+}
+
 }  // namespace
 
 std::string render_plot_svg(const Path& path, const StepFile& steps, const Report& report, const std::string& title) {
@@ -206,6 +255,7 @@ std::string render_plot_svg(const Path& path, const StepFile& steps, const Repor
     svg += "</g>\n</svg>\n";
     if (!thinned_note.empty()) svg += "<text x=\"10\" y=\"" + fmt(70 + kPathHeight) + "\" fill=\"#d62728\">" + thinned_note + "</text>\n";
     svg += contour_error_panel(path, report);
+    if (report.feed) svg += feed_panel(*report.feed);
     svg += "</svg>\n";
     return svg;
 }

@@ -25,6 +25,26 @@ std::string report_to_json(const Report& report) {
     j["max_contour_error"] = report.max_contour_error;
     j["max_axis_error"] = report.max_axis_error ? ordered_json(*report.max_axis_error) : ordered_json(nullptr);
     j["lattice_bound"] = {{"axis", 0.5}, {"euclidean", 0.5 * std::sqrt(static_cast<double>(report.axes))}};
+    if (report.clock_hz) j["clock_hz"] = *report.clock_hz;
+    if (report.time_s) j["time_s"] = *report.time_s;
+    if (report.feed) {
+        const FeedReport& f = *report.feed;
+        auto maybe = [](const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(nullptr); };
+        j["feed"] = f.feed;
+        j["accel"] = f.accel;
+        j["ideal_time_s"] = f.ideal_time_s;
+        j["feed_window_length"] = f.window_length;
+        j["feed_windows"] = f.windows;
+        j["feed_windows_total"] = f.windows_total;
+        j["feed_window_max_deviation"] = maybe(f.window_max_deviation);
+        j["feed_window_rms_deviation"] = maybe(f.window_rms_deviation);
+        j["max_path_accel"] = maybe(f.max_path_accel);
+        ordered_json caps = ordered_json::array();
+        for (const FeedCapReport& c : f.caps) {
+            caps.push_back({{"segment", c.segment}, {"requested", c.requested}, {"capped", c.capped}});
+        }
+        j["feed_caps"] = caps;
+    }
     ordered_json segments = ordered_json::array();
     for (std::size_t i = 0; i < report.per_segment.size(); ++i) {
         const SegmentReport& s = report.per_segment[i];

@@ -22,6 +22,13 @@ std::string shortest_text(double value) {
     return std::string(buffer, r.ptr);
 }
 
+// The clock in plain decimals (48000000, not 4.8e+07), still the shortest that reads back.
+std::string clock_text(double hz) {
+    char buffer[400];
+    const auto r = std::to_chars(buffer, buffer + sizeof buffer, hz, std::chars_format::fixed);
+    return std::string(buffer, r.ptr);
+}
+
 StepFile step_file_header(const Path& path, const RunResult& run) {
     StepFile file;
     file.axes = path.axis_count();
@@ -50,12 +57,14 @@ void write_step_file(const StepFile& file, const std::function<void(std::string_
     constexpr std::size_t kPiece = std::size_t{1} << 16;
     std::string out;
     out.reserve(kPiece + 256);
-    out += "# decas-steps/1 axes=" + std::to_string(file.axes) + " tick=iteration\n# start=";
+    out += "# decas-steps/1 axes=" + std::to_string(file.axes) + (file.clock_ticks() ? " tick=clock" : " tick=iteration") +
+           "\n# start=";
     for (int a = 0; a < file.axes; ++a) {
         if (a) out += ',';
         out += std::to_string(file.start[a]);
     }
     out += "\n";
+    if (file.clock_hz) out += "# clock_hz=" + clock_text(*file.clock_hz) + "\n";
     if (file.mode) out += std::string("# mode=") + mode_name(*file.mode) + "\n";
     if (file.chords) {
         out += "# interpolator=chords chord_tolerance=" + shortest_text(file.chords->tolerance) +
@@ -155,7 +164,7 @@ constexpr std::uint64_t kMaxTick = std::numeric_limits<std::uint64_t>::max();
 
 // "# segment=K degree=D m=M first_tick=T iterations=I": the timing of the next segment.
 SegmentTiming parse_timing(const LineReader& reader, const std::vector<std::string_view>& words,
-                           const std::vector<SegmentTiming>& earlier) {
+                           const std::vector<SegmentTiming>& earlier, bool clock_ticks) {
     static const char* const kKeys[] = {"segment", "degree", "m", "first_tick", "iterations"};
     std::string_view values[5];
     if (words.size() != 5) {
@@ -189,7 +198,14 @@ SegmentTiming parse_timing(const LineReader& reader, const std::vector<std::stri
                     std::to_string(std::uint64_t{1} << t.m));
     }
     const std::uint64_t expected_first = earlier.empty() ? 0 : earlier.back().first_tick + earlier.back().iterations;
-    if (t.first_tick != expected_first) {
+    if (clock_ticks) {
+        // At most one iteration per clock: a segment needs at least as many clocks as iterations.
+        if (t.first_tick < expected_first) {
+            reader.fail("segment timing: first_tick=" + std::to_string(t.first_tick) + " leaves segment " +
+                        std::to_string(earlier.size() - 1) + " fewer clocks than its iterations (at least " +
+                        std::to_string(expected_first) + " expected: one iteration per clock at most)");
+        }
+    } else if (t.first_tick != expected_first) {
         reader.fail("segment timing: first_tick=" + std::to_string(t.first_tick) + ", expected " +
                     std::to_string(expected_first) + " (ticks count every iteration from 0)");
     }
@@ -222,6 +238,22 @@ std::optional<ChordHeader> parse_interpolator(const LineReader& reader, const st
     return header;
 }
 
+// "# clock_hz=H", the third line of a tick=clock file: H a finite number > 0.
+double parse_clock_line(const LineReader& reader, std::string_view line) {
+    const auto words = split_words(line.substr(line.empty() ? 0 : 1), ' ');
+    std::string_view value;
+    if (line.empty() || line.front() != '#' || words.size() != 1 || !header_value(words[0], "clock_hz", value)) {
+        reader.fail("expected '# clock_hz=H' (the third line of a tick=clock file)");
+    }
+    const std::string text(value);
+    char* end = nullptr;
+    const double hz = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size() || !std::isfinite(hz) || hz <= 0) {
+        reader.fail("clock_hz=" + quoted_excerpt(value) + " is not a number > 0");
+    }
+    return hz;
+}
+
 }  // namespace
 
 StepFile parse_step_file(const std::string& text, const std::string& source) {
@@ -229,7 +261,9 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
     LineReader reader{source};
     std::size_t position = 0;
     bool have_tick = false;
+    bool clock_header = false;
     std::uint64_t last_tick = 0;
+    std::uint64_t segment_records = 0;  // step lines of the current segment (tick=clock check)
     while (position < text.size()) {
         std::size_t end = text.find('\n', position);
         if (end == std::string::npos) end = text.size();
@@ -242,9 +276,10 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
             std::string_view value;
             if (words.size() != 4 || words[0] != "#" || words[1] != "decas-steps/1" ||
                 !header_value(words[2], "axes", value) || parse_number(value, file.axes) != Parsed::Ok ||
-                words[3] != "tick=iteration") {
-                reader.fail("expected the header '# decas-steps/1 axes=N tick=iteration'");
+                (words[3] != "tick=iteration" && words[3] != "tick=clock")) {
+                reader.fail("expected the header '# decas-steps/1 axes=N tick=iteration' (or tick=clock)");
             }
+            clock_header = words[3] == "tick=clock";
             if (file.axes < 1 || file.axes > kMaxAxes) reader.fail("axes must be 1.." + std::to_string(kMaxAxes));
             continue;
         }
@@ -260,10 +295,18 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
             }
             continue;
         }
+        if (reader.line == 3 && clock_header) {
+            file.clock_hz = parse_clock_line(reader, line);
+            continue;
+        }
         if (line.empty()) continue;
         if (line.front() == '#') {
             const auto words = split_words(line.substr(1), ' ');
             std::string_view value;
+            if (!words.empty() && header_value(words[0], "clock_hz", value)) {
+                reader.fail(file.clock_ticks() ? "a second '# clock_hz=' line"
+                                               : "'# clock_hz=' in a tick=iteration file (only tick=clock files have a clock)");
+            }
             if (words.size() == 1 && header_value(words[0], "mode", value)) {
                 if (value == mode_name(Mode::Exact)) {
                     file.mode = Mode::Exact;
@@ -276,7 +319,7 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
                 file.chords = parse_interpolator(reader, words, value);
             } else if (!words.empty() && header_value(words[0], "segment", value)) {
                 if (!file.steps.empty()) reader.fail("segment timing line after the first step line");
-                file.timings.push_back(parse_timing(reader, words, file.timings));
+                file.timings.push_back(parse_timing(reader, words, file.timings, file.clock_ticks()));
             }
             continue;  // other comment lines are allowed and ignored
         }
@@ -310,8 +353,22 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
                 reader.fail("segment " + std::to_string(record.segment) + " has no timing line (the file times " +
                             std::to_string(file.timings.size()) + " segments)");
             }
-            const SegmentTiming& t = file.timings[static_cast<std::size_t>(record.segment)];
-            if (record.tick < t.first_tick || record.tick - t.first_tick >= t.iterations) {
+            const std::size_t index = static_cast<std::size_t>(record.segment);
+            const SegmentTiming& t = file.timings[index];
+            if (file.clock_ticks()) {
+                const bool last = index + 1 == file.timings.size();
+                const std::uint64_t next_first = last ? kMaxTick : file.timings[index + 1].first_tick;
+                if (record.tick < t.first_tick || record.tick >= next_first) {
+                    reader.fail("tick " + std::to_string(record.tick) + " is outside segment " + std::to_string(record.segment) +
+                                "'s clocks " + std::to_string(t.first_tick) + ".." +
+                                (last ? std::string() : std::to_string(next_first - 1)));
+                }
+                segment_records = (!file.steps.empty() && file.steps.back().segment == record.segment) ? segment_records + 1 : 1;
+                if (segment_records > t.iterations) {
+                    reader.fail("segment " + std::to_string(record.segment) + " has more step lines than its " +
+                                std::to_string(t.iterations) + " iterations");
+                }
+            } else if (record.tick < t.first_tick || record.tick - t.first_tick >= t.iterations) {
                 reader.fail("tick " + std::to_string(record.tick) + " is outside segment " + std::to_string(record.segment) +
                             "'s ticks " + std::to_string(t.first_tick) + ".." + std::to_string(t.first_tick + t.iterations - 1));
             }
@@ -323,6 +380,10 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
     if (reader.line < 2) {
         reader.line = reader.line + 1;
         reader.fail("the file ends before its two header lines");
+    }
+    if (clock_header && !file.clock_hz) {
+        reader.line = reader.line + 1;
+        reader.fail("a tick=clock file ends before its '# clock_hz=H' line");
     }
     return file;
 }

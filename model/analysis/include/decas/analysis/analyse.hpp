@@ -4,6 +4,7 @@
 // segment indices). Nothing else, barring std::bad_alloc.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "decas/formats/notes.hpp"
@@ -16,6 +17,9 @@ namespace decas {
 
 struct AnalysisOptions {
     const RunResult* run = nullptr;                // gives u per step: enables axis errors
+    // tick=clock steps: the clock of every iteration of `run`, in order (run_governed's trace),
+    // which maps a step's clock back to its iteration. Without it a clock run has no axis error.
+    const std::vector<std::uint64_t>* iteration_clocks = nullptr;
     const std::vector<SegmentNote>* notes = nullptr;
     Progress progress;                             // step records measured / total
 };

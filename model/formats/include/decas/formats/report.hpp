@@ -23,6 +23,32 @@ struct SegmentReport {
     std::vector<std::string> machine;  // SegmentNote::machine
 };
 
+// A segment whose feed the host lowered so that one iteration per clock keeps up
+// (decas::governor::FeedCap, as the report lists it).
+struct FeedCapReport {
+    int segment = 0;
+    double requested = 0;  // BLU/s
+    double capped = 0;     // BLU/s
+};
+
+// The feed of a governed run (decas run --feed/--accel), measured as docs/feed.md "Measuring the
+// feed" defines it.
+struct FeedReport {
+    double feed = 0;                 // the commanded F, BLU/s
+    double accel = 0;                // A, BLU/s^2
+    double ideal_time_s = 0;         // the planned profile's time
+    std::optional<double> window_max_deviation;  // null when no window qualifies
+    std::optional<double> window_rms_deviation;
+    std::optional<double> max_path_accel;        // null with fewer than two windows
+    std::uint64_t windows = 0;       // windows in the deviation figures
+    std::uint64_t windows_total = 0; // full windows along the path
+    double window_length = 0;        // BLU
+    std::vector<FeedCapReport> caps;
+    // For the plot: per full window, its centre (BLU of arc length), measured and planned speed.
+    std::vector<double> window_centre, window_speed, window_planned;
+    std::vector<double> profile_s, profile_speed;  // the planned profile, sampled
+};
+
 struct Report {
     std::string command;       // "run" or "check": which command wrote the report
     std::string mode;          // "exact", "paper", "unknown" (check of a foreign file), or
@@ -41,6 +67,11 @@ struct Report {
     double max_contour_error = 0;
     std::optional<double> max_axis_error;
     std::vector<SegmentReport> per_segment;
+    // tick=clock step files (run with a feed, or check of such a file): the clock and the
+    // time, the last tick / clock_hz.
+    std::optional<double> clock_hz;
+    std::optional<double> time_s;
+    std::optional<FeedReport> feed;   // `run` with a feed only: what needs the plan
     // Per visited lattice point (one per step record): the contour error, for the plot.
     std::vector<float> contour_trace;
 };

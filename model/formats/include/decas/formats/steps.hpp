@@ -1,7 +1,8 @@
 // steps.hpp -- the decas-steps/1 text format.
 //
-//   # decas-steps/1 axes=N tick=iteration
+//   # decas-steps/1 axes=N tick=iteration      (or tick=clock: a governed feed run)
 //   # start=X,Y,...
+//   # clock_hz=H                       (tick=clock only, and then required: the third line)
 //   # mode=exact                       (optional comment lines, written by `decas run`)
 //   # interpolator=chords chord_tolerance=T chords=N   (instead of mode and timings, for the
 //                                        chord baseline, decas/baseline/chords.hpp)
@@ -38,7 +39,11 @@ struct StepFile {
     std::optional<Mode> mode;              // from '# mode=' when present
     std::vector<SegmentTiming> timings;    // from '# segment=' lines when present (all or none)
     std::optional<ChordHeader> chords;     // from '# interpolator=chords ...' when present
+    // Set: tick=clock, every tick is the clock cycle (from 0) of the iteration that made the
+    // step, at this clock frequency (Hz). Empty: tick=iteration, the global iteration index.
+    std::optional<double> clock_hz;
     std::vector<StepRecord> steps;
+    bool clock_ticks() const { return clock_hz.has_value(); }
 };
 
 // The step file of a model or RTL run: header with start, mode and segment timings, then steps.
@@ -57,7 +62,11 @@ std::string format_step_file(const StepFile& file);
 // line, a number out of range, ticks that do not increase or overflow 64 bits, segment timings
 // that are out of order, a malformed interpolator line (an interpolator other than decas or
 // chords, a tolerance that is not a number > 0), not contiguous from tick 0, or have an m outside kMinM..kModelMaxM
-// or iterations other than 2^m, a step outside its segment's ticks.
+// or iterations other than 2^m, a step outside its segment's ticks. For tick=clock: a missing or
+// malformed '# clock_hz=H' third line (H a number > 0), segment timings whose first ticks leave
+// fewer clocks than iterations to a segment (at most one iteration per clock), a step outside
+// [first_tick of its segment, first_tick of the next), more step lines in a segment than it
+// has iterations. A '# clock_hz=' line in a tick=iteration file is an error too.
 StepFile parse_step_file(const std::string& text, const std::string& source);
 
 }  // namespace decas
