@@ -1,7 +1,7 @@
 # The decas command: the top layer. It links the libraries and, when Verilator is there, the
 # simulation layer; never test code (tests/cli checks the symbols of the binary).
 add_executable(decas main.cpp toolpath_input.cpp)
-target_link_libraries(decas PRIVATE decas_kernel decas_formats decas_analysis decas_baseline decas_import CLI11::CLI11)
+target_link_libraries(decas PRIVATE decas_kernel decas_formats decas_analysis decas_governor decas_baseline decas_import CLI11::CLI11)
 target_compile_options(decas PRIVATE -Wall -Wextra)
 if(TARGET decas_import_linuxcnc)
   target_link_libraries(decas PRIVATE decas_import_linuxcnc)

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "decas/analysis/analyse.hpp"
+#include "decas/analysis/feed_measure.hpp"
 #include "decas/analysis/plot.hpp"
 #include "decas/baseline/chords.hpp"
 #include "decas/formats/io.hpp"
@@ -24,6 +25,7 @@
 #include "decas/formats/user_text.hpp"
 #include "decas/formats/report.hpp"
 #include "decas/formats/steps.hpp"
+#include "decas/governor/governor.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/run.hpp"
 #include "exit_status.hpp"
@@ -54,9 +56,22 @@ struct InterpolatorArgs {
     std::vector<std::string> cascade_options_given;  // --mode, --m, --backend if given
 };
 
+// --feed, --accel, --clock-hz, --rapid-feed: a governed run (docs/feed.md). Empty when not given.
+struct FeedArgs {
+    std::optional<double> feed, accel, clock_hz, rapid_feed;
+    bool any() const { return feed || accel || clock_hz || rapid_feed; }
+    // The first feed option given, for messages.
+    std::string first_given() const {
+        return feed ? "--feed" : accel ? "--accel" : clock_hz ? "--clock-hz" : "--rapid-feed";
+    }
+};
+
+constexpr double kDefaultClockHz = 48e6;
+
 struct RunArgs {
     std::string input;
     InterpolatorArgs interpolator;
+    FeedArgs feed;
     std::string mode = "exact";
     int m = 0;
     std::string backend = "model";
@@ -115,8 +130,10 @@ std::vector<int> plan_within_limit(const decas::Path& path, decas::RunOptions& o
 }
 
 int do_run_chords(const RunArgs& args);
+int do_run_feed(const RunArgs& args);
 
 int do_run(const RunArgs& args) {
+    if (args.feed.any()) return do_run_feed(args);
     if (args.interpolator.name == "chords" || args.interpolator.chord_tolerance) return do_run_chords(args);
     if (args.backend != "model" && args.backend != "verilator") {
         throw decas::InputError("--backend: unknown backend " + decas::quoted_excerpt(args.backend) + " (expected model or verilator)");
@@ -179,6 +196,163 @@ int do_run(const RunArgs& args) {
     if (!args.quiet) {
         std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
         print_summary(out, report, steps_name);
+        std::fprintf(out, "report: %s\nplot: %s\n", report_name.c_str(), plot_name.c_str());
+    }
+    return kExitOk;
+}
+
+// A feed option's value: a finite number > 0. Throws InputError naming the option.
+double checked_feed_value(const char* option, double value, const char* unit) {
+    if (!std::isfinite(value) || value <= 0) {
+        throw decas::InputError(std::string(option) + " " + decas::format_number(value, 6) + ": must be a number > 0 (" +
+                                unit + ")");
+    }
+    return value;
+}
+
+// What the governor is asked for: the options, or F from the path's own feeds (G-code F words)
+// when --feed is not given. Throws InputError.
+decas::governor::FeedRequest feed_request(const FeedArgs& feed, const decas::Path& path, const std::string& input) {
+    decas::governor::FeedRequest request;
+    request.clock_hz = feed.clock_hz.value_or(kDefaultClockHz);
+    request.accel = *feed.accel;
+    if (feed.feed) {
+        request.feed = *feed.feed;
+    } else {
+        // The largest programmed feed: every segment with its own feed keeps it (the planner
+        // lowers F to a segment's feed), segments without one run at it.
+        std::optional<std::size_t> fastest;
+        for (std::size_t i = 0; i < path.segments.size(); ++i) {
+            const auto& f = path.segments[i].feed;
+            if (f && (!fastest || *f > *path.segments[*fastest].feed)) fastest = i;
+        }
+        if (!fastest) {
+            throw decas::InputError(input + ": a feed run (" + feed.first_given() +
+                                    ") needs --feed F (BLU/s): the path has no feed of its own (no G-code F word, no "
+                                    "segment \"feed\")");
+        }
+        request.feed = *path.segments[*fastest].feed;
+        if (request.feed > request.clock_hz) {
+            throw decas::InputError(input + ": segment " + std::to_string(*fastest) + ": its feed " +
+                                    decas::format_number(request.feed, 6) + " BLU/s is more than one BLU per clock at " +
+                                    decas::format_number(request.clock_hz, 9) + " Hz (--clock-hz)");
+        }
+    }
+    request.rapid_feed = feed.rapid_feed;  // default: F, the largest feed
+    return request;
+}
+
+// Refuses, before any work, the feed options that cannot run. Throws InputError.
+void check_feed_args(const RunArgs& args) {
+    const FeedArgs& feed = args.feed;
+    if (args.interpolator.name == "chords" || args.interpolator.chord_tolerance) {
+        throw decas::InputError(feed.first_given() + " applies only to --interpolator decas (the chord baseline has no feed governor)");
+    }
+    if (args.mode != "exact") {
+        throw decas::InputError(feed.first_given() + " needs --mode exact: the governor measures every iteration by exact "
+                                "mode's first differences");
+    }
+    if (args.backend != "model" && args.backend != "verilator") {
+        throw decas::InputError("--backend: unknown backend " + decas::quoted_excerpt(args.backend) + " (expected model or verilator)");
+    }
+    if (args.backend == "verilator") {
+        throw decas::InputError("--backend verilator with " + feed.first_given() +
+                                ": not yet (the governed core is not in the verilator backend yet); use --backend model");
+    }
+    if (feed.feed) checked_feed_value("--feed", *feed.feed, "BLU/s");
+    if (feed.accel) checked_feed_value("--accel", *feed.accel, "BLU/s^2");
+    if (feed.clock_hz) checked_feed_value("--clock-hz", *feed.clock_hz, "Hz");
+    if (feed.rapid_feed) checked_feed_value("--rapid-feed", *feed.rapid_feed, "BLU/s");
+    if (!feed.accel) {
+        throw decas::InputError(feed.first_given() + (feed.feed ? " needs --accel A" : " needs --feed F and --accel A") +
+                                " (the path acceleration limit, BLU/s^2; G-code with F words needs only --accel)");
+    }
+    const double clock = feed.clock_hz.value_or(kDefaultClockHz);
+    for (const auto& [option, value] : {std::pair{"--feed", feed.feed}, std::pair{"--rapid-feed", feed.rapid_feed}}) {
+        if (value && *value > clock) {
+            throw decas::InputError(std::string(option) + " " + decas::format_number(*value, 6) +
+                                    ": more than one BLU per clock (at most " + decas::format_number(clock, 9) +
+                                    " BLU/s at --clock-hz " + decas::format_number(clock, 9) + ")");
+        }
+    }
+}
+
+// `run --feed F --accel A`: the governed model run (tick = clock), measured along the curve.
+int do_run_feed(const RunArgs& args) {
+    check_feed_args(args);
+    decas::OutputSet outputs({args.input});
+    const std::string steps_name = output_name(args.steps, args.input, ".steps.txt");
+    const std::string report_name = output_name(args.report, args.input, ".report.json");
+    const std::string plot_name = output_name(args.plot, args.input, ".plot.svg");
+    outputs.add("--steps", steps_name);
+    outputs.add("--report", report_name);
+    outputs.add("--plot", plot_name);
+
+    const decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
+    const decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
+    decas::RunOptions options;
+    options.mode = decas::Mode::Exact;
+    options.m = args.m;
+
+    decas::governor::GovernorPlan plan;
+    decas::governor::GovernedRun governed;
+    try {  // the planner and the governor name the option or the segment, this names the file
+        const std::vector<int> ms = plan_within_limit(loaded.path, options, args.max_steps);
+        std::uint64_t iterations = 0;
+        for (const decas::SegmentTiming& t : decas::segment_timings(loaded.path, ms)) iterations += t.iterations;
+        if (iterations > args.max_steps) {  // the measurement keeps one clock per iteration
+            throw decas::InputError("a feed run keeps the clock of every iteration (8 bytes each) to measure the feed: " +
+                                    std::to_string(iterations) + " iterations, more than --max-steps " +
+                                    std::to_string(args.max_steps));
+        }
+        decas::governor::GovernorConfig config;
+        config.axes = loaded.path.axis_count();
+        plan = decas::governor::plan_governor(loaded.path, ms, config, request);
+        decas::governor::GovernedRunOptions run_options;
+        run_options.trace_iterations = true;
+        governed = decas::governor::run_governed(loaded.path, ms, plan, run_options);
+    } catch (const decas::InputError& error) {
+        throw decas::InputError(args.input + ": " + error.what());
+    }
+
+    decas::StepFile step_file = decas::make_step_file(loaded.path, std::move(governed.run));
+    step_file.clock_hz = request.clock_hz;
+    decas::AnalysisOptions analysis_options;
+    analysis_options.run = &governed.run;
+    analysis_options.iteration_clocks = &governed.iteration_clocks;
+    analysis_options.progress = decas::app::terminal_progress("decas: measuring steps");
+    if (!loaded.notes.empty()) analysis_options.notes = &loaded.notes;
+    decas::Report report = decas::analyse(loaded.path, step_file, analysis_options);
+    report.command = "run";
+    report.backend = args.backend;
+    decas::FeedReport feed = decas::measure_feed(plan.plan, governed.run.segments, governed.iteration_clocks, request.clock_hz);
+    feed.feed = request.feed;
+    feed.accel = request.accel;
+    for (const decas::governor::FeedCap& cap : plan.caps) feed.caps.push_back({cap.segment, cap.requested, cap.capped});
+    report.feed = std::move(feed);
+
+    const std::string report_text = decas::report_to_json(report);
+    const std::string plot_text = decas::render_plot_svg(
+        loaded.path, step_file, report,
+        std::filesystem::path(args.input).filename().string() + " (exact mode, feed " + decas::format_number(request.feed, 6) +
+            " BLU/s, accel " + decas::format_number(request.accel, 6) + " BLU/s^2)");
+    const decas::OutputWriter steps_writer = [&step_file](decas::OutputStream& out) {
+        decas::write_step_file(step_file, [&out](std::string_view piece) { out.write(piece); });
+    };
+    outputs.commit({steps_writer, text_writer(report_text), text_writer(plot_text)});
+    if (!args.quiet) {
+        std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
+        print_summary(out, report, steps_name);
+        const decas::FeedReport& f = *report.feed;
+        std::fprintf(out, "feed %s BLU/s, accel %s BLU/s^2, clock %s Hz: time %.6f s (planned %.6f s)",
+                     decas::format_number(f.feed, 6).c_str(), decas::format_number(f.accel, 6).c_str(),
+                     decas::format_number(request.clock_hz, 9).c_str(), report.time_s.value_or(0.0), f.ideal_time_s);
+        if (f.window_max_deviation) {
+            std::fprintf(out, ", feed deviation max %.3f %%, rms %.3f %% over %llu windows", 100 * *f.window_max_deviation,
+                         100 * *f.window_rms_deviation, static_cast<unsigned long long>(f.windows));
+        }
+        std::fprintf(out, "\n");
+        if (!f.caps.empty()) std::fprintf(out, "feed capped on %zu segments (see the report's feed_caps)\n", f.caps.size());
         std::fprintf(out, "report: %s\nplot: %s\n", report_name.c_str(), plot_name.c_str());
     }
     return kExitOk;
@@ -262,6 +436,18 @@ void add_interpolator_options(CLI::App& run, InterpolatorArgs& args) {
         "chords only: largest distance of a chord from the curve, BLU (default 0.1)");
 }
 
+// The feed options of `run` (docs/feed.md): with any of them the run is governed.
+void add_feed_options(CLI::App& run, FeedArgs& args) {
+    run.add_option_function<double>("--feed", [&args](double v) { args.feed = v; },
+                                    "feed along the path, BLU/s: a governed run (tick = clock); needs --accel");
+    run.add_option_function<double>("--accel", [&args](double v) { args.accel = v; },
+                                    "path acceleration limit, BLU/s^2 (with --feed, or alone when the G-code has F words)");
+    run.add_option_function<double>("--clock-hz", [&args](double v) { args.clock_hz = v; },
+                                    "clock of the core, Hz (default 48000000)");
+    run.add_option_function<double>("--rapid-feed", [&args](double v) { args.rapid_feed = v; },
+                                    "feed of rapid (G0, pen-up) segments, BLU/s (default: the feed)");
+}
+
 void note_cascade_options(const CLI::App& run, InterpolatorArgs& args) {
     for (const char* name : {"--mode", "--m", "--backend"}) {
         if (run.count(name) > 0) args.cascade_options_given.push_back(name);
@@ -326,6 +512,7 @@ int main(int argc, char** argv) {
     run->add_flag("--quiet", run_args.quiet, "print nothing on success");
     decas::app::add_import_options(*run, run_args.import);
     add_interpolator_options(*run, run_args.interpolator);
+    add_feed_options(*run, run_args.feed);
 
     CheckArgs check_args;
     CLI::App* check = app.add_subcommand("check", "measure a step file made anywhere against its toolpath");

@@ -1,0 +1,204 @@
+// `decas run --feed/--accel` through the command: the options' errors (exit 2, a message, no
+// output), the tick=clock step file `decas check` accepts, the report's feed keys and the aims
+// of issue 7 on bundled examples, the G-code F words as the feed.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    int status = -1;
+    std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& arguments) {
+    const std::string command = std::string(DECAS_BINARY) + " " + arguments + " 2>&1";
+    Result result;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return result;
+    char buffer[4096];
+    std::size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+    const int raw = pclose(pipe);
+    result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    return result;
+}
+
+std::string slurp(const fs::path& file) {
+    std::ifstream in(file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+const std::string kExamples = DECAS_EXAMPLES_DIR;
+const std::string kFlower = kExamples + "/paths/flower.json";
+const std::string kShapes = kExamples + "/gcode/shapes.ngc";
+// A clock of 1 MHz keeps the governed runs of the tests short (a few million clocks); the feeds
+// stay far below one BLU per clock.
+const std::string kClock = " --clock-hz 1000000";
+
+class CliFeed : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("decas-cli-feed-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    fs::path write(const std::string& name, const std::string& text) {
+        std::ofstream(dir_ / name) << text;
+        return dir_ / name;
+    }
+    std::string outputs(const std::string& stem) const {
+        return " --steps " + (dir_ / (stem + ".steps")).string() + " --report " + (dir_ / (stem + ".json")).string() +
+               " --plot " + (dir_ / (stem + ".svg")).string();
+    }
+    std::vector<std::string> entries() const {
+        std::vector<std::string> names;
+        for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
+        return names;
+    }
+    nlohmann::json report(const std::string& stem) const { return nlohmann::json::parse(slurp(dir_ / (stem + ".json"))); }
+    fs::path dir_;
+};
+
+TEST_F(CliFeed, BadFeedOptionsAreStatusTwoWithAMessageAndWriteNothing) {
+    const fs::path fast = write("fast.json", R"({"format":"decas-path/1","axes":["X"],"segments":[{"bezier":[[0],[1000]],"feed":2000000}]})");
+    struct Case { std::string arguments, message; };
+    const std::vector<Case> cases = {
+        {kFlower + " --feed 5000", "--feed needs --accel A"},
+        {kFlower + " --accel 50000", "flower.json: a feed run (--accel) needs --feed F (BLU/s): the path has no feed of its own"},
+        {kFlower + " --clock-hz 1000000", "--clock-hz needs --feed F and --accel A"},
+        {kFlower + " --rapid-feed 100 --accel 5", "needs --feed F (BLU/s): the path has no feed of its own"},
+        {kFlower + " --feed 0 --accel 50000", "--feed 0: must be a number > 0 (BLU/s)"},
+        {kFlower + " --feed -5 --accel 50000", "--feed -5: must be a number > 0"},
+        {kFlower + " --feed nan --accel 50000", "--feed nan: must be a number > 0"},
+        {kFlower + " --feed inf --accel 50000", "--feed inf: must be a number > 0"},
+        {kFlower + " --feed 5000 --accel 0", "--accel 0: must be a number > 0 (BLU/s^2)"},
+        {kFlower + " --feed 5000 --accel -1", "--accel -1: must be a number > 0"},
+        {kFlower + " --feed 5000 --accel 50000 --clock-hz 0", "--clock-hz 0: must be a number > 0 (Hz)"},
+        {kFlower + " --feed 5000 --accel 50000 --rapid-feed -3", "--rapid-feed -3: must be a number > 0"},
+        {kFlower + " --feed 5000 --accel 50000 --clock-hz 4000", "--feed 5000: more than one BLU per clock"},
+        {kFlower + " --feed 50000000 --accel 50000", "--feed 5e+07: more than one BLU per clock"},
+        {kFlower + " --feed 500 --accel 50000 --clock-hz 4000 --rapid-feed 5000", "--rapid-feed 5000: more than one BLU per clock"},
+        {fast.string() + " --accel 50000" + kClock, "segment 0: its feed 2e+06 BLU/s is more than one BLU per clock at 1000000 Hz"},
+        {kFlower + " --feed 5000 --accel 50000 --interpolator chords", "--feed applies only to --interpolator decas"},
+        {kFlower + " --accel 50000 --chord-tolerance 0.5", "--accel applies only to --interpolator decas"},
+        {kFlower + " --feed 5000 --accel 50000 --mode paper", "--feed needs --mode exact"},
+        {kFlower + " --feed 5000 --accel 50000 --backend verilator", "--backend verilator with --feed: not yet"},
+        {kFlower + " --feed 5000 --accel 50000 --backend fpga", "--backend: unknown backend 'fpga'"},
+        // flower.json: at most 63702 step records, 70658 iterations, whose clocks the measurement keeps.
+        {kFlower + " --feed 5000 --accel 50000 --max-steps 65000" + kClock,
+         "a feed run keeps the clock of every iteration (8 bytes each) to measure the feed: 70658 iterations, more than --max-steps 65000"},
+    };
+    for (const Case& c : cases) {
+        const Result r = run("run " + c.arguments + outputs("bad"));
+        EXPECT_EQ(r.status, 2) << c.arguments << ": " << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << ": " << r.output;
+        EXPECT_EQ(entries(), std::vector<std::string>{"fast.json"}) << c.arguments;
+    }
+    // A value that is not a number is the option parser's usage error, status 2 too.
+    const Result r = run("run " + kFlower + " --feed fast --accel 5" + outputs("bad"));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("--feed"), std::string::npos) << r.output;
+    EXPECT_EQ(entries(), std::vector<std::string>{"fast.json"});
+}
+
+TEST_F(CliFeed, AFeedRunWritesAClockStepFileThatCheckAccepts) {
+    const Result r = run("run " + kFlower + " --feed 5000 --accel 50000" + kClock + outputs("flower"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::string steps = slurp(dir_ / "flower.steps");
+    EXPECT_EQ(steps.rfind("# decas-steps/1 axes=2 tick=clock\n# start=0,0\n# clock_hz=1000000\n# mode=exact\n", 0), 0U)
+        << steps.substr(0, 200);
+    const auto run_report = report("flower");
+    EXPECT_EQ(run_report["closure_error"], 0.0);
+    EXPECT_LE(run_report["max_contour_error"].get<double>(), 0.7072);
+    EXPECT_LE(run_report["max_axis_error"].get<double>(), 0.5);
+
+    const Result c = run("check " + kFlower + " " + (dir_ / "flower.steps").string() + " --report " + (dir_ / "check.json").string());
+    ASSERT_EQ(c.status, 0) << c.output;
+    const auto checked = report("check");
+    EXPECT_EQ(checked["clock_hz"], 1e6);
+    EXPECT_EQ(checked["time_s"], run_report["time_s"]);
+    EXPECT_EQ(checked["iterations"], run_report["iterations"]);
+    EXPECT_EQ(checked["steps"], run_report["steps"]);
+    EXPECT_EQ(checked["max_contour_error"], run_report["max_contour_error"]);
+    EXPECT_EQ(checked["closure_error"], 0.0);
+
+    // A step moved past its segment's clocks is caught by check.
+    const std::string timing = "# segment=1 ";
+    const std::size_t at = steps.find(timing);
+    ASSERT_NE(at, std::string::npos);
+    const std::size_t first_tick = steps.find("first_tick=", at) + 11;
+    const std::string broken = steps.substr(0, first_tick) + "1" + steps.substr(steps.find(' ', first_tick));
+    write("broken.steps", broken);
+    const Result b = run("check " + kFlower + " " + (dir_ / "broken.steps").string());
+    EXPECT_EQ(b.status, 2) << b.output;
+    EXPECT_NE(b.output.find("broken.steps: line 6: segment timing: first_tick=1 leaves segment 0 fewer clocks"), std::string::npos)
+        << b.output;
+
+    // Without a feed option nothing changes: tick=iteration, no clock keys.
+    const Result plain = run("run " + kFlower + outputs("plain"));
+    ASSERT_EQ(plain.status, 0) << plain.output;
+    EXPECT_EQ(slurp(dir_ / "plain.steps").rfind("# decas-steps/1 axes=2 tick=iteration\n# start=0,0\n# mode=exact\n", 0), 0U);
+    EXPECT_FALSE(report("plain").contains("clock_hz"));
+    EXPECT_FALSE(report("plain").contains("feed_window_max_deviation"));
+}
+
+// The aims of issue 7 on bundled examples: the feed within 1 % (rms 0.3 %) of the commanded feed
+// over the cruise windows, the run within 0.5 % of the planned time.
+void expect_aims_met(const nlohmann::json& report, const std::string& what) {
+    for (const char* key : {"clock_hz", "time_s", "ideal_time_s", "feed_window_max_deviation", "feed_window_rms_deviation",
+                            "max_path_accel", "feed_windows", "feed_caps"}) {
+        EXPECT_TRUE(report.contains(key)) << what << ": " << key;
+    }
+    ASSERT_TRUE(report["feed_window_max_deviation"].is_number()) << what;
+    EXPECT_GT(report["feed_windows"].get<int>(), 20) << what;
+    EXPECT_LE(report["feed_window_max_deviation"].get<double>(), 0.01) << what;
+    EXPECT_LE(report["feed_window_rms_deviation"].get<double>(), 0.003) << what;
+    const double time = report["time_s"].get<double>(), ideal = report["ideal_time_s"].get<double>();
+    EXPECT_NEAR(time, ideal, 0.005 * ideal) << what;
+    EXPECT_LE(report["max_path_accel"].get<double>(), 1.02 * report["accel"].get<double>()) << what;
+    EXPECT_EQ(report["closure_error"], 0.0) << what;
+}
+
+TEST_F(CliFeed, TheFeedAimsAreMetOnBundledExamples) {
+    Result r = run("run " + kFlower + " --feed 5000 --accel 50000" + kClock + outputs("flower"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    expect_aims_met(report("flower"), "flower.json");
+    EXPECT_NE(slurp(dir_ / "flower.svg").find("speed along the path"), std::string::npos);
+    r = run("run " + kExamples + "/paths/helix3d.json --feed 3000 --accel 20000" + kClock + outputs("helix"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    expect_aims_met(report("helix"), "helix3d.json");
+}
+
+TEST_F(CliFeed, GcodeFeedWordsAreTheFeedWithOnlyAnAcceleration) {
+    // shapes.ngc programs F1200 (mm/min) = 20 mm/s = 2000 BLU/s at 100 BLU/mm.
+    const Result r = run("run " + kShapes + " --gcode builtin --accel 50000" + kClock + outputs("shapes"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto shapes = report("shapes");
+    EXPECT_NEAR(shapes["feed"].get<double>(), 2000, 1e-6);
+    expect_aims_met(shapes, "shapes.ngc");
+    // --feed below the F words lowers every segment; the planned time grows accordingly.
+    const Result slow = run("run " + kShapes + " --gcode builtin --accel 50000 --feed 1000" + kClock + outputs("slow"));
+    ASSERT_EQ(slow.status, 0) << slow.output;
+    EXPECT_EQ(report("slow")["feed"], 1000.0);
+    EXPECT_GT(report("slow")["ideal_time_s"].get<double>(), 1.5 * shapes["ideal_time_s"].get<double>());
+}
+
+}  // namespace
