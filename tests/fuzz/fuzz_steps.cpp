@@ -19,7 +19,7 @@ const decas::Path& fixed_path(int axes) {
 }
 
 bool same_file(const decas::StepFile& a, const decas::StepFile& b) {
-    if (a.axes != b.axes || a.start != b.start || a.mode != b.mode || a.steps != b.steps) return false;
+    if (a.axes != b.axes || a.start != b.start || a.mode != b.mode || a.clock_hz != b.clock_hz || a.steps != b.steps) return false;
     if (a.timings.size() != b.timings.size()) return false;
     for (std::size_t i = 0; i < a.timings.size(); ++i) {
         const auto& x = a.timings[i];

@@ -252,6 +252,9 @@ TEST(AnalysisClock, ClockStepsGiveTimeAndIterationsAndAxisErrorsThroughTheTrace)
     ASSERT_TRUE(report.clock_hz && report.time_s && report.max_axis_error);
     EXPECT_EQ(*report.time_s, static_cast<double>(run.steps.back().tick) / 1000);
     EXPECT_EQ(*report.max_axis_error, *iteration_report.max_axis_error);
+    std::vector<std::uint64_t> short_trace(clocks.begin(), clocks.end() - 1);
+    options.iteration_clocks = &short_trace;
+    EXPECT_THROW(analyse(path, file, options), std::invalid_argument);
     const Report checked = analyse(path, parse_step_file(format_step_file(file), "s.txt"), AnalysisOptions{});
     EXPECT_EQ(checked.iterations, run.total_iterations);
     EXPECT_EQ(checked.max_contour_error, report.max_contour_error);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "decas/analysis/curve_distance.hpp"
 #include "decas/geometry/bezier.hpp"
@@ -27,6 +28,10 @@ Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& o
     // A clock run's step ticks are clocks; the iteration of a step is found in the trace.
     const std::vector<std::uint64_t>* clocks = steps.clock_ticks() ? options.iteration_clocks : nullptr;
     const bool axis_errors = run && (!steps.clock_ticks() || clocks);
+    if (clocks && run && clocks->size() != run->total_iterations) {
+        throw std::invalid_argument("analyse: " + std::to_string(clocks->size()) + " iteration clocks for a run of " +
+                                    std::to_string(run->total_iterations) + " iterations");
+    }
 
     Report report;
     report.mode = steps.mode ? mode_name(*steps.mode) : "unknown";

@@ -1,7 +1,8 @@
 // analyse.hpp -- measuring a step stream against its path: closure, contour and axis errors.
 //
 // Errors: throws InputError when the step file does not belong to the path (axis count, start,
-// segment indices). Nothing else, barring std::bad_alloc.
+// segment indices), std::invalid_argument when `iteration_clocks` does not have one clock per
+// iteration of `run` (a caller's bug). Nothing else, barring std::bad_alloc.
 #pragma once
 
 #include <cstdint>
