@@ -201,4 +201,24 @@ TEST_F(CliFeed, GcodeFeedWordsAreTheFeedWithOnlyAnAcceleration) {
     EXPECT_GT(report("slow")["ideal_time_s"].get<double>(), 1.5 * shapes["ideal_time_s"].get<double>());
 }
 
+TEST_F(CliFeed, SegmentsTooSlowForOneIterationPerClockAreCappedAndReported) {
+    // At 8 kHz, 5000 BLU/s asks for 0.625 BLU per clock: more than the short iterations of some
+    // flower.json segments give at one iteration per clock.
+    const Result r = run("run " + kFlower + " --feed 5000 --accel 50000 --clock-hz 8000" + outputs("capped"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto capped = report("capped");
+    ASSERT_TRUE(capped["feed_caps"].is_array());
+    ASSERT_FALSE(capped["feed_caps"].empty());
+    EXPECT_NE(r.output.find("feed capped on " + std::to_string(capped["feed_caps"].size()) + " segments"), std::string::npos)
+        << r.output;
+    for (const auto& cap : capped["feed_caps"]) {
+        EXPECT_EQ(cap["requested"], 5000.0);
+        EXPECT_GT(cap["capped"].get<double>(), 0.0);
+        EXPECT_LT(cap["capped"].get<double>(), 5000.0);
+        EXPECT_LT(cap["segment"].get<int>(), 8);
+    }
+    // The capped segments cruise at their caps, and the windows measure against those.
+    expect_aims_met(capped, "flower.json at 8 kHz");
+}
+
 }  // namespace
