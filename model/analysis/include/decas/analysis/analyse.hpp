@@ -1,9 +1,11 @@
 // analyse.hpp -- measuring a step stream against its path: closure, contour and axis errors.
 //
 // Errors: throws InputError when the step file does not belong to the path (axis count, start,
-// segment indices). Nothing else, barring std::bad_alloc.
+// segment indices), std::invalid_argument when `iteration_clocks` does not have one clock per
+// iteration of `run` (a caller's bug). Nothing else, barring std::bad_alloc.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "decas/formats/notes.hpp"
@@ -16,6 +18,9 @@ namespace decas {
 
 struct AnalysisOptions {
     const RunResult* run = nullptr;                // gives u per step: enables axis errors
+    // tick=clock steps: the clock of every iteration of `run`, in order (run_governed's trace),
+    // which maps a step's clock back to its iteration. Without it a clock run has no axis error.
+    const std::vector<std::uint64_t>* iteration_clocks = nullptr;
     const std::vector<SegmentNote>* notes = nullptr;
     Progress progress;                             // step records measured / total
 };
