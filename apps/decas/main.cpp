@@ -255,10 +255,12 @@ void check_feed_args(const RunArgs& args) {
     if (args.backend != "model" && args.backend != "verilator") {
         throw decas::InputError("--backend: unknown backend " + decas::quoted_excerpt(args.backend) + " (expected model or verilator)");
     }
+#ifndef DECAS_HAVE_VERILATOR_BACKEND
     if (args.backend == "verilator") {
-        throw decas::InputError("--backend verilator with " + feed.first_given() +
-                                ": not yet (the governed core is not in the verilator backend yet); use --backend model");
+        throw decas::InputError("--backend verilator: this decas was built without Verilator "
+                                "(configure with verilator installed and DECAS_WITH_VERILATOR=ON)");
     }
+#endif
     if (feed.feed) checked_feed_value("--feed", *feed.feed, "BLU/s");
     if (feed.accel) checked_feed_value("--accel", *feed.accel, "BLU/s^2");
     if (feed.clock_hz) checked_feed_value("--clock-hz", *feed.clock_hz, "Hz");
@@ -310,7 +312,14 @@ int do_run_feed(const RunArgs& args) {
         plan = decas::governor::plan_governor(loaded.path, ms, config, request);
         decas::governor::GovernedRunOptions run_options;
         run_options.trace_iterations = true;
-        governed = decas::governor::run_governed(loaded.path, ms, plan, run_options);
+#ifdef DECAS_HAVE_VERILATOR_BACKEND
+        if (args.backend == "verilator") {
+            governed = decas::verilator_backend::run_governed(loaded.path, ms, plan, run_options);
+        } else
+#endif
+        {
+            governed = decas::governor::run_governed(loaded.path, ms, plan, run_options);
+        }
     } catch (const decas::InputError& error) {
         throw decas::InputError(args.input + ": " + error.what());
     }

@@ -179,7 +179,8 @@ std::string available_governed_cores() {
     return out.str();
 }
 
-governor::GovernedRun run_governed(const Path& path, const std::vector<int>& ms, const governor::GovernorPlan& plan) {
+governor::GovernedRun run_governed(const Path& path, const std::vector<int>& ms, const governor::GovernorPlan& plan,
+                                   const governor::GovernedRunOptions& options) {
     if (ms.size() != path.segments.size() || plan.profiles.size() != path.segments.size()) {
         throw std::invalid_argument("verilator_backend::run_governed: one m and one profile per segment");
     }
@@ -285,6 +286,7 @@ governor::GovernedRun run_governed(const Path& path, const std::vector<int>& ms,
             }
             result.run.steps.push_back(record);
         }
+        if (options.trace_iterations) result.iteration_clocks.push_back(tick);
         ++iterations;
         result.clocks = tick + 1;
         if (out.core.seg_last) {

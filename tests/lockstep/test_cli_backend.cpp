@@ -46,14 +46,16 @@ struct Outcome {
     std::string log;
 };
 
-Outcome run_decas(const fs::path& input, const std::string& backend, const std::string& mode, const std::string& tag) {
+// extra: more options (a feed run's --feed, --accel, --clock-hz).
+Outcome run_decas(const fs::path& input, const std::string& backend, const std::string& mode, const std::string& tag,
+                  const std::string& extra = "") {
     const fs::path steps = g_workdir / (tag + "." + backend + ".steps.txt");
     const fs::path log = g_workdir / (tag + "." + backend + ".log");
     fs::remove(steps);
     const std::string command = quote(g_decas) + " run " + quote(input.string()) + " --backend " + backend +
                                 " --mode " + mode + " --steps " + quote(steps.string()) + " --report " +
                                 quote((g_workdir / (tag + "." + backend + ".report.json")).string()) + " --plot " +
-                                quote((g_workdir / (tag + "." + backend + ".plot.svg")).string()) + " --quiet > " +
+                                quote((g_workdir / (tag + "." + backend + ".plot.svg")).string()) + " --quiet " + extra + " > " +
                                 quote(log.string()) + " 2>&1";
     const int raw = std::system(command.c_str());
     Outcome outcome;
@@ -65,14 +67,15 @@ Outcome run_decas(const fs::path& input, const std::string& backend, const std::
 
 // Compares both backends on `input`. Returns false when the verilator backend has no core for
 // it (exit 2, "no verilated core"), after checking that this is the reason.
-bool compare_backends(const fs::path& input, const std::string& mode, const std::string& tag, bool must_fit) {
-    const Outcome model = run_decas(input, "model", mode, tag);
+bool compare_backends(const fs::path& input, const std::string& mode, const std::string& tag, bool must_fit,
+                      const std::string& extra = "") {
+    const Outcome model = run_decas(input, "model", mode, tag, extra);
     if (model.status != 0) {
         EXPECT_FALSE(must_fit) << tag << ": the model rejects it: " << model.log;
         return false;
     }
-    const Outcome rtl = run_decas(input, "verilator", mode, tag);
-    if (rtl.status == 2 && rtl.log.find("no verilated core") != std::string::npos && !must_fit) {
+    const Outcome rtl = run_decas(input, "verilator", mode, tag, extra);
+    if (rtl.status == 2 && rtl.log.find("no verilated") != std::string::npos && !must_fit) {
         std::printf("  %s (%s): no verilated core: %s", tag.c_str(), mode.c_str(), rtl.log.c_str());
         return false;
     }
@@ -106,6 +109,31 @@ TEST(CliBackend, BundledExamples) {
     }
     std::printf("examples: %d runs compared byte for byte, %d skipped\n", compared, skipped);
     if (compared == 0) GTEST_SKIP() << "no bundled example runs on both backends yet";
+}
+
+// Feed runs (tick = clock, the governed cores): the bundled examples whose axes a governed core
+// has. A slow clock keeps the runs short: 0.25 BLU per clock at the feed (the host caps the
+// segments whose iterations are shorter).
+TEST(CliBackend, BundledExamplesWithAFeed) {
+    int compared = 0, skipped = 0;
+    std::error_code ec;
+    if (!fs::is_directory(g_examples, ec)) GTEST_SKIP() << "no examples directory";
+    for (const auto& entry : fs::recursive_directory_iterator(g_examples)) {
+        if (!entry.is_regular_file()) continue;
+        const std::string ext = entry.path().extension().string();
+        if (ext != ".json" && ext != ".ngc" && ext != ".svg") continue;
+        std::string safe = "feed_" + fs::relative(entry.path(), g_examples).string();
+        for (char& c : safe) {
+            if (c == '/' || c == '.') c = '_';
+        }
+        if (compare_backends(entry.path(), "exact", safe, false, "--feed 10000 --accel 4000000 --clock-hz 40000")) {
+            ++compared;
+        } else {
+            ++skipped;
+        }
+    }
+    std::printf("examples with a feed: %d runs compared byte for byte, %d skipped\n", compared, skipped);
+    EXPECT_GE(compared, 2) << "the svg drawing and a G-code program should run on the governed cores";
 }
 
 TEST(CliBackend, RandomPathsDegrees1To7) {

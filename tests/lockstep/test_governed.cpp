@@ -43,6 +43,7 @@ struct BenchOptions {
     double valid_probability = 1.0;  // a word is offered at a clock
     double reset_probability = 0.0;  // a reset of 1..3 clocks starts at a clock
     bool send_profiles = true;       // false: the core runs without profiles (a governor fault)
+    double hold_probability = 0.0;   // i_enable goes low for 1..64 clocks at a clock
 };
 
 struct BenchStats {
@@ -50,12 +51,13 @@ struct BenchStats {
     std::uint64_t running_clocks = 0;  // clocks with the governor running (norm compared)
     std::uint64_t underruns = 0;       // the core went idle with segments still to come
     std::uint64_t saturations = 0;     // clocks with the budget at its cap
+    std::uint64_t holds = 0;           // runs of i_enable low
     std::string summary() const {
         return "matched " + std::to_string(clocks) + " clocks, " + std::to_string(iterations) + " iterations, " +
                std::to_string(steps) + " steps (" + std::to_string(fires) + " fires, " + std::to_string(segments) +
                " segments, " + std::to_string(running_clocks) + " running clocks, " + std::to_string(underruns) +
-               " underruns, " + std::to_string(saturations) + " saturated clocks, " + std::to_string(resets) +
-               " resets)";
+               " underruns, " + std::to_string(saturations) + " saturated clocks, " + std::to_string(holds) +
+               " holds, " + std::to_string(resets) + " resets)";
     }
 };
 
@@ -169,6 +171,14 @@ private:
         gin.gv_valid = word && word->to_governor;
         gin.gv_data = gin.gv_valid ? word->data : 0;
         gin.gv_last = gin.gv_valid && word->last;
+        // i_enable low (a hold) and the core's registered o_fault both hold the governor.
+        if (enable_low_left_ > 0) {
+            --enable_low_left_;
+        } else if (std::bernoulli_distribution(options_.hold_probability)(rng_)) {
+            enable_low_left_ = std::uniform_int_distribution<int>(1, 64)(rng_);
+            ++stats_.holds;
+        }
+        gin.enable = enable_low_left_ == 0;
         dut_.set_inputs(gin);
         dut_.eval();
         const sim::GovernedOutputs before = dut_.outputs();
@@ -184,7 +194,8 @@ private:
                 x[static_cast<std::size_t>(a)] = governor::normalize_d1(c->exact_register(a, 1), dut_.params().degree * c->m());
             }
         }
-        const bool fire = !reset && governor_.fire(busy);
+        const bool hold = !gin.enable || model_.faulted();
+        const bool fire = !reset && governor_.fire(busy, hold);
         in.ce = fire;
         const bool gv_ready = !reset && !governor_.profile_pending();
 
@@ -229,7 +240,7 @@ private:
             governor_ = Governor(GovernorConfig{kAxes});
             sending_.clear();
         } else {
-            governor_.clock(busy, model_.events().activated, x);
+            governor_.clock(busy, model_.events().activated, x, hold);
             if (gv_accept && word->last) governor_.push_profile(*word->profile);
         }
         if (fire) ++stats_.fires;
@@ -269,6 +280,7 @@ private:
     BenchStats stats_;
     std::string failure_;
     int reset_left_ = 0;
+    int enable_low_left_ = 0;
 };
 
 // Random profiles: cruise and exit feeds from 2^-7 to 2 BLU per clock (above one iteration per
@@ -329,10 +341,11 @@ TEST_P(GovernedCoreTest, RandomSegmentsAndProfilesMatchEveryClock) {
     EXPECT_GT(bench.stats().running_clocks, 0U);
 }
 
-TEST_P(GovernedCoreTest, ResetsAndLoadGapsMatchEveryClock) {
+TEST_P(GovernedCoreTest, ResetsHoldsAndLoadGapsMatchEveryClock) {
     BenchOptions options;
     options.valid_probability = 0.3;
     options.reset_probability = 0.0005;
+    options.hold_probability = 0.002;
     auto dut = make();
     GovernedBench bench(*dut, options, 2);
     const bool ok = bench.run(random_jobs(params(), 7, 200, 5), 50'000'000);

@@ -28,7 +28,10 @@ RunResult run_path(const Path& path, const RunOptions& options);
 // governed core fits (the message lists them) or when the load stream cannot keep up (an
 // underrun: the core went idle before the last segment; lower the feed or raise --clock-hz),
 // std::runtime_error if the core misbehaves (a fault, a wrong tag, no progress).
-governor::GovernedRun run_governed(const Path& path, const std::vector<int>& ms, const governor::GovernorPlan& plan);
+// With options.trace_iterations the clock of every iteration is kept (iteration_clocks), as
+// the model keeps it; options.bulk_skip does not apply.
+governor::GovernedRun run_governed(const Path& path, const std::vector<int>& ms, const governor::GovernorPlan& plan,
+                                   const governor::GovernedRunOptions& options = {});
 
 // The governed cores: "(DEGREE, AXES, M_MAX) = (3, 3, 20), ...".
 std::string available_governed_cores();
