@@ -237,18 +237,8 @@ module decas_governor #(
     wire signed [BW-1:0] b_clamped = b_high ? CAP_W[BW-1:0] : b_low ? FLOOR_W[BW-1:0] : b_sum[BW-1:0];
 
     // T = Vx from iteration kd on, else Vc; V moves towards T by at most a, without overshoot.
-    // T is a register: its next value from the next k and profile (the same T as
-    // docs/governor.md 3 in every clock, proved below), so the 32-bit k >= kd compare is not
-    // in series with the ramp's adders.
-    wire [KW-1:0]  k_next  = (i_reset | i_activate | idle) ? {KW{1'b0}}
-                           : (running & fire & ~&r_k) ? r_k + 1'b1 : r_k;
-    wire [WB-1:0]  kd_next = (take & ~i_reset) ? new_kd : r_kd;
-    wire [VW-1:0]  vx_next = (take & ~i_reset) ? new_vx : r_vx;
-    wire [VW-1:0]  vc_next = (take & ~i_reset) ? new_vc : r_vc;
-    wire [WB-1:0]  k_next_w = {{(WB-KW){1'b0}}, k_next};
-    reg  [VW-1:0]  r_target;
-    always @(posedge i_clk) r_target <= i_reset ? {VW{1'b0}} : (k_next_w >= kd_next) ? vx_next : vc_next;
-    wire [VW-1:0]  target = r_target;
+    wire [WB-1:0]  k_w = {{(WB-KW){1'b0}}, r_k};
+    wire [VW-1:0]  target = (k_w >= r_kd) ? r_vx : r_vc;
     // V <- V + clamp(T - V, -a, a): min(V + a, T) below T, max(V - a, T) above, without wrap
     wire signed [VW+1:0] v_dist = $signed({2'b00, target}) - $signed({2'b00, r_v});   // T - V
     wire signed [VW+1:0] v_acc  = $signed({2'b00, r_acc});
@@ -385,10 +375,7 @@ module decas_governor #(
         assert(r_q1 == f_mul(f_mul1, c[NW-2:0]));
     end
 
-    wire [WB-1:0] f_k_w = {{(WB-KW){1'b0}}, r_k};
     always @(*) if (f_past_valid) begin
-        // the registered target is T = Vx if k >= kd else Vc of this clock
-        assert(target == ((f_k_w >= r_kd) ? r_vx : r_vc));
         // n is the number of iterations in flight
         assert(r_n == f_ones);
         assert(r_warm <= P_32[NB-1:0]);
