@@ -325,6 +325,8 @@ void GovernorControl::skip_quiet_clocks(std::uint64_t count, std::int64_t c) {
         feed_ -= count * active_.accel;
     }
     fired_ = count >= 64 ? 0 : (fired_ << count) & history_mask_;
+    // n = F[1] + .. + F[P]: a skip past a charge would break it.
+    if (__builtin_popcountll(fired_) != in_flight_) throw std::logic_error("governor: skipped past a charge");
 }
 
 // ------------------------------------------------------------------ Governor
