@@ -100,7 +100,9 @@ TEST_F(CliFeed, BadFeedOptionsAreStatusTwoWithAMessageAndWriteNothing) {
         {kFlower + " --feed 5000 --accel 50000 --interpolator chords", "--feed applies only to --interpolator decas"},
         {kFlower + " --accel 50000 --chord-tolerance 0.5", "--accel applies only to --interpolator decas"},
         {kFlower + " --feed 5000 --accel 50000 --mode paper", "--feed needs --mode exact"},
-        {kFlower + " --feed 5000 --accel 50000 --backend verilator", "--backend verilator with --feed: not yet"},
+        // flower.json is of degree 7 on 2 axes: no governed core holds it (the (5, 2) one is the
+        // 2-axis core), or this decas has no verilator backend at all; refused either way.
+        {kFlower + " --feed 5000 --accel 50000 --backend verilator", "--backend verilator"},
         {kFlower + " --feed 5000 --accel 50000 --backend fpga", "--backend: unknown backend 'fpga'"},
         // flower.json: at most 63702 step records, 70658 iterations, whose clocks the measurement keeps.
         {kFlower + " --feed 5000 --accel 50000 --max-steps 65000" + kClock,
