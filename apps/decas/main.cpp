@@ -132,18 +132,23 @@ std::vector<int> plan_within_limit(const decas::Path& path, decas::RunOptions& o
 int do_run_chords(const RunArgs& args);
 int do_run_feed(const RunArgs& args);
 
-int do_run(const RunArgs& args) {
-    if (args.feed.any()) return do_run_feed(args);
-    if (args.interpolator.name == "chords" || args.interpolator.chord_tolerance) return do_run_chords(args);
-    if (args.backend != "model" && args.backend != "verilator") {
-        throw decas::InputError("--backend: unknown backend " + decas::quoted_excerpt(args.backend) + " (expected model or verilator)");
+// --backend: model, or verilator when this decas has the verilator backend. Throws InputError.
+void check_backend(const std::string& backend) {
+    if (backend != "model" && backend != "verilator") {
+        throw decas::InputError("--backend: unknown backend " + decas::quoted_excerpt(backend) + " (expected model or verilator)");
     }
 #ifndef DECAS_HAVE_VERILATOR_BACKEND
-    if (args.backend == "verilator") {
+    if (backend == "verilator") {
         throw decas::InputError("--backend verilator: this decas was built without Verilator "
                                 "(configure with verilator installed and DECAS_WITH_VERILATOR=ON)");
     }
 #endif
+}
+
+int do_run(const RunArgs& args) {
+    if (args.feed.any()) return do_run_feed(args);
+    if (args.interpolator.name == "chords" || args.interpolator.chord_tolerance) return do_run_chords(args);
+    check_backend(args.backend);
     // The outputs first: a bad name fails before any work, a missing folder too.
     decas::OutputSet outputs({args.input});
     const std::string steps_name = output_name(args.steps, args.input, ".steps.txt");
@@ -252,15 +257,7 @@ void check_feed_args(const RunArgs& args) {
         throw decas::InputError(feed.first_given() + " needs --mode exact: the governor measures every iteration by exact "
                                 "mode's first differences");
     }
-    if (args.backend != "model" && args.backend != "verilator") {
-        throw decas::InputError("--backend: unknown backend " + decas::quoted_excerpt(args.backend) + " (expected model or verilator)");
-    }
-#ifndef DECAS_HAVE_VERILATOR_BACKEND
-    if (args.backend == "verilator") {
-        throw decas::InputError("--backend verilator: this decas was built without Verilator "
-                                "(configure with verilator installed and DECAS_WITH_VERILATOR=ON)");
-    }
-#endif
+    check_backend(args.backend);
     if (feed.feed) checked_feed_value("--feed", *feed.feed, "BLU/s");
     if (feed.accel) checked_feed_value("--accel", *feed.accel, "BLU/s^2");
     if (feed.clock_hz) checked_feed_value("--clock-hz", *feed.clock_hz, "Hz");

@@ -1,6 +1,6 @@
 # The decas command end to end (GoogleTest driving the binary), and the layering checks.
 add_executable(decas_cli_tests test_cli.cpp)
-target_link_libraries(decas_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(decas_cli_tests PRIVATE decas_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(decas_cli_tests PRIVATE
   DECAS_BINARY="$<TARGET_FILE:decas>" DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
 add_dependencies(decas_cli_tests decas)
@@ -8,7 +8,7 @@ gtest_discover_tests(decas_cli_tests DISCOVERY_MODE PRE_TEST)
 
 # The chord baseline through the command (--interpolator chords, check of its step file).
 add_executable(decas_cli_chords_tests test_cli_chords.cpp)
-target_link_libraries(decas_cli_chords_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(decas_cli_chords_tests PRIVATE decas_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(decas_cli_chords_tests PRIVATE
   DECAS_BINARY="$<TARGET_FILE:decas>" DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
 target_compile_options(decas_cli_chords_tests PRIVATE -Wall -Wextra -Wpedantic)
@@ -17,7 +17,7 @@ gtest_discover_tests(decas_cli_chords_tests DISCOVERY_MODE PRE_TEST)
 
 # Governed runs through the command (--feed, --accel: tick=clock step files, the feed measured).
 add_executable(decas_cli_feed_tests test_cli_feed.cpp)
-target_link_libraries(decas_cli_feed_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(decas_cli_feed_tests PRIVATE decas_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(decas_cli_feed_tests PRIVATE
   DECAS_BINARY="$<TARGET_FILE:decas>" DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
 target_compile_options(decas_cli_feed_tests PRIVATE -Wall -Wextra -Wpedantic)

@@ -26,6 +26,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "decas/test/command.hpp"
+
 // GCC says __SANITIZE_ADDRESS__, Clang __has_feature (which GCC 12 lacks: test it apart).
 #if defined(__SANITIZE_ADDRESS__)
 #define DECAS_TEST_ASAN 1
@@ -44,32 +46,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int status = -1;
-    std::string output;  // stdout and stderr
-};
+using Result = decas::test::CommandResult;  // status, stdout (and stderr with 2>&1)
 
 // Runs `decas ARGUMENTS` through the shell; `redirect` replaces the default "2>&1" (stdout and
 // stderr together), e.g. "2>/dev/null" for stdout alone; `prefix` runs before (cd, umask).
 Result run(const std::string& arguments, const std::string& redirect = "2>&1", const std::string& prefix = "") {
-    const std::string command = prefix + std::string(DECAS_BINARY) + " " + arguments + " " + redirect;
-    Result result;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return result;
-    char buffer[4096];
-    std::size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-    const int raw = pclose(pipe);
-    result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return result;
+    return decas::test::run_command(prefix + std::string(DECAS_BINARY) + " " + arguments + " " + redirect);
 }
 
-std::string slurp(const fs::path& file) {
-    std::ifstream in(file);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using decas::test::slurp;
 
 class Cli : public ::testing::Test {
 protected:

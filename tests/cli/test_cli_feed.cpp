@@ -15,33 +15,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "decas/test/command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int status = -1;
-    std::string output;  // stdout and stderr
-};
+using Result = decas::test::CommandResult;  // status, stdout and stderr
+using decas::test::slurp;
 
 Result run(const std::string& arguments) {
-    const std::string command = std::string(DECAS_BINARY) + " " + arguments + " 2>&1";
-    Result result;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return result;
-    char buffer[4096];
-    std::size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-    const int raw = pclose(pipe);
-    result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return result;
-}
-
-std::string slurp(const fs::path& file) {
-    std::ifstream in(file);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return decas::test::run_command(std::string(DECAS_BINARY) + " " + arguments + " 2>&1");
 }
 
 const std::string kExamples = DECAS_EXAMPLES_DIR;

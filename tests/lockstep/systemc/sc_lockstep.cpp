@@ -18,6 +18,7 @@
 #include "Vsc_decas_core_d3_a3_exact.h"
 #include "Vsc_decas_core_d3_a3_paper.h"
 #include "lockstep.hpp"
+#include "sc_core_outputs.hpp"
 
 using decas::tb::CoreParams;
 using decas::tb::DutInputs;
@@ -160,18 +161,7 @@ SC_MODULE(Checker) {
 
     void check() {
         if (finished) return;
-        DutOutputs out;
-        out.ld_ready = o_ld_ready.read();
-        out.tick = o_tick.read();
-        out.step = o_step.read();
-        out.dir = o_dir.read();
-        out.tag = o_tag.read();
-        out.seg_last = o_seg_last.read();
-        out.busy = o_busy.read();
-        out.pending = o_pending.read();
-        out.fault = o_fault.read();
-        out.fault_code = static_cast<int>(o_fault_code.read());
-        out.ld_errors = static_cast<int>(o_ld_errors.read());
+        const DutOutputs out = decas::tb::read_core_outputs(*this);
         const decas::tb::Expected& exp = model->model.expected();
         int count = 0;
         std::string error = decas::tb::check_after_edge(axes, exp, out, &count);
