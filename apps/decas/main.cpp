@@ -2,9 +2,9 @@
 //
 // Exit status (docs/errors.md): 0 success, 2 bad input or usage, 1 an output could not be
 // written or an internal failure.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cmath>
 #include <exception>
 #include <optional>
 #include <filesystem>
@@ -56,13 +56,15 @@ struct InterpolatorArgs {
     std::vector<std::string> cascade_options_given;  // --mode, --m, --backend if given
 };
 
-// --feed, --accel, --clock-hz, --rapid-feed: a governed run (docs/feed.md). Empty when not given.
+// --feed, --accel, --clock-hz, --rapid-feed, --junction-deviation, --normal-accel: a governed
+// run (docs/feed.md). Empty when not given.
 struct FeedArgs {
-    std::optional<double> feed, accel, clock_hz, rapid_feed;
-    bool any() const { return feed || accel || clock_hz || rapid_feed; }
+    std::optional<double> feed, accel, clock_hz, rapid_feed, junction_deviation, normal_accel;
+    bool any() const { return feed || accel || clock_hz || rapid_feed || junction_deviation || normal_accel; }
     // The first feed option given, for messages.
     std::string first_given() const {
-        return feed ? "--feed" : accel ? "--accel" : clock_hz ? "--clock-hz" : "--rapid-feed";
+        return feed ? "--feed" : accel ? "--accel" : clock_hz ? "--clock-hz" : rapid_feed ? "--rapid-feed"
+             : junction_deviation ? "--junction-deviation" : "--normal-accel";
     }
 };
 
@@ -244,6 +246,8 @@ decas::governor::FeedRequest feed_request(const FeedArgs& feed, const decas::Pat
         }
     }
     request.rapid_feed = feed.rapid_feed;  // default: F, the largest feed
+    if (feed.junction_deviation) request.junction_deviation = *feed.junction_deviation;
+    request.normal_accel = feed.normal_accel;
     return request;
 }
 
@@ -262,6 +266,11 @@ void check_feed_args(const RunArgs& args) {
     if (feed.accel) checked_feed_value("--accel", *feed.accel, "BLU/s^2");
     if (feed.clock_hz) checked_feed_value("--clock-hz", *feed.clock_hz, "Hz");
     if (feed.rapid_feed) checked_feed_value("--rapid-feed", *feed.rapid_feed, "BLU/s");
+    if (feed.normal_accel) checked_feed_value("--normal-accel", *feed.normal_accel, "BLU/s^2");
+    if (feed.junction_deviation && !(*feed.junction_deviation >= 0 && std::isfinite(*feed.junction_deviation))) {
+        throw decas::InputError("--junction-deviation " + decas::format_number(*feed.junction_deviation, 6) +
+                                ": must be a finite number >= 0 (BLU; 0 stops at every corner)");
+    }
     if (!feed.accel) {
         throw decas::InputError(feed.first_given() + (feed.feed ? " needs --accel A" : " needs --feed F and --accel A") +
                                 " (the path acceleration limit, BLU/s^2; G-code with F words needs only --accel)");
@@ -452,6 +461,10 @@ void add_feed_options(CLI::App& run, FeedArgs& args) {
                                     "clock of the core, Hz (default 48000000)");
     run.add_option_function<double>("--rapid-feed", [&args](double v) { args.rapid_feed = v; },
                                     "feed of rapid (G0, pen-up) segments, BLU/s (default: the feed)");
+    run.add_option_function<double>("--junction-deviation", [&args](double v) { args.junction_deviation = v; },
+                                    "junction deviation of the corner rule, BLU (default 1; 0 stops at every corner)");
+    run.add_option_function<double>("--normal-accel", [&args](double v) { args.normal_accel = v; },
+                                    "caps each segment at sqrt(A_n r), r its smallest radius of curvature, BLU/s^2 (default off)");
 }
 
 void note_cascade_options(const CLI::App& run, InterpolatorArgs& args) {

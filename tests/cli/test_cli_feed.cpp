@@ -88,6 +88,9 @@ TEST_F(CliFeed, BadFeedOptionsAreStatusTwoWithAMessageAndWriteNothing) {
         // 2-axis core), or this decas has no verilator backend at all; refused either way.
         {kFlower + " --feed 5000 --accel 50000 --backend verilator", "--backend verilator"},
         {kFlower + " --feed 5000 --accel 50000 --backend fpga", "--backend: unknown backend 'fpga'"},
+        {kFlower + " --feed 5000 --accel 50000 --junction-deviation -1", "--junction-deviation -1: must be a finite number >= 0"},
+        {kFlower + " --feed 5000 --accel 50000 --normal-accel 0", "--normal-accel 0: must be a number > 0 (BLU/s^2)"},
+        {kFlower + " --junction-deviation 2", "--junction-deviation needs --feed F and --accel A"},
         // flower.json: at most 63702 step records, 70658 iterations, whose clocks the measurement keeps.
         {kFlower + " --feed 5000 --accel 50000 --max-steps 65000" + kClock,
          "a feed run keeps the clock of every iteration (8 bytes each) to measure the feed: 70658 iterations, more than --max-steps 65000"},
@@ -185,6 +188,21 @@ TEST_F(CliFeed, GcodeFeedWordsAreTheFeedWithOnlyAnAcceleration) {
     ASSERT_EQ(slow.status, 0) << slow.output;
     EXPECT_EQ(report("slow")["feed"], 1000.0);
     EXPECT_GT(report("slow")["ideal_time_s"].get<double>(), 1.5 * shapes["ideal_time_s"].get<double>());
+}
+
+TEST_F(CliFeed, JunctionDeviationAndNormalAccelerationSlowThePlan) {
+    // shapes.ngc has corners: a junction deviation of 0 stops at every one of them, a normal
+    // acceleration limit slows its tight curves; both take longer than the defaults.
+    const Result base = run("run " + kShapes + " --gcode builtin --accel 50000" + kClock + outputs("base"));
+    ASSERT_EQ(base.status, 0) << base.output;
+    const double ideal = report("base")["ideal_time_s"].get<double>();
+    const Result stops = run("run " + kShapes + " --gcode builtin --accel 50000 --junction-deviation 0" + kClock + outputs("stops"));
+    ASSERT_EQ(stops.status, 0) << stops.output;
+    EXPECT_GT(report("stops")["ideal_time_s"].get<double>(), ideal);
+    const Result curves = run("run " + kShapes + " --gcode builtin --accel 50000 --normal-accel 2000" + kClock + outputs("curves"));
+    ASSERT_EQ(curves.status, 0) << curves.output;
+    EXPECT_GT(report("curves")["ideal_time_s"].get<double>(), ideal);
+    expect_aims_met(report("curves"), "shapes.ngc --normal-accel 2000");
 }
 
 TEST_F(CliFeed, SegmentsTooSlowForOneIterationPerClockAreCappedAndReported) {

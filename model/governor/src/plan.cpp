@@ -138,6 +138,7 @@ GovernorPlan plan_governor(const Path& path, const std::vector<int>& ms, const G
     options.accel = request.accel;
     options.rapid_feed = request.rapid_feed;
     options.junction_deviation = request.junction_deviation;
+    options.normal_accel = request.normal_accel;
     result.plan = planner::plan_feed(capped, options);
 
     // Registers (docs/governor.md section 5).

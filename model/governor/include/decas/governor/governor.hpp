@@ -157,7 +157,8 @@ struct FeedRequest {
     double accel = 0;       // A, BLU/s^2
     double clock_hz = 48e6; // H
     std::optional<double> rapid_feed;
-    double junction_deviation = 1.0;
+    double junction_deviation = 1.0;     // delta of the junction rule, BLU (docs/feed.md)
+    std::optional<double> normal_accel;  // a_n, BLU/s^2: caps a segment at sqrt(a_n r); off when empty
 };
 
 // A segment whose feed the host lowered because one iteration per clock could not keep up at
