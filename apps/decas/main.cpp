@@ -173,7 +173,7 @@ int do_run(const RunArgs& args) {
             run = decas::run_planned(loaded.path, ms, options);
         } else {
 #ifdef DECAS_HAVE_VERILATOR_BACKEND
-            run = decas::verilator_backend::run_path(loaded.path, options);  // plans again, as the RTL needs
+            run = decas::verilator_backend::run_planned(loaded.path, ms, options);
 #endif
         }
     } catch (const decas::InputError& error) {

@@ -67,7 +67,13 @@ std::string select_core(const Path& path, const RunOptions& options) {
 }
 
 RunResult run_path(const Path& path, const RunOptions& options) {
-    const std::vector<int> ms = plan_path(path, options.mode, options.m);
+    return verilator_backend::run_planned(path, plan_path(path, options.mode, options.m), options);
+}
+
+RunResult run_planned(const Path& path, const std::vector<int>& ms, const RunOptions& options) {
+    if (ms.size() != path.segments.size()) {
+        throw std::invalid_argument("verilator_backend::run_planned: one m per segment");
+    }
     const sim::CoreInfo& info = choose(path, options.mode, ms);
     const CoreConfig config = info.config();
 

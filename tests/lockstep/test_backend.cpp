@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "decas/kernel/errors.hpp"
+#include "decas/kernel/plan.hpp"
 #include "decas/kernel/run.hpp"
 #include "decas/sim/cores.hpp"
 #include "test_util.hpp"
@@ -18,6 +19,10 @@ namespace {
 void expect_same(const Path& path, const RunOptions& options, const std::string& what) {
     const RunResult model = decas::run_path(path, options);
     const RunResult rtl = verilator_backend::run_path(path, options);
+    // The planned entry point gives the same run.
+    const RunResult planned = verilator_backend::run_planned(path, plan_path(path, options.mode, options.m), options);
+    EXPECT_EQ(planned.steps, rtl.steps) << what;
+    EXPECT_EQ(planned.total_iterations, rtl.total_iterations) << what;
     EXPECT_EQ(rtl.mode, model.mode) << what;
     EXPECT_EQ(rtl.total_iterations, model.total_iterations) << what;
     ASSERT_EQ(rtl.segments.size(), model.segments.size()) << what;

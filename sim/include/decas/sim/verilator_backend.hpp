@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "decas/governor/governor.hpp"
 #include "decas/kernel/path.hpp"
@@ -18,6 +19,11 @@ namespace decas::verilator_backend {
 // available ones) or the m plan fails, std::runtime_error if the core misbehaves (o_fault,
 // wrong tag, a stall). With DECAS_TRACE=<file> in the environment the run is traced.
 RunResult run_path(const Path& path, const RunOptions& options);
+
+// run_path with the m of every segment given (decas::plan_path's for options.mode and
+// options.m, or the command's plan_within_limit): the path is planned once. Throws like
+// run_path, and std::invalid_argument when `ms` does not have one m per segment.
+RunResult run_planned(const Path& path, const std::vector<int>& ms, const RunOptions& options);
 
 // `decas run --feed --backend verilator`: runs `path` (m of every segment in `ms`) on the
 // smallest verilated governed core (decas_governed_core, by DEGREE) with exactly the path's
