@@ -9,8 +9,13 @@
 `ifndef DECAS_DEFS_VH
 `define DECAS_DEFS_VH
 
-// Coordinates of control points are integers with |c| <= 2^DECAS_COORD_LIMIT_LOG2 (BLU).
+// Coordinates of control points are integers in units of 2^-F BLU (F: the path's fraction
+// bits) with |c| <= 2^(DECAS_COORD_LIMIT_LOG2 + F), i.e. at most 2^23 BLU.
 `define DECAS_COORD_LIMIT_LOG2 23
+// Fraction bits F of control points: 0 .. DECAS_MAX_FRACTION_BITS (docs/algorithm.md 4.7).
+`define DECAS_MAX_FRACTION_BITS 16
+// The importers' default F.
+`define DECAS_IMPORT_FRACTION_BITS 8
 // Axes of a path and of a core.
 `define DECAS_MAX_AXES 6
 // Highest Bezier degree the model takes; the core's DEGREE parameter has the same ceiling.

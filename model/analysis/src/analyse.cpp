@@ -54,7 +54,8 @@ Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& o
     }
     std::uint64_t first_iteration = 0;  // of the segment, over the whole run
 
-    DPoint position(path.start().begin(), path.start().end());
+    const Point start = path.start();
+    DPoint position(start.begin(), start.end());
     std::size_t next = 0;
     for (std::size_t i = 0; i < segment_count; ++i) {
         const Segment& segment = path.segments[i];
@@ -97,9 +98,9 @@ Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& o
             report.contour_trace.push_back(static_cast<float>(error));
             if (options.progress && next % 65536 == 0) options.progress(next, steps.steps.size());
         }
-        for (int a = 0; a < axes; ++a) {
-            seg.closure = std::max(seg.closure, std::fabs(position[a] - static_cast<double>(segment.points.back()[a])));
-        }
+        // Against the lattice point the segment must land on: its end, rounded (4.7).
+        const Point end = nearest_lattice_point(segment.points.back(), segment.fraction_bits);
+        for (int a = 0; a < axes; ++a) seg.closure = std::max(seg.closure, std::fabs(position[a] - static_cast<double>(end[a])));
         report.closure_error = std::max(report.closure_error, seg.closure);
         report.max_contour_error = std::max(report.max_contour_error, seg.contour_error);
         if (axis_errors) report.max_axis_error = std::max(*report.max_axis_error, *seg.axis_error);

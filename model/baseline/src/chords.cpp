@@ -119,7 +119,7 @@ SegmentChords segment_chords(const Segment& segment, double tolerance) {
 
     SegmentChords chords;
     chords.parameters.push_back(0.0);
-    chords.ends.push_back(segment.points.front());
+    chords.ends.push_back(nearest_lattice_point(segment.points.front(), segment.fraction_bits));
     double u0 = 0;
     double width = 1;  // the previous chord's parameter length: where the next search starts
     while (u0 < 1) {
@@ -158,7 +158,8 @@ SegmentChords segment_chords(const Segment& segment, double tolerance) {
             u1 = lo > u0 ? lo : hi;
         }
         chords.parameters.push_back(u1);
-        const Point end = u1 >= 1 ? segment.points.back() : round_to_lattice(bezier_point(control, u1));
+        const Point end = u1 >= 1 ? nearest_lattice_point(segment.points.back(), segment.fraction_bits)
+                                  : round_to_lattice(bezier_point(control, u1));
         if (end != chords.ends.back()) chords.ends.push_back(end);
         width = u1 - u0;
         u0 = u1;
@@ -208,7 +209,8 @@ std::vector<ChordLine> path_chord_lines(const Path& path, double tolerance) {
 
 std::uint64_t chord_step_records(const Path& path, const std::vector<ChordLine>& lines) {
     std::uint64_t records = 0;
-    const Point* from = &path.start();
+    const Point start = path.start();
+    const Point* from = &start;
     for (const ChordLine& line : lines) {
         std::int64_t n = 0;
         for (std::size_t a = 0; a < line.end.size(); ++a) n = std::max(n, magnitude(line.end[a] - (*from)[a]));
@@ -224,7 +226,8 @@ ChordRun step_chord_lines(const Path& path, std::vector<ChordLine> lines, double
     run.tolerance = tolerance;
     run.steps.reserve(reserve_steps);
     std::uint64_t tick = 0;
-    const Point* from = &path.start();
+    const Point start = path.start();
+    const Point* from = &start;
     for (ChordLine& line : lines) {
         step_line(*from, line.end, line.segment, tick, run.steps);
         line.end_tick = tick - 1;

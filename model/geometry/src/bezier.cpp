@@ -19,7 +19,10 @@ DPoint bezier_point(const std::vector<DPoint>& points, double u) {
 std::vector<DPoint> to_dpoints(const Segment& segment) {
     std::vector<DPoint> points;
     points.reserve(segment.points.size());
-    for (const auto& p : segment.points) points.emplace_back(p.begin(), p.end());
+    for (const auto& p : segment.points) {
+        DPoint& point = points.emplace_back(p.begin(), p.end());
+        for (double& c : point) c = std::ldexp(c, -segment.fraction_bits);  // 2^-F BLU -> BLU, exact
+    }
     return points;
 }
 

@@ -51,7 +51,8 @@ public:
         for (int a = 0; a < axes_; ++a) {
             for (int k = 0; k < degree_; ++k) {
                 hodograph_.push_back(static_cast<double>(degree_) *
-                                     static_cast<double>(segment.points[k + 1][a] - segment.points[k][a]));
+                                     std::ldexp(static_cast<double>(segment.points[k + 1][a] - segment.points[k][a]),
+                                                -segment.fraction_bits));
             }
         }
     }

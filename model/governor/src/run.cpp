@@ -27,7 +27,8 @@ public:
     void activate_first() { load(0); }
     // The normalized D_1 of every governor axis this clock (0 for axes the path lacks).
     void sample(std::int64_t* x) const {
-        const int s = cascade_->m() * path_.segments[segment_].degree();
+        const Segment& segment = path_.segments[segment_];
+        const int s = cascade_->m() * segment.degree() + segment.fraction_bits;
         for (int a = 0; a < axes_; ++a) x[a] = a < cascade_->axes() ? normalize_d1(cascade_->exact_register(a, 1), s) : 0;
     }
     // One iteration at clock `tick`. Returns whether it was the segment's last; `activate` tells

@@ -1,5 +1,5 @@
 // cascade_exact.cpp -- exact mode: integer forward differencing with the binary point at bit
-// s = N m (docs/algorithm.md section 4). Registers are kept in 64 L-bit words, the smallest L
+// s = N m + F (docs/algorithm.md sections 4 and 4.7). Registers are kept in 64 L-bit words, the smallest L
 // with 64 L >= s + 2, chosen once per segment; the per-iteration loop is additions only.
 #include <cstring>
 

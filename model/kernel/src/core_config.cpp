@@ -42,8 +42,9 @@ int exact_bound_log2(int n, int m_max, int t) {
 
 int CoreConfig::diff_width(int t) const {
     if (t < 1 || t > degree) throw std::logic_error("diff_width: t outside 1 .. degree");
+    // With F fraction bits every D_t is 2^F times the whole-BLU bound (the legs are, 4.7).
     int width = binary_point_max() + 2;
-    for (int k = 2; k <= t; ++k) width = std::min(width, exact_bound_log2(degree, m_max, k) + 2);
+    for (int k = 2; k <= t; ++k) width = std::min(width, exact_bound_log2(degree, m_max, k) + frac_bits + 2);
     return width;
 }
 
@@ -60,12 +61,15 @@ void CoreConfig::validate() const {
     if (degree < 1 || degree > kMaxDegree) throw std::invalid_argument("core DEGREE must be 1.." + std::to_string(kMaxDegree));
     if (axes < 1 || axes > kMaxAxes) throw std::invalid_argument("core AXES must be 1.." + std::to_string(kMaxAxes));
     if (m_max < kMinM || m_max > kCoreMaxM) throw std::invalid_argument("core M_MAX must be 1.." + std::to_string(kCoreMaxM));
+    if (frac_bits < 0 || frac_bits > kMaxFractionBits)
+        throw std::invalid_argument("core FRAC_BITS must be 0.." + std::to_string(kMaxFractionBits));
+    if (mode == Mode::Paper && frac_bits != 0) throw std::invalid_argument("core FRAC_BITS must be 0 in paper mode");
 }
 
 bool CoreConfig::exact_d1_within_velocity_rule(const WideInt& d1, int m) const {
     if (m < kMinM || m > m_max) throw std::logic_error("exact_d1_within_velocity_rule: m outside 1 .. M_MAX");
     const WideInt held = d1.wrapped(diff_width(1));
-    const WideInt unit = WideInt::power_of_two(degree * m);
+    const WideInt unit = WideInt::power_of_two(degree * m + frac_bits);
     // -2^s <= held <= 2^s, with the comparisons as signed differences (no wrap at these widths)
     return !(unit - held).negative() && !(held + unit).negative();
 }
@@ -97,15 +101,18 @@ std::vector<std::uint32_t> make_load_image(const Segment& segment, int m, std::u
     core.validate();
     const int d = segment.degree();
     const int segment_axes = static_cast<int>(segment.points.front().size());
-    if (d > core.degree || segment_axes > core.axes || m > core.m_max || m < kMinM) {
+    const bool exact = core.mode == Mode::Exact;
+    if (d > core.degree || segment_axes > core.axes || m > core.m_max || m < kMinM ||
+        (exact && segment.fraction_bits > core.frac_bits)) {
         throw std::invalid_argument("segment (degree " + std::to_string(d) + ", " + std::to_string(segment_axes) +
-                                    " axes, m " + std::to_string(m) + ") does not fit the core");
+                                    " axes, m " + std::to_string(m) + ", " + std::to_string(segment.fraction_bits) +
+                                    " fraction bits) does not fit the core");
     }
     std::vector<std::uint32_t> image;
     image.reserve(static_cast<std::size_t>(core.words_per_segment()));
     image.push_back(image_header(m, d, tag));
     if (core.mode == Mode::Exact) {
-        const ExactSetup setup = make_exact_setup(segment, m, core.degree);
+        const ExactSetup setup = make_exact_setup(with_fraction_bits(segment, core.frac_bits), m, core.degree);
         for (int a = 0; a < core.axes; ++a) {
             for (int t = 0; t <= core.degree; ++t) {
                 const WideInt value = (a < segment_axes && t <= d) ? setup.diffs[a][t] : WideInt(0);

@@ -18,6 +18,36 @@ std::string segment_prefix(const std::string& source, std::size_t index) {
 
 }  // namespace
 
+Point nearest_lattice_point(const Point& point, int fraction_bits) {
+    Point lattice(point.size());
+    for (std::size_t a = 0; a < point.size(); ++a) lattice[a] = with_fraction_bits(point[a], fraction_bits, 0);
+    return lattice;
+}
+
+std::int64_t with_fraction_bits(std::int64_t coordinate, int from, int to) {
+    if (to >= from) return coordinate * (std::int64_t{1} << (to - from));
+    const int drop = from - to;
+    // floor(c / 2^drop + 1/2); >> of a negative value is arithmetic (C++20)
+    return (coordinate + (std::int64_t{1} << (drop - 1))) >> drop;
+}
+
+Segment with_fraction_bits(const Segment& segment, int fraction_bits) {
+    Segment result = segment;
+    for (Point& point : result.points) {
+        for (auto& c : point) c = with_fraction_bits(c, segment.fraction_bits, fraction_bits);
+    }
+    result.fraction_bits = fraction_bits;
+    return result;
+}
+
+Path with_fraction_bits(const Path& path, int fraction_bits) {
+    Path result;
+    result.axes = path.axes;
+    result.segments.reserve(path.segments.size());
+    for (const Segment& segment : path.segments) result.segments.push_back(with_fraction_bits(segment, fraction_bits));
+    return result;
+}
+
 int Path::max_degree() const {
     int degree = 0;
     for (const auto& s : segments) degree = std::max(degree, s.degree());
@@ -42,6 +72,14 @@ void validate_path(const Path& path, const std::string& source) {
         if (segment.points.size() < 2) {
             throw InputError(where + "a segment needs at least 2 points, got " + std::to_string(segment.points.size()));
         }
+        if (segment.fraction_bits < 0 || segment.fraction_bits > kMaxFractionBits) {
+            throw InputError(where + "fraction_bits " + std::to_string(segment.fraction_bits) + " is outside 0 .. " +
+                             std::to_string(kMaxFractionBits));
+        }
+        if (i > 0 && segment.fraction_bits != path.segments[i - 1].fraction_bits) {
+            throw InputError(where + "fraction_bits differs from segment " + std::to_string(i - 1) +
+                             "'s (one F for the whole path)");
+        }
         if (segment.degree() > kMaxDegree) {
             throw InputError(where + "degree " + std::to_string(segment.degree()) + " exceeds the limit of " +
                              std::to_string(kMaxDegree) + " (" + std::to_string(kMaxDegree + 1) + " points)");
@@ -53,10 +91,13 @@ void validate_path(const Path& path, const std::string& source) {
                 throw InputError(at + "expected " + std::to_string(axes) + " coordinates (one per axis), got " +
                                  std::to_string(point.size()));
             }
+            const std::int64_t limit = kCoordLimit << segment.fraction_bits;
             for (auto c : point) {
-                if (c > kCoordLimit || c < -kCoordLimit) {
+                if (c > limit || c < -limit) {
                     throw InputError(at + "coordinate " + std::to_string(c) + " is out of range (|c| <= " +
-                                     std::to_string(kCoordLimit) + ")");
+                                     std::to_string(limit) +
+                                     (segment.fraction_bits > 0 ? " units of 2^-" + std::to_string(segment.fraction_bits) + " BLU" : std::string()) +
+                                     ")");
                 }
             }
         }

@@ -15,7 +15,9 @@ bool paper_runs_clean(const Segment& segment, int m) {
     return !cascade->overflowed();
 }
 
-std::string m_problem(const Segment& segment, Mode mode, int m) {
+std::string m_problem(const Segment& fractional, Mode mode, int m) {
+    if (mode == Mode::Paper && fractional.fraction_bits != 0) return m_problem(with_fraction_bits(fractional, 0), mode, m);
+    const Segment& segment = fractional;
     const int lower = velocity_m(segment);
     if (m > kModelMaxM) return "m = " + std::to_string(m) + " exceeds the model's limit of " + std::to_string(kModelMaxM);
     if (m < lower) {
@@ -28,7 +30,10 @@ std::string m_problem(const Segment& segment, Mode mode, int m) {
     return "";
 }
 
-std::optional<int> smallest_valid_m(const Segment& segment, Mode mode, int max_m, int paper_search) {
+std::optional<int> smallest_valid_m(const Segment& fractional, Mode mode, int max_m, int paper_search) {
+    if (mode == Mode::Paper && fractional.fraction_bits != 0)
+        return smallest_valid_m(with_fraction_bits(fractional, 0), mode, max_m, paper_search);
+    const Segment& segment = fractional;
     const int lower = velocity_m(segment);
     if (mode == Mode::Exact) return lower <= max_m ? std::optional<int>(lower) : std::nullopt;
     const int last = std::min(max_m, lower + paper_search);

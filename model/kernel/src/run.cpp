@@ -37,7 +37,10 @@ std::uint64_t exact_axis_step_bound(const Segment& segment, int axis) {
         if (sign != 0) last_sign = sign;
     }
     if (length == 0) return 0;  // the coordinate is constant: no step
-    return saturating_add(length, static_cast<std::uint64_t>(sign_changes) + 1);
+    // The length in BLU, rounded up (points in 2^-F BLU).
+    const int f = segment.fraction_bits;
+    const std::uint64_t blu = (length >> f) + ((length & ((std::uint64_t{1} << f) - 1)) != 0);
+    return saturating_add(blu, static_cast<std::uint64_t>(sign_changes) + 1);
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ std::int64_t max_leg(const Segment& segment) {
 int velocity_m(const Segment& segment) {
     const std::int64_t need = static_cast<std::int64_t>(segment.degree()) * max_leg(segment);
     int m = kMinM;
-    while ((std::int64_t{1} << m) < need) ++m;
+    while ((std::int64_t{1} << (m + segment.fraction_bits)) < need) ++m;
     return m;
 }
 
@@ -44,12 +44,14 @@ ExactSetup make_exact_setup(const Segment& segment, int m, int scale_degree) {
     setup.degree = d;
     setup.m = m;
     setup.scale_degree = scale_degree;
-    const int s = scale_degree * m;
+    setup.fraction_bits = segment.fraction_bits;
+    const int s = setup.binary_point();
     const WideInt half = WideInt::power_of_two(s - 1);
     const std::size_t axes = segment.points.front().size();
     setup.diffs.assign(axes, {});
     for (std::size_t a = 0; a < axes; ++a) {
-        // X(i) = 2^(s - d m) sum_k C(d,k) i^k (2^m - i)^(d-k) P_k + 2^(s-1), for i = 0..d.
+        // X(i) = 2^(s - F - d m) sum_k C(d,k) i^k (2^m - i)^(d-k) P_k + 2^(s-1), for i = 0..d
+        // (P_k in units of 2^-F BLU).
         std::vector<WideInt> values;
         for (int i = 0; i <= d; ++i) {
             WideInt sum;
@@ -59,7 +61,7 @@ ExactSetup make_exact_setup(const Segment& segment, int m, int scale_degree) {
                 for (int e = 0; e < d - k; ++e) term = term * ((std::int64_t{1} << m) - i);
                 sum += term;
             }
-            values.push_back(sum.shifted_left(s - d * m) + half);
+            values.push_back(sum.shifted_left(s - setup.fraction_bits - d * m) + half);
         }
         // D_t(0) = Delta^t X(0): difference the table in place, keeping the first entry each time.
         std::vector<WideInt>& diffs = setup.diffs[a];
@@ -72,7 +74,9 @@ ExactSetup make_exact_setup(const Segment& segment, int m, int scale_degree) {
     return setup;
 }
 
-PaperSetup make_paper_setup(const Segment& segment, int m) {
+PaperSetup make_paper_setup(const Segment& fractional, int m) {
+    if (fractional.fraction_bits != 0) return make_paper_setup(with_fraction_bits(fractional, 0), m);
+    const Segment& segment = fractional;
     const int d = segment.degree();
     if (m < kMinM || m > kModelMaxM) throw std::invalid_argument("make_paper_setup: m out of range");
     PaperSetup setup;

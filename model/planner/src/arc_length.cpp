@@ -91,7 +91,8 @@ ArcLength::ArcLength(const Segment& segment) {
         for (int a = 0; a < axes_; ++a) {
             // Exact: integer differences below 2^25, times at most 15.
             hodograph_[a * degree_ + i] =
-                static_cast<double>(degree_) * static_cast<double>(segment.points[i + 1][a] - segment.points[i][a]);
+                static_cast<double>(degree_) *
+                std::ldexp(static_cast<double>(segment.points[i + 1][a] - segment.points[i][a]), -segment.fraction_bits);
         }
     }
     breaks_u_ = {0.0};

@@ -20,7 +20,7 @@ DPoint bezier_point(const std::vector<DPoint>& points, double u);
 // B(u) of an integer segment, in doubles.
 DPoint bezier_point(const Segment& segment, double u);
 
-// The control points of `segment` as doubles.
+// The control points of `segment` as doubles, in BLU (its fraction bits applied).
 std::vector<DPoint> to_dpoints(const Segment& segment);
 
 // One axis: B(u) of the n+1 values w[0..n], computed in place (w is scratch afterwards).

@@ -16,8 +16,8 @@ struct CoreConfig {
     int axes = 3;     // AXES
     int m_max = 20;   // M_MAX: largest m of a segment
     Mode mode = Mode::Exact;
-
-    int binary_point_max() const { return degree * m_max; }          // S = N * M_MAX
+    int frac_bits = 0;  // FRAC_BITS: fraction bits F of the control points (exact mode; 0 in paper mode)
+    int binary_point_max() const { return degree * m_max + frac_bits; }  // S = N * M_MAX + F
     int x_width() const { return binary_point_max() + 1; }           // X register
     // Width of the exact-mode register D_t, t = 1 .. degree (docs/algorithm.md 4.5.1): D_1 is
     // S+2 bits (its sign and the velocity check are read); D_t, t >= 2, is the smallest width
@@ -46,7 +46,7 @@ struct CoreConfig {
     bool holds(int segment_degree, int m) const { return segment_degree <= degree && m <= m_max; }
     // The exact-mode velocity check of the core (docs/rtl.md, "Faults"): the D_1 register as the
     // RTL holds it (d1 modulo 2^diff_width(1), read as a signed number) lies in [-2^s, 2^s],
-    // s = degree * m. False means the core raises DECAS_FAULT_VELOCITY instead of iterating.
+    // s = degree * m + frac_bits. False means the core raises DECAS_FAULT_VELOCITY instead of iterating.
     // Precondition: 1 <= m <= m_max (std::logic_error otherwise).
     bool exact_d1_within_velocity_rule(const WideInt& d1, int m) const;
 };
@@ -55,8 +55,10 @@ struct CoreConfig {
 std::uint32_t image_header(int m, int degree, std::uint32_t tag);
 
 // The segment image of `segment` with the given m for `core` (tag: the segment's index; the
-// low 16 bits go in the header). Exact mode computes the set-up with scale degree core.degree.
-// Throws std::invalid_argument if the segment does not fit the core.
+// low 16 bits go in the header). Exact mode computes the set-up with scale degree core.degree
+// and the core's F: a segment with fewer fraction bits is shifted up (exact, the same steps).
+// Throws std::invalid_argument if the segment does not fit the core (more fraction bits than
+// FRAC_BITS included).
 std::vector<std::uint32_t> make_load_image(const Segment& segment, int m, std::uint32_t tag,
                                            const CoreConfig& core);
 

@@ -14,7 +14,9 @@ constexpr int kMaxDegree = DECAS_MAX_DEGREE;
 constexpr int kMinM = DECAS_MIN_M;
 constexpr int kModelMaxM = DECAS_MODEL_MAX_M;
 constexpr int kCoreMaxM = DECAS_CORE_MAX_M;
-constexpr std::int64_t kCoordLimit = std::int64_t{1} << DECAS_COORD_LIMIT_LOG2;
+constexpr std::int64_t kCoordLimit = std::int64_t{1} << DECAS_COORD_LIMIT_LOG2;  // BLU
+constexpr int kMaxFractionBits = DECAS_MAX_FRACTION_BITS;
+constexpr int kImportFractionBits = DECAS_IMPORT_FRACTION_BITS;
 constexpr int kLoadWordBits = DECAS_LOAD_WORD_BITS;
 // The segment tag the core reports on o_tag: the header's tag field, DECAS_HDR_TAG_BITS wide.
 constexpr int kTagBits = DECAS_HDR_TAG_BITS;

@@ -19,7 +19,8 @@ namespace decas {
 using StepVector = std::array<std::int8_t, kMaxAxes>;  // -1, 0 or +1 per axis
 
 // Smallest m >= 1 that satisfies the velocity rule d * max|P_{k+1} - P_k| <= 2^m on every axis
-// (docs/algorithm.md 4.3). Sufficient for both modes' one-step-per-iteration guarantee in exact
+// (docs/algorithm.md 4.3; legs in BLU, so with F fraction bits d * max leg <= 2^(m + F) in the
+// segment's units, 4.7). Sufficient for both modes' one-step-per-iteration guarantee in exact
 // mode; paper mode starts its search from it.
 int velocity_m(const Segment& segment);
 
@@ -27,13 +28,16 @@ int velocity_m(const Segment& segment);
 struct ExactSetup {
     int degree = 0;
     int m = 0;
-    int scale_degree = 0;  // N >= degree; binary point s = N * m
+    int scale_degree = 0;   // N >= degree
+    int fraction_bits = 0;  // F of the segment's points; binary point s = N * m + F (4.7)
     std::vector<std::vector<WideInt>> diffs;  // [axis][t], t = 0..degree
-    int binary_point() const { return scale_degree * m; }
+    int binary_point() const { return scale_degree * m + fraction_bits; }
 };
 ExactSetup make_exact_setup(const Segment& segment, int m, int scale_degree);
 
-// Paper-mode initial integrands Y_k^r(0) = r (P_{k+1} - P_k), per axis.
+// Paper-mode initial integrands Y_k^r(0) = r (P_{k+1} - P_k), per axis. The published method
+// works on whole BLU: a segment with fraction bits runs with its points rounded to the nearest
+// lattice points (with_fraction_bits(segment, 0)), as make_cascade and the planner do.
 struct PaperSetup {
     int degree = 0;
     int m = 0;
