@@ -59,6 +59,9 @@ import::ImportOptions to_import_options(const ImportOptions& options, const std:
     out.svg.scale = options.scale;
     out.svg.flip_y = options.flip_y;
     out.text_lift = options.lift;
+    if (options.fraction_bits) {
+        out.gcode.fraction_bits = out.svg.fraction_bits = out.text_fraction_bits = *options.fraction_bits;
+    }
     out.progress = terminal_progress("decas: reading " + filename);
     return out;
 }
@@ -75,8 +78,15 @@ struct TextArgs {
     double height = 0;
     std::optional<double> lift;
     double x = 0, y = 0;
+    int fraction_bits = kImportFractionBits;
     std::string output;
 };
+
+constexpr const char* kFractionBitsHelp =
+    "fraction bits F of the control points: units of 2^-F BLU, 0 .. 16 (importers: default 8; "
+    "a decas-path/1 input is re-expressed with F, exactly if F grows, rounded if it shrinks)";
+
+CLI::Validator fraction_bits_range() { return CLI::Range(0, kMaxFractionBits); }
 
 }  // namespace
 
@@ -88,6 +98,7 @@ void add_import_options(CLI::App& command, ImportOptions& options) {
     command.add_option("--scale", options.scale, "SVG: BLU per user unit (default 1)");
     command.add_flag("--flip-y", options.flip_y, "SVG: y up (y -> viewBox height - y)");
     command.add_option("--lift", options.lift, "text jobs: lift Z by this many BLU for pen-up moves");
+    command.add_option("--fraction-bits", options.fraction_bits, kFractionBitsHelp)->check(fraction_bits_range());
 #ifdef DECAS_HAVE_LINUXCNC
     const std::string readers = "linuxcnc (LinuxCNC's interpreter, the default) or builtin";
 #else
@@ -142,6 +153,10 @@ LoadedToolpath load_toolpath(const std::string& filename, const ImportOptions& o
     import::Imported imported = read_toolpath(filename, options);
     LoadedToolpath loaded;
     loaded.path = std::move(imported.path);
+    if (options.fraction_bits && loaded.path.fraction_bits() != *options.fraction_bits) {
+        loaded.path = with_fraction_bits(loaded.path, *options.fraction_bits);  // a decas-path/1 input
+        validate_path(loaded.path, filename);
+    }
     loaded.notes = std::move(imported.notes);
     return loaded;
 }
@@ -172,6 +187,7 @@ void register_import_commands(CLI::App& app, int& exit_status) {
     text->add_option("--lift", text_args->lift, "add a Z axis: pen-up moves rise to Z = LIFT BLU");
     text->add_option("--x", text_args->x, "x of the first baseline origin, BLU (default 0)");
     text->add_option("--y", text_args->y, "y of the first baseline origin, BLU (default 0)");
+    text->add_option("--fraction-bits", text_args->fraction_bits, kFractionBitsHelp)->check(fraction_bits_range());
     text->add_option("-o,--output", text_args->output, "decas-path/1 file to write (- for stdout)")->required();
     text->callback([text_args, &exit_status] {
         exit_status = run_guarded([&] {
@@ -184,6 +200,7 @@ void register_import_commands(CLI::App& app, int& exit_status) {
             options.lift = text_args->lift;
             options.x = text_args->x;
             options.y = text_args->y;
+            options.fraction_bits = text_args->fraction_bits;
             const import::Imported imported = import::import_text(options);
             const std::string json = path_to_json(imported.path);
             outputs.commit({[&json](OutputStream& out) { out.write(json); }});

@@ -21,6 +21,9 @@ struct ImportOptions {
     double scale = 1.0;         // SVG: BLU per user unit
     bool flip_y = false;        // SVG
     std::optional<double> lift;    // text jobs: override the job's "lift" (BLU)
+    // F of the control points (2^-F BLU): the importers round to it (default
+    // kImportFractionBits); a decas-path/1 input is re-expressed with it when given.
+    std::optional<int> fraction_bits;
     // G-code reader: "linuxcnc" (LinuxCNC's interpreter, when built with it: the default) or
     // "builtin" (import/gcode.cpp).
     std::string gcode_reader = default_gcode_reader();

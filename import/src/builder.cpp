@@ -1,4 +1,5 @@
-// builder.cpp -- from double-precision Bezier segments to a continuous integer decas-path/1.
+// builder.cpp -- from double-precision Bezier segments to a continuous integer decas-path/1
+// (coordinates in 2^-F BLU).
 #include <cmath>
 
 #include "decas/kernel/defs.hpp"
@@ -7,7 +8,7 @@
 
 namespace decas::import {
 
-Point round_point(const DPoint& p, const std::string& file, const std::string& where) {
+Point round_point(const DPoint& p, const std::string& file, const std::string& where, int fraction_bits) {
     Point out(p.size());
     for (std::size_t a = 0; a < p.size(); ++a) {
         const double v = p[a];
@@ -16,19 +17,23 @@ Point round_point(const DPoint& p, const std::string& file, const std::string& w
                              " BLU is outside the decas-path/1 range |c| <= 2^23 (reduce the "
                              "scale or move the drawing)");
         }
-        out[a] = std::llround(v);
+        out[a] = std::llround(std::ldexp(v, fraction_bits));
     }
     return out;
 }
 
-PathBuilder::PathBuilder(std::vector<std::string> axes, std::string file) : file_(std::move(file)) {
+PathBuilder::PathBuilder(std::vector<std::string> axes, std::string file, int fraction_bits)
+    : file_(std::move(file)), fraction_bits_(fraction_bits) {
+    if (fraction_bits < 0 || fraction_bits > kMaxFractionBits)
+        throw InputError(file_ + ": fraction bits " + std::to_string(fraction_bits) + " outside 0 .. " +
+                         std::to_string(kMaxFractionBits));
     result_.path.axes = std::move(axes);
 }
 
 void PathBuilder::set_position(const DPoint& p) {
     if (!result_.path.segments.empty()) throw std::logic_error("set_position after a segment");
     position_ = p;
-    position_int_ = round_point(p, file_, "start point");
+    position_int_ = round_point(p, file_, "start point", fraction_bits_);
     has_position_ = true;
 }
 
@@ -41,11 +46,12 @@ void PathBuilder::add(std::vector<DPoint> points, bool rapid, std::optional<doub
                          std::to_string(kMaxDegree));
     if (!has_position_) set_position(points.front());
     Segment segment;
+    segment.fraction_bits = fraction_bits_;
     segment.points.reserve(points.size());
     segment.points.push_back(position_int_);
     bool moves = false;
     for (std::size_t i = 1; i < points.size(); ++i) {
-        segment.points.push_back(round_point(points[i], file_, where));
+        segment.points.push_back(round_point(points[i], file_, where, fraction_bits_));
         if (segment.points.back() != position_int_) moves = true;
     }
     position_ = points.back();

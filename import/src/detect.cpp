@@ -101,6 +101,7 @@ Imported import_file(const std::string& filename, const ImportOptions& options) 
         TextOptions text = parse_text_job(content, filename);
         if (options.text_lift) text.lift = options.text_lift;
         if (options.text_height) text.height = *options.text_height;
+        text.fraction_bits = options.text_fraction_bits;
         text.progress = options.progress;
         return import_text(text);
     }

@@ -131,7 +131,7 @@ class Interpreter {
 public:
     Interpreter(const std::string& file, const GcodeOptions& options, bool use_z)
         : file_(file), builder_(use_z ? std::vector<std::string>{"X", "Y", "Z"}
-                                      : std::vector<std::string>{"X", "Y"}, file),
+                                      : std::vector<std::string>{"X", "Y"}, file, options.fraction_bits),
           use_z_(use_z), on_move_(options.on_move) {
         const char letters[3] = {'X', 'Y', 'Z'};
         for (int a = 0; a < 3; ++a) {

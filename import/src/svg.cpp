@@ -147,7 +147,7 @@ ArcCenter arc_center(const ArcEndpoints& arc) {
 class SvgImporter {
 public:
     SvgImporter(const std::string& text, const std::string& file, const SvgOptions& options)
-        : text_(text), file_(file), options_(options), lines_(text), builder_({"X", "Y"}, file) {}
+        : text_(text), file_(file), options_(options), lines_(text), builder_({"X", "Y"}, file, options.fraction_bits) {}
 
     Imported run();
 

@@ -142,7 +142,7 @@ Imported import_text(const TextOptions& options) {
     const double scale = options.height / face->units_per_EM;
     std::vector<std::string> axes{"X", "Y"};
     if (options.lift) axes.push_back("Z");
-    PathBuilder builder(axes, job + options.font);
+    PathBuilder builder(axes, job + options.font, options.fraction_bits);
     Decomposer d{&builder, &options, scale, 0, 0, "", 0, {}, false};
     FT_Outline_Funcs funcs{};
     funcs.move_to = ft_move;

@@ -13,6 +13,7 @@ namespace {
 Imported gcode(const std::string& text, std::map<char, double> steps = {}) {
     GcodeOptions options;
     options.steps_per_mm = std::move(steps);
+    options.fraction_bits = 0;  // these tests check the importer's geometry on whole-BLU points
     return import_gcode(text, "t.ngc", options);
 }
 

@@ -17,6 +17,7 @@ Imported svg(const std::string& body, double scale = 1, bool flip = false, const
     SvgOptions options;
     options.scale = scale;
     options.flip_y = flip;
+    options.fraction_bits = 0;  // these tests check the importer's geometry on whole-BLU points
     return import_svg(doc(body, attrs), "t.svg", options);
 }
 

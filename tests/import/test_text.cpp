@@ -22,6 +22,7 @@ Imported text(const std::string& s, double height = 2048, std::optional<double> 
     o.font = font;
     o.height = height;
     o.lift = lift;
+    o.fraction_bits = 0;  // these tests check the importer's geometry on whole-BLU points
     return import_text(o);
 }
 

@@ -239,7 +239,7 @@ class PathWriter {
 public:
     PathWriter(const std::string& filename, const GcodeOptions& options, bool use_z)
         : file_(filename), builder_(use_z ? std::vector<std::string>{"X", "Y", "Z"} : std::vector<std::string>{"X", "Y"},
-                                    filename),
+                                    filename, options.fraction_bits),
           use_z_(use_z) {
         const char letters[3] = {'X', 'Y', 'Z'};
         for (int a = 0; a < 3; ++a) {

@@ -76,13 +76,14 @@ void require_known_keys(const json& object, std::initializer_list<const char*> k
     }
 }
 
-std::int64_t read_coordinate(const json& value, const std::string& where) {
+// `limit`: kCoordLimit in the path's units (2^-F BLU).
+std::int64_t read_coordinate(const json& value, const std::string& where, std::int64_t limit) {
     if (value.is_number_integer()) {
         if (value.is_number_unsigned()) {
             const auto u = value.get<std::uint64_t>();
-            if (u > static_cast<std::uint64_t>(kCoordLimit)) {
+            if (u > static_cast<std::uint64_t>(limit)) {
                 throw InputError(where + "coordinate " + std::to_string(u) + " is out of range (|c| <= " +
-                                 std::to_string(kCoordLimit) + ")");
+                                 std::to_string(limit) + ")");
             }
             return static_cast<std::int64_t>(u);
         }
@@ -132,12 +133,21 @@ Path parse_path_json(const std::string& text, const std::string& source) {
         throw InputError(source + ": malformed JSON: " + excerpt(error.what(), kParserMessageBytes));
     }
     if (!document.is_object()) throw InputError(source + ": the top level must be a JSON object");
-    require_known_keys(document, {"format", "axes", "segments"}, source + ": ");
+    require_known_keys(document, {"format", "axes", "segments", "fraction_bits"}, source + ": ");
     if (!document.contains("format") || !document["format"].is_string() || document["format"] != kFormatTag) {
         throw InputError(source + ": format: expected \"" + kFormatTag + "\", got " +
                          (document.contains("format") ? shown(document["format"]) : std::string("nothing")));
     }
     Path path;
+    int fraction_bits = 0;
+    if (document.contains("fraction_bits")) {
+        const json& value = document["fraction_bits"];
+        if (!value.is_number_integer() || value.get<std::int64_t>() < 0 || value.get<std::int64_t>() > kMaxFractionBits) {
+            throw InputError(source + ": fraction_bits: expected an integer 0 to " + std::to_string(kMaxFractionBits) +
+                             ", got " + shown(value));
+        }
+        fraction_bits = value.get<int>();
+    }
     if (!document.contains("axes") || !document["axes"].is_array()) {
         throw InputError(source + ": axes: expected an array of axis names");
     }
@@ -158,12 +168,13 @@ Path parse_path_json(const std::string& text, const std::string& source) {
             throw InputError(where + "bezier: expected an array of control points");
         }
         Segment segment;
+        segment.fraction_bits = fraction_bits;
         const auto& points = item["bezier"];
         for (std::size_t k = 0; k < points.size(); ++k) {
             const std::string at = where + "point " + std::to_string(k) + ": ";
             if (!points[k].is_array()) throw InputError(at + "a point must be an array of integers");
             Point point;
-            for (const auto& c : points[k]) point.push_back(read_coordinate(c, at));
+            for (const auto& c : points[k]) point.push_back(read_coordinate(c, at, kCoordLimit << fraction_bits));
             segment.points.push_back(std::move(point));
         }
         if (item.contains("feed")) {
@@ -184,7 +195,10 @@ Path read_path_file(const std::string& filename) { return parse_path_json(read_t
 
 std::string path_to_json(const Path& path) {
     std::ostringstream out;
-    out << "{\"format\": \"" << kFormatTag << "\", \"axes\": " << json(path.axes).dump() << ",\n \"segments\": [\n";
+    out << "{\"format\": \"" << kFormatTag << "\", \"axes\": " << json(path.axes).dump();
+    // Written only when set, so that a whole-BLU path is written as before.
+    if (path.fraction_bits() != 0) out << ", \"fraction_bits\": " << path.fraction_bits();
+    out << ",\n \"segments\": [\n";
     for (std::size_t i = 0; i < path.segments.size(); ++i) {
         const Segment& segment = path.segments[i];
         json item;

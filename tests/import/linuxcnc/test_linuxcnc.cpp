@@ -135,7 +135,9 @@ TEST_F(LinuxcncReader, ArcsInEveryPlaneWithTurns) {
     const Imported imported = canonical_program_to_path(p, f, {});
     ASSERT_FALSE(imported.path.segments.empty());
     // The full circles of the first arc and the half circles: back at X10 Y4 Z0 in BLU.
-    const Point& end = imported.path.segments.back().points.back();
+    // The importer's default F = 8: the end is given in 2^-8 BLU, its lattice point is whole.
+    ASSERT_EQ(imported.path.fraction_bits(), kImportFractionBits);
+    const Point end = nearest_lattice_point(imported.path.segments.back().points.back(), kImportFractionBits);
     EXPECT_EQ(end, (Point{1000, 400, 0}));
 }
 

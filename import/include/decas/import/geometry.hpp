@@ -18,12 +18,12 @@ namespace decas::import {
 using decas::DPoint;
 using decas::bezier_point;
 
-// Collects segments in BLU (double), rounds control points to the nearest integer, keeps the
-// path continuous (each segment starts at the previous segment's rounded end) and drops pieces
-// with no motion after rounding.
+// Collects segments in BLU (double), rounds control points to the nearest multiple of 2^-F BLU
+// (F = `fraction_bits`, the path's; 0: whole BLU), keeps the path continuous (each segment
+// starts at the previous segment's rounded end) and drops pieces with no motion after rounding.
 class PathBuilder {
 public:
-    PathBuilder(std::vector<std::string> axes, std::string file);
+    PathBuilder(std::vector<std::string> axes, std::string file, int fraction_bits);
 
     bool has_position() const { return has_position_; }
     const DPoint& position() const { return position_; }
@@ -45,10 +45,13 @@ private:
     std::string file_;
     DPoint position_;
     Point position_int_;
+    int fraction_bits_ = 0;
     bool has_position_ = false;
 };
 
-Point round_point(const DPoint& p, const std::string& file, const std::string& where);
+// p (BLU) in units of 2^-F BLU, rounded to the nearest. Throws InputError (naming file and
+// where) for a coordinate that is not finite or beyond |c| <= 2^23 BLU.
+Point round_point(const DPoint& p, const std::string& file, const std::string& where, int fraction_bits);
 
 // A smooth parametric curve c(t), t in [t0, t1], in BLU, with its derivative.
 struct SmoothCurve {

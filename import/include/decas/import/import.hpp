@@ -15,8 +15,9 @@
 #include <vector>
 
 #include "decas/formats/notes.hpp"
-#include "decas/kernel/progress.hpp"
+#include "decas/kernel/defs.hpp"
 #include "decas/kernel/path.hpp"
+#include "decas/kernel/progress.hpp"
 
 namespace decas::import {
 
@@ -78,6 +79,7 @@ struct GcodeOptions {
     // BLU per mm for each axis letter; axes missing here use default_steps_per_mm.
     std::map<char, double> steps_per_mm;
     double default_steps_per_mm = 100.0;
+    int fraction_bits = kImportFractionBits;  // F of the path's control points (2^-F BLU)
     Progress progress;
     // Called with every motion the reader reads, in order, before it becomes segments (tests).
     std::function<void(const CanonicalMove&)> on_move;
@@ -92,6 +94,7 @@ Imported import_gcode(const std::string& text, const std::string& source, const 
 struct SvgOptions {
     double scale = 1.0;   // BLU per user unit
     bool flip_y = false;  // y -> H - y (H: viewBox height, else the height attribute, else 0)
+    int fraction_bits = kImportFractionBits;  // F of the path's control points (2^-F BLU)
     Progress progress;
 };
 
@@ -105,6 +108,7 @@ struct TextOptions {
     std::optional<double> lift;     // when set: a Z axis, 0 while drawing, +lift for pen-up moves
     double x = 0, y = 0;            // BLU position of the first baseline origin
     double line_spacing = 1.0;      // multiple of the font's line height
+    int fraction_bits = kImportFractionBits;  // F of the path's control points (2^-F BLU)
     std::string source;             // the job file the text comes from, named in messages ("": none)
     Progress progress;
 };
@@ -131,6 +135,7 @@ struct ImportOptions {
     SvgOptions svg;
     std::optional<double> text_lift;  // overrides a text job's "lift"
     std::optional<double> text_height;
+    int text_fraction_bits = kImportFractionBits;  // a text job's F
     Progress progress;
 };
 Imported import_file(const std::string& filename, const ImportOptions& options);
