@@ -25,3 +25,8 @@ if(TARGET decas_sim)
   target_link_libraries(decas_bench_vs_chords PRIVATE decas_sim)
   target_compile_definitions(decas_bench_vs_chords PRIVATE DECAS_BENCH_WITH_VERILATOR)
 endif()
+
+# The stepped path against the drawing, F = 0 and F = 8 (docs/algorithm.md 4.7).
+add_executable(decas_bench_fraction bench_fraction.cpp)
+target_link_libraries(decas_bench_fraction PRIVATE decas_kernel decas_formats decas_analysis decas_import)
+target_compile_options(decas_bench_fraction PRIVATE -Wall -Wextra -Wpedantic)

@@ -45,6 +45,7 @@ void PathBuilder::add(std::vector<DPoint> points, bool rapid, std::optional<doub
                          std::to_string(points.size() - 1) + " exceeds the limit " +
                          std::to_string(kMaxDegree));
     if (!has_position_) set_position(points.front());
+    points.front() = position_;
     Segment segment;
     segment.fraction_bits = fraction_bits_;
     segment.points.reserve(points.size());
@@ -64,6 +65,7 @@ void PathBuilder::add(std::vector<DPoint> points, bool rapid, std::optional<doub
     note.source = where;
     note.approximation_error = approximation_error;
     result_.notes.push_back(std::move(note));
+    result_.unrounded.push_back(std::move(points));
 }
 
 void PathBuilder::line_to(const DPoint& p, bool rapid, std::optional<double> feed,

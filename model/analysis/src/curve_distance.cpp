@@ -10,9 +10,10 @@
 
 namespace decas {
 
-CurveDistance::CurveDistance(const Segment& segment, double tolerance) {
-    dims_ = static_cast<int>(segment.points.front().size());
-    std::vector<DPoint> control = to_dpoints(segment);
+CurveDistance::CurveDistance(const Segment& segment, double tolerance) : CurveDistance(to_dpoints(segment), tolerance) {}
+
+CurveDistance::CurveDistance(const std::vector<DPoint>& control, double tolerance) {
+    dims_ = static_cast<int>(control.front().size());
     // Adaptive flattening: each emitted chord is within `tolerance` of its piece of curve.
     struct Piece { std::vector<DPoint> control; double u0, u1; int depth; };
     std::vector<Piece> stack{{control, 0.0, 1.0, 0}};

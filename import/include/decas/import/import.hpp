@@ -21,9 +21,14 @@
 
 namespace decas::import {
 
+using DPoint = std::vector<double>;  // BLU, one per axis (decas/geometry/bezier.hpp's)
+
 struct Imported {
     Path path;
     std::vector<SegmentNote> notes;  // one per segment of path
+    // Per segment of path: its control points in BLU before rounding, the first being the
+    // previous segment's unrounded end (what the drawing says; for measurements against it).
+    std::vector<std::vector<DPoint>> unrounded;
 };
 
 // Largest distance (BLU, before rounding) between an approximating Bezier and the true curve.

@@ -12,6 +12,8 @@ namespace decas {
 class CurveDistance {
 public:
     explicit CurveDistance(const Segment& segment, double tolerance = 1e-3);
+    // A curve given by its control points in BLU (doubles), e.g. an importer's unrounded ones.
+    explicit CurveDistance(const std::vector<std::vector<double>>& control, double tolerance = 1e-3);
     // `u_hint` (the curve parameter the point belongs to, if known) speeds up the search only.
     double distance(const std::vector<double>& point, double u_hint) const;
     const std::vector<std::vector<double>>& polyline() const { return vertices_; }
