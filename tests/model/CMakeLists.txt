@@ -6,6 +6,7 @@ add_executable(decas_model_tests
   test_exact_mode.cpp
   test_feed_measure.cpp
   test_formats.cpp
+  test_fraction.cpp
   test_path_json_limits.cpp
   test_paper_mode.cpp
   test_run.cpp
