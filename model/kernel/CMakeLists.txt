@@ -10,6 +10,7 @@ decas_library(kernel SOURCES
   src/plan.cpp
   src/run.cpp
   src/setup.cpp
+  src/subdivide.cpp
   src/wide_int.cpp)
 target_include_directories(decas_kernel PUBLIC
   $<BUILD_INTERFACE:${DECAS_GENERATED_INCLUDE}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

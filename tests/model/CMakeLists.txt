@@ -10,6 +10,7 @@ add_executable(decas_model_tests
   test_path_json_limits.cpp
   test_paper_mode.cpp
   test_run.cpp
+  test_subdivide.cpp
 )
 target_link_libraries(decas_model_tests PRIVATE decas_kernel decas_geometry decas_formats decas_analysis decas_planner decas_baseline
                       decas_test_support GTest::gtest_main)

@@ -78,6 +78,21 @@ WideInt WideInt::shifted_left(int bits) const {
     return result;
 }
 
+WideInt WideInt::shifted_right(int bits) const {
+    if (bits < 0) throw std::out_of_range("WideInt::shifted_right");
+    const std::uint64_t fill = negative() ? ~std::uint64_t{0} : 0;
+    WideInt result;
+    const int limb_shift = bits / 64;
+    const int bit_shift = bits % 64;
+    for (int i = 0; i < kLimbs; ++i) {
+        const int from = i + limb_shift;
+        const std::uint64_t low = from < kLimbs ? limbs_[from] : fill;
+        const std::uint64_t high = from + 1 < kLimbs ? limbs_[from + 1] : fill;
+        result.limbs_[i] = bit_shift == 0 ? low : (low >> bit_shift) | (high << (64 - bit_shift));
+    }
+    return result;
+}
+
 WideInt WideInt::wrapped(int bits) const {
     if (bits <= 0 || bits > kLimbs * 64) throw std::out_of_range("WideInt::wrapped");
     WideInt result = *this;

@@ -27,6 +27,7 @@ public:
     WideInt operator-() const;
     WideInt operator*(std::int64_t factor) const;
     WideInt shifted_left(int bits) const;
+    WideInt shifted_right(int bits) const;  // arithmetic: floor(value / 2^bits)
     WideInt& operator+=(const WideInt& other) { return *this = *this + other; }
     WideInt& operator-=(const WideInt& other) { return *this = *this - other; }
     bool operator==(const WideInt& other) const { return limbs_ == other.limbs_; }
