@@ -187,6 +187,7 @@ int do_run(const RunArgs& args) {
     analysis_options.progress = decas::app::terminal_progress("decas: measuring steps");
     if (!loaded.notes.empty()) analysis_options.notes = &loaded.notes;
     decas::Report report = decas::analyse(loaded.path, step_file, analysis_options);
+    report.subdivision = loaded.subdivision;
     report.command = "run";
     report.backend = args.backend;
 
@@ -338,6 +339,7 @@ int do_run_feed(const RunArgs& args) {
     analysis_options.progress = decas::app::terminal_progress("decas: measuring steps");
     if (!loaded.notes.empty()) analysis_options.notes = &loaded.notes;
     decas::Report report = decas::analyse(loaded.path, step_file, analysis_options);
+    report.subdivision = loaded.subdivision;
     report.command = "run";
     report.backend = args.backend;
     decas::FeedReport feed = decas::measure_feed(plan.plan, governed.run.segments, governed.iteration_clocks, request.clock_hz);
@@ -420,6 +422,7 @@ int do_run_chords(const RunArgs& args) {
     analysis_options.progress = decas::app::terminal_progress("decas: measuring steps");
     if (!loaded.notes.empty()) analysis_options.notes = &loaded.notes;
     decas::Report report = decas::analyse(loaded.path, step_file, analysis_options);
+    report.subdivision = loaded.subdivision;
     report.command = "run";
     report.backend = "model";
 
@@ -485,6 +488,7 @@ int do_check(const CheckArgs& args) {
     decas::Report report;
     try {
         report = decas::analyse(loaded.path, step_file, analysis_options);
+        report.subdivision = loaded.subdivision;
     } catch (const decas::InputError& error) {
         throw decas::InputError(args.steps + ": does not fit " + args.input + ": " + error.what());
     }

@@ -17,6 +17,7 @@
 #include "decas/import/linuxcnc.hpp"
 #endif
 #include "decas/kernel/errors.hpp"
+#include "decas/kernel/subdivide.hpp"
 #include "exit_status.hpp"
 
 namespace decas::app {
@@ -99,6 +100,10 @@ void add_import_options(CLI::App& command, ImportOptions& options) {
     command.add_flag("--flip-y", options.flip_y, "SVG: y up (y -> viewBox height - y)");
     command.add_option("--lift", options.lift, "text jobs: lift Z by this many BLU for pen-up moves");
     command.add_option("--fraction-bits", options.fraction_bits, kFractionBitsHelp)->check(fraction_bits_range());
+    command.add_option("--m-max", options.m_max,
+                       "cut every segment that needs m > M into the fewest exact dyadic pieces that fit (as for a core "
+                       "with M_MAX = M, docs/algorithm.md 4.8); check takes the same M to measure the same pieces")
+        ->check(CLI::Range(kMinM, kModelMaxM));
 #ifdef DECAS_HAVE_LINUXCNC
     const std::string readers = "linuxcnc (LinuxCNC's interpreter, the default) or builtin";
 #else
@@ -153,12 +158,38 @@ LoadedToolpath load_toolpath(const std::string& filename, const ImportOptions& o
     import::Imported imported = read_toolpath(filename, options);
     LoadedToolpath loaded;
     loaded.path = std::move(imported.path);
+    loaded.notes = std::move(imported.notes);
     if (options.fraction_bits && loaded.path.fraction_bits() != *options.fraction_bits) {
         loaded.path = with_fraction_bits(loaded.path, *options.fraction_bits);  // a decas-path/1 input
         validate_path(loaded.path, filename);
     }
-    loaded.notes = std::move(imported.notes);
+    if (options.m_max) fit_to_m_max(loaded, *options.m_max, filename);
     return loaded;
+}
+
+void fit_to_m_max(LoadedToolpath& loaded, int m_max, const std::string& filename) {
+    FittedPath fitted;
+    try {
+        fitted = decas::fit_to_m_max(loaded.path, m_max);
+    } catch (const InputError& error) {
+        throw InputError(filename + ": " + error.what());
+    }
+    if (fitted.split_segments == 0) return;
+    std::vector<SegmentNote> notes;
+    notes.reserve(fitted.path.segments.size());
+    for (int source : fitted.source) {
+        SegmentNote note = static_cast<std::size_t>(source) < loaded.notes.size() ? loaded.notes[source] : SegmentNote{};
+        note.piece_of = source;
+        notes.push_back(std::move(note));
+    }
+    SubdivisionReport report;
+    report.m_max = m_max;
+    report.segments_read = static_cast<int>(loaded.path.segments.size());
+    report.split_segments = fitted.split_segments;
+    report.rounding_bound = fitted.rounding_bound;
+    loaded.path = std::move(fitted.path);
+    loaded.notes = std::move(notes);
+    loaded.subdivision = report;
 }
 
 void register_import_commands(CLI::App& app, int& exit_status) {

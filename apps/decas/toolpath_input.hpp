@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "decas/formats/notes.hpp"
+#include "decas/formats/report.hpp"
 #include "decas/kernel/run.hpp"
 #include "decas/kernel/path.hpp"
 
@@ -24,6 +25,8 @@ struct ImportOptions {
     // F of the control points (2^-F BLU): the importers round to it (default
     // kImportFractionBits); a decas-path/1 input is re-expressed with it when given.
     std::optional<int> fraction_bits;
+    // Cut every segment that needs m > m_max into exact dyadic pieces (decas::fit_to_m_max).
+    std::optional<int> m_max;
     // G-code reader: "linuxcnc" (LinuxCNC's interpreter, when built with it: the default) or
     // "builtin" (import/gcode.cpp).
     std::string gcode_reader = default_gcode_reader();
@@ -34,6 +37,7 @@ struct ImportOptions {
 struct LoadedToolpath {
     Path path;
     std::vector<SegmentNote> notes;  // one per segment (may be empty for JSON input)
+    std::optional<SubdivisionReport> subdivision;  // when the path was fitted to an m_max
 };
 
 // Progress on stderr, a few times a second, only when stderr is a terminal (else empty).
@@ -44,6 +48,10 @@ void add_import_options(CLI::App& command, ImportOptions& options);
 
 // Reads any supported toolpath by its file type. Throws InputError.
 LoadedToolpath load_toolpath(const std::string& filename, const ImportOptions& options);
+
+// Cuts the segments of `loaded` that need m > m_max into exact dyadic pieces, the notes copied to
+// every piece with piece_of set, and records the subdivision. Throws InputError naming the file.
+void fit_to_m_max(LoadedToolpath& loaded, int m_max, const std::string& filename);
 
 // Registers subcommands that only exist for imports (convert, text). Each callback returns
 // the process exit status through `exit_status`.

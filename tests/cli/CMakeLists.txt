@@ -24,6 +24,15 @@ target_compile_options(decas_cli_feed_tests PRIVATE -Wall -Wextra -Wpedantic)
 add_dependencies(decas_cli_feed_tests decas)
 gtest_discover_tests(decas_cli_feed_tests DISCOVERY_MODE PRE_TEST)
 
+# Fractional control points and exact subdivision through the command (--fraction-bits, --m-max).
+add_executable(decas_cli_fraction_tests test_cli_fraction.cpp)
+target_link_libraries(decas_cli_fraction_tests PRIVATE decas_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(decas_cli_fraction_tests PRIVATE
+  DECAS_BINARY="$<TARGET_FILE:decas>" DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
+target_compile_options(decas_cli_fraction_tests PRIVATE -Wall -Wextra -Wpedantic)
+add_dependencies(decas_cli_fraction_tests decas)
+gtest_discover_tests(decas_cli_fraction_tests DISCOVERY_MODE PRE_TEST)
+
 # Layering: the shipped command links no test code (no symbol of the lockstep benches, of
 # GoogleTest or of the test support library), and no kernel header includes a higher layer.
 add_test(NAME layering.command_links_no_test_code

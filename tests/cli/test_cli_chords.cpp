@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "decas/test/command.hpp"
+#include "decas/test/command_folder.hpp"
 
 namespace {
 
@@ -30,22 +31,7 @@ Result run(const std::string& arguments) {
 const std::string kFlower = std::string(DECAS_EXAMPLES_DIR) + "/paths/flower.json";
 const std::string kShapes = std::string(DECAS_EXAMPLES_DIR) + "/gcode/shapes.ngc";
 
-class CliChords : public ::testing::Test {
-protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("decas-cli-chords-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    std::string outputs(const std::string& stem) {
-        return "--steps " + (dir_ / (stem + ".steps")).string() + " --report " + (dir_ / (stem + ".json")).string() +
-               " --plot " + (dir_ / (stem + ".svg")).string();
-    }
-    bool empty() const { return fs::is_empty(dir_); }
-    fs::path dir_;
-};
+class CliChords : public decas::test::CommandFolder {};
 
 TEST_F(CliChords, RunWritesTheSameFilesAndCheckMeasuresThemAlike) {
     for (const std::string& input : {kFlower, kShapes}) {

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "decas/test/command.hpp"
+#include "decas/test/command_folder.hpp"
 
 namespace {
 
@@ -35,31 +36,7 @@ const std::string kShapes = kExamples + "/gcode/shapes.ngc";
 // stay far below one BLU per clock.
 const std::string kClock = " --clock-hz 1000000";
 
-class CliFeed : public ::testing::Test {
-protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("decas-cli-feed-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    fs::path write(const std::string& name, const std::string& text) {
-        std::ofstream(dir_ / name) << text;
-        return dir_ / name;
-    }
-    std::string outputs(const std::string& stem) const {
-        return " --steps " + (dir_ / (stem + ".steps")).string() + " --report " + (dir_ / (stem + ".json")).string() +
-               " --plot " + (dir_ / (stem + ".svg")).string();
-    }
-    std::vector<std::string> entries() const {
-        std::vector<std::string> names;
-        for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
-        return names;
-    }
-    nlohmann::json report(const std::string& stem) const { return nlohmann::json::parse(slurp(dir_ / (stem + ".json"))); }
-    fs::path dir_;
-};
+class CliFeed : public decas::test::CommandFolder {};
 
 TEST_F(CliFeed, BadFeedOptionsAreStatusTwoWithAMessageAndWriteNothing) {
     const fs::path fast = write("fast.json", R"({"format":"decas-path/1","axes":["X"],"segments":[{"bezier":[[0],[1000]],"feed":2000000}]})");

@@ -70,6 +70,7 @@ Report analyse(const Path& path, const StepFile& steps, const AnalysisOptions& o
             seg.approximation_error = (*options.notes)[i].approximation_error;
             seg.source = (*options.notes)[i].source;
             seg.machine = (*options.notes)[i].machine;
+            seg.piece_of = (*options.notes)[i].piece_of;
         }
         if (axis_errors) seg.axis_error = 0.0;
         const CurveDistance curve(segment);

@@ -25,6 +25,14 @@ std::string report_to_json(const Report& report) {
     j["max_contour_error"] = report.max_contour_error;
     j["max_axis_error"] = report.max_axis_error ? ordered_json(*report.max_axis_error) : ordered_json(nullptr);
     j["lattice_bound"] = {{"axis", 0.5}, {"euclidean", 0.5 * std::sqrt(static_cast<double>(report.axes))}};
+    if (report.subdivision) {
+        const SubdivisionReport& s = *report.subdivision;
+        j["subdivision"] = {{"m_max", s.m_max},
+                            {"segments_read", s.segments_read},
+                            {"split_segments", s.split_segments},
+                            {"pieces", report.per_segment.size()},
+                            {"rounding_bound", s.rounding_bound}};
+    }
     if (report.clock_hz) j["clock_hz"] = *report.clock_hz;
     if (report.time_s) j["time_s"] = *report.time_s;
     if (report.feed) {
@@ -61,6 +69,7 @@ std::string report_to_json(const Report& report) {
         item["approximation_error"] = s.approximation_error ? ordered_json(*s.approximation_error) : ordered_json(nullptr);
         if (!s.source.empty()) item["source"] = s.source;
         if (!s.machine.empty()) item["machine"] = s.machine;
+        if (s.piece_of) item["piece_of"] = *s.piece_of;
         segments.push_back(item);
     }
     j["per_segment"] = segments;

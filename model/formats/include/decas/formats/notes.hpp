@@ -15,6 +15,9 @@ struct SegmentNote {
     // dwell, tool change, messages, ...; the LinuxCNC G-code reader), each "line N: what";
     // the last segment also carries the ones after it.
     std::vector<std::string> machine;
+    // Set when the planner cut the path's segment into pieces (decas::fit_to_m_max): the index of
+    // the segment this piece belongs to, in the path as read.
+    std::optional<int> piece_of;
 };
 
 }  // namespace decas

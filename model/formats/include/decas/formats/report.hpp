@@ -21,6 +21,15 @@ struct SegmentReport {
     std::optional<double> approximation_error;
     std::string source;
     std::vector<std::string> machine;  // SegmentNote::machine
+    std::optional<int> piece_of;       // SegmentNote::piece_of
+};
+
+// The planner's exact subdivision (docs/algorithm.md 4.8), when a path was fitted to an M_MAX.
+struct SubdivisionReport {
+    int m_max = 0;              // the largest m every piece satisfies
+    int segments_read = 0;      // segments of the path as read
+    int split_segments = 0;     // of them, cut into more than one piece
+    double rounding_bound = 0;  // BLU: largest distance of a piece from its original curve
 };
 
 // A segment whose feed the host lowered so that one iteration per clock keeps up
@@ -72,6 +81,7 @@ struct Report {
     std::optional<double> clock_hz;
     std::optional<double> time_s;
     std::optional<FeedReport> feed;   // `run` with a feed only: what needs the plan
+    std::optional<SubdivisionReport> subdivision;  // --m-max, or a core with a smaller M_MAX
     // Per visited lattice point (one per step record): the contour error, for the plot.
     std::vector<float> contour_trace;
 };
