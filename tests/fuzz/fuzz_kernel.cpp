@@ -1,10 +1,11 @@
 // fuzz_kernel.cpp -- structure-aware libFuzzer target of the kernel: the input bytes choose a
-// small path (1..6 axes, 1..3 segments of degree 1..15 anywhere in |c| <= 2^23, legs short
+// small path (1..6 axes, 0..16 fraction bits F, 1..3 segments of degree 1..15 anywhere in
+// |c| <= 2^23 BLU, legs short
 // enough for the velocity rule's m <= kMaxVelocityM), a mode, an m up to kMaxRunM and a scale
 // degree, and run_path runs it. In exact mode
-// every segment must land exactly on its end point, and after every iteration i of 2^m the
-// position must be within 0.5 BLU per axis of the curve point at u = (i + 1) / 2^m (README;
-// docs/algorithm.md), measured here in long double, not with analyse() (too slow per input).
+// every segment must land exactly on its end point (rounded to the lattice, 4.7), and after
+// every iteration i of 2^m the position must be within 0.5 BLU per axis of the curve point at
+// u = (i + 1) / 2^m (README; docs/algorithm.md), measured here in long double, not with analyse() (too slow per input).
 // The only acceptable exception is InputError, from a paper-mode m that overflows.
 #include <algorithm>
 #include <array>
@@ -36,19 +37,22 @@ Job make_job(FuzzedDataProvider& in) {
     const int axes = in.ConsumeIntegralInRange(1, decas::kMaxAxes);
     for (int a = 0; a < axes; ++a) job.path.axes.push_back(std::string(1, static_cast<char>('A' + a)));
     job.options.mode = in.ConsumeBool() ? decas::Mode::Paper : decas::Mode::Exact;
+    const int fraction_bits = in.ConsumeBool() ? 0 : in.ConsumeIntegralInRange(1, decas::kMaxFractionBits);
+    const std::int64_t limit = decas::kCoordLimit << fraction_bits;
     const int segments = in.ConsumeIntegralInRange(1, 3);
     decas::Point position(axes);
-    for (auto& c : position) c = in.ConsumeIntegralInRange(-decas::kCoordLimit, decas::kCoordLimit);
+    for (auto& c : position) c = in.ConsumeIntegralInRange(-limit, limit);
     int velocity = decas::kMinM;
     for (int s = 0; s < segments; ++s) {
         decas::Segment segment;
+        segment.fraction_bits = fraction_bits;
         const int degree = in.ConsumeIntegralInRange(1, decas::kMaxDegree);
-        const std::int64_t max_leg = (std::int64_t{1} << kMaxVelocityM) / degree;
+        const std::int64_t max_leg = (std::int64_t{1} << (kMaxVelocityM + fraction_bits)) / degree;
         segment.points.push_back(position);
         for (int k = 0; k < degree; ++k) {
             decas::Point next = segment.points.back();
             for (auto& c : next) {
-                c = std::clamp(c + in.ConsumeIntegralInRange(-max_leg, max_leg), -decas::kCoordLimit, decas::kCoordLimit);
+                c = std::clamp(c + in.ConsumeIntegralInRange(-max_leg, max_leg), -limit, limit);
             }
             segment.points.push_back(std::move(next));
         }
@@ -66,14 +70,14 @@ Job make_job(FuzzedDataProvider& in) {
     return job;
 }
 
-// Coordinate `axis` of the segment's Bezier at u (de Casteljau).
+// Coordinate `axis` of the segment's Bezier at u (de Casteljau), in BLU.
 long double curve_at(const decas::Segment& segment, int axis, long double u) {
     std::array<long double, decas::kMaxDegree + 1> c;
     const std::size_t n = segment.points.size();
     for (std::size_t k = 0; k < n; ++k) c[k] = static_cast<long double>(segment.points[k][axis]);
     for (std::size_t level = 1; level < n; ++level)
         for (std::size_t k = 0; k + level < n; ++k) c[k] = (1 - u) * c[k] + u * c[k + 1];
-    return c[0];
+    return std::ldexp(c[0], -segment.fraction_bits);
 }
 
 // Replays the steps from the start; checks the exact-mode bounds after every iteration.
@@ -98,7 +102,8 @@ void check_exact(const decas::Path& path, const decas::RunResult& run) {
                                                                std::to_string(a) + ": error " + std::to_string(static_cast<double>(error)));
             }
         }
-        FUZZ_CHECK(position == segment.points.back(), where + ": did not land on the end point");
+        FUZZ_CHECK(position == decas::nearest_lattice_point(segment.points.back(), segment.fraction_bits),
+                   where + ": did not land on the rounded end point");
     }
     FUZZ_CHECK(next == run.steps.size(), "step records after the last iteration");
 }

@@ -5,6 +5,7 @@
 
 #include "decas/analysis/curve_distance.hpp"
 #include "decas/formats/number_format.hpp"
+#include "decas/geometry/bezier.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,8 +53,7 @@ struct Box {
 Box path_box(const Path& path, const Projector& proj) {
     Box box;
     for (const auto& segment : path.segments) {
-        for (const auto& point : segment.points) {
-            const std::vector<double> p(point.begin(), point.end());
+        for (const auto& p : to_dpoints(segment)) {  // in BLU (fraction bits applied)
             box.x0 = std::min(box.x0, proj.x(p));
             box.x1 = std::max(box.x1, proj.x(p));
             box.y0 = std::min(box.y0, proj.y(p));
@@ -96,10 +96,7 @@ std::string curve_layers(const Path& path, const Projector& proj) {
     std::string svg;
     for (const auto& segment : path.segments) {
         std::string polygon;
-        for (const auto& p : segment.points) {
-            const std::vector<double> v(p.begin(), p.end());
-            polygon += fmt(proj.x(v)) + "," + fmt(proj.y(v)) + " ";
-        }
+        for (const auto& v : to_dpoints(segment)) polygon += fmt(proj.x(v)) + "," + fmt(proj.y(v)) + " ";
         svg += "<polyline points=\"" + polygon + "\" stroke=\"#888\" stroke-width=\"" + px(0.8) + "\" stroke-dasharray=\"" + px(4) + " " + px(3) + "\" vector-effect=\"non-scaling-stroke\"/>\n";
     }
     for (const auto& segment : path.segments) {
