@@ -98,6 +98,21 @@ if(DECAS_WITH_VERILATOR)
                 --top-module decas_governed_core ${DECAS_RTL_SOURCES}
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     endforeach()
+    # FRAC_BITS (docs/algorithm.md 4.7): exact mode with fraction bits, core and governed core.
+    foreach(set 3:3:20:8 5:2:20:16 1:1:1:8 15:6:30:16)
+      string(REPLACE ":" ";" p "${set}")
+      list(GET p 0 degree)
+      list(GET p 1 axes)
+      list(GET p 2 m_max)
+      list(GET p 3 frac_bits)
+      foreach(top decas_core decas_governed_core)
+        add_test(NAME rtl_lint_${top}_d${degree}_a${axes}_m${m_max}_f${frac_bits}
+          COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR}
+                  -GDEGREE=${degree} -GAXES=${axes} -GM_MAX=${m_max} -GFRAC_BITS=${frac_bits}
+                  --top-module ${top} ${DECAS_RTL_SOURCES}
+          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      endforeach()
+    endforeach()
     add_test(NAME rtl_lint_governed_synth_top
       COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR}
               --top-module decas_governed_synth_top ${DECAS_RTL_SOURCES}
@@ -109,15 +124,19 @@ if(DECAS_WITH_VERILATOR)
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     endforeach()
     # Illegal parameters must not elaborate.
-    foreach(bad DEGREE=0 DEGREE=16 AXES=0 AXES=7 M_MAX=0 M_MAX=31 MODE=2)
+    # FRAC_BITS=-1, FRAC_BITS=17; MODE=1;FRAC_BITS=8: paper mode with fraction bits.
+    foreach(bad DEGREE=0 DEGREE=16 AXES=0 AXES=7 M_MAX=0 M_MAX=31 MODE=2 FRAC_BITS=-1 FRAC_BITS=17 "MODE=1,FRAC_BITS=8")
       string(REPLACE "=" "_" bad_name "${bad}")
+      string(REPLACE "," "_" bad_name "${bad_name}")
+      string(REPLACE "-" "m" bad_name "${bad_name}")
+      string(REPLACE "," ";-G" bad_args "-G${bad}")
       add_test(NAME rtl_reject_verilator_${bad_name}
-        COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}
+        COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} ${bad_args}
                 --top-module decas_core ${DECAS_RTL_SOURCES}
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(rtl_reject_verilator_${bad_name} PROPERTIES WILL_FAIL TRUE)
     endforeach()
-    foreach(bad DEGREE=0 AXES=7 M_MAX=31)
+    foreach(bad DEGREE=0 AXES=7 M_MAX=31 FRAC_BITS=17)
       string(REPLACE "=" "_" bad_name "${bad}")
       add_test(NAME rtl_reject_verilator_governed_${bad_name}
         COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}

@@ -13,9 +13,14 @@
 //   AXES    1 .. DECAS_MAX_AXES (6).
 //   M_MAX   1 .. DECAS_CORE_MAX_M (30), default 20. Largest m of a segment (2^m iterations).
 //   MODE    DECAS_MODE_EXACT (0, default) or DECAS_MODE_PAPER (1).
-// Derived (docs/algorithm.md 4.5; same formulas as decas::CoreConfig in the model):
-//   S = DEGREE*M_MAX, X_WIDTH = S+1, DIFF_WIDTH = S+2 (D_1), D_t (t >= 2) exact_diff_width(t)
-//   bits (docs/algorithm.md 4.5.1), paper accumulator M_MAX bits and
+//   FRAC_BITS 0 .. DECAS_MAX_FRACTION_BITS (16), default 0: fraction bits F of the control
+//           points (docs/algorithm.md 4.7): the points are integers in units of 2^-F BLU, the
+//           binary point of a segment is s = DEGREE*m + F and the velocity rule reads
+//           |D_1| <= 2^s. Must be 0 in paper mode (the published method works on whole BLU).
+//           FRAC_BITS = 0 is the integer-point core (same widths, same behaviour).
+// Derived (docs/algorithm.md 4.5, 4.7; same formulas as decas::CoreConfig in the model):
+//   S = DEGREE*M_MAX + FRAC_BITS, X_WIDTH = S+1, DIFF_WIDTH = S+2 (D_1), D_t (t >= 2)
+//   exact_diff_width(t) bits (docs/algorithm.md 4.5.1, + FRAC_BITS), paper accumulator M_MAX bits and
 //   integrand M_MAX+2 bits in the image (its register: PAPER_INTEGRAND_REG_WIDTH, wider when
 //   2*DEGREE >= 2^M_MAX), WORDS_PER_SEGMENT = 1 + AXES*(words of X, D_1 .. D_N) (exact; X and
 //   D_t take ceil(W/WB) words, X those of D_1)
@@ -27,7 +32,8 @@ module decas_core #(
     parameter integer DEGREE = 3,   // highest segment degree, exact-mode scale degree N (1..15)
     parameter integer AXES   = 3,   // number of axes (1..6)
     parameter integer M_MAX  = 20,  // largest m of a segment (1..30)
-    parameter integer MODE   = 0    // `DECAS_MODE_EXACT (0) or `DECAS_MODE_PAPER (1)
+    parameter integer MODE   = 0,   // `DECAS_MODE_EXACT (0) or `DECAS_MODE_PAPER (1)
+    parameter integer FRAC_BITS = 0 // fraction bits F of the control points (0..16; 0 in paper mode)
 ) (
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: clears everything
@@ -48,14 +54,14 @@ module decas_core #(
     output reg  [`DECAS_LD_ERROR_COUNT_BITS-1:0] o_ld_errors, // rejected load frames (saturating); cleared only by i_reset
     // For the feed governor (docs/governor.md), combinational from registers except o_activate:
     output wire              o_activate,   // a pending image becomes active at this edge (depends on i_ce)
-    output wire [AXES*(DEGREE*M_MAX+2)-1:0] o_d1,  // exact mode: D_1 of axis a at [a*DIFF_WIDTH +: DIFF_WIDTH]; 0 in paper mode
+    output wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] o_d1,  // exact mode: D_1 of axis a at [a*DIFF_WIDTH +: DIFF_WIDTH]; 0 in paper mode
     output wire [M_MAX:0]    o_m_onehot    // bit m of the active (or last) segment set; 0 after reset
 );
     // ---------------------------------------------------------------- derived sizes
     localparam integer WB = `DECAS_LOAD_WORD_BITS;
     localparam integer TB = `DECAS_HDR_TAG_BITS;
     localparam integer IB = 32;                                 // width of a Verilog integer (genvar comparisons)
-    localparam integer S = DEGREE * M_MAX;                      // largest binary point s
+    localparam integer S = DEGREE * M_MAX + FRAC_BITS;          // largest binary point s
     localparam integer X_WIDTH /*verilator public*/ = S + 1;    // X register
     localparam integer DIFF_WIDTH /*verilator public*/ = S + 2; // D_1 register
     localparam integer PAPER_ACC_WIDTH /*verilator public*/ = M_MAX;        // accumulator
@@ -93,7 +99,8 @@ module decas_core #(
             exact_bound_log2 = e;
         end
     endfunction
-    // W_t: D_1 is S+2 bits; D_t the bound's width floor(log2 R_t) + 2, capped at W_{t-1}.
+    // W_t: D_1 is S+2 bits; D_t the bound's width floor(log2 R_t) + FRAC_BITS + 2 (the legs,
+    // and so every D_t, are 2^F times those of whole-BLU points, 4.7), capped at W_{t-1}.
     function integer exact_diff_width;  // t = reg_index
         input integer reg_index;
         integer k;
@@ -101,9 +108,11 @@ module decas_core #(
             exact_diff_width = S + 2;
             // Illegal parameters stop elaboration below; do not spend minutes (Yosys evaluates
             // these functions slowly) on widths that are never used.
-            if (DEGREE >= 1 && DEGREE <= `DECAS_MAX_DEGREE && M_MAX >= `DECAS_MIN_M && M_MAX <= `DECAS_CORE_MAX_M)
+            if (DEGREE >= 1 && DEGREE <= `DECAS_MAX_DEGREE && M_MAX >= `DECAS_MIN_M && M_MAX <= `DECAS_CORE_MAX_M
+                && FRAC_BITS >= 0 && FRAC_BITS <= `DECAS_MAX_FRACTION_BITS)
                 for (k = 2; k <= reg_index; k = k + 1)
-                    if (exact_bound_log2(k) + 2 < exact_diff_width) exact_diff_width = exact_bound_log2(k) + 2;
+                    if (exact_bound_log2(k) + FRAC_BITS + 2 < exact_diff_width)
+                        exact_diff_width = exact_bound_log2(k) + FRAC_BITS + 2;
         end
     endfunction
     // Image words of exact register t (t = 0 is X, which takes the words of D_1), and where the
@@ -135,7 +144,7 @@ module decas_core #(
     function [16*DEGREE-1:0] exact_diff_widths;
         input integer n;
         integer k;
-        /* verilator lint_off UNUSEDSIGNAL */ // a width is at most S+2 <= 452: 16 bits suffice
+        /* verilator lint_off UNUSEDSIGNAL */ // a width is at most S+2 <= 468: 16 bits suffice
         integer w;
         /* verilator lint_on UNUSEDSIGNAL */
         begin
@@ -170,6 +179,14 @@ module decas_core #(
         if (MODE != `DECAS_MODE_EXACT && MODE != `DECAS_MODE_PAPER) begin : g_bad_mode
             $error("decas_core: MODE must be DECAS_MODE_EXACT or DECAS_MODE_PAPER");
             decas_illegal_parameter_MODE u_illegal ();
+        end
+        if (FRAC_BITS < 0 || FRAC_BITS > `DECAS_MAX_FRACTION_BITS) begin : g_bad_frac_bits
+            $error("decas_core: FRAC_BITS must be 0 .. DECAS_MAX_FRACTION_BITS");
+            decas_illegal_parameter_FRAC_BITS u_illegal ();
+        end
+        if (MODE == `DECAS_MODE_PAPER && FRAC_BITS != 0) begin : g_bad_frac_bits_paper
+            $error("decas_core: FRAC_BITS must be 0 in paper mode");
+            decas_illegal_parameter_FRAC_BITS_paper u_illegal ();
         end
         // Consistency of rtl/decas_defs.vh: the header fields lie inside one load word.
         if (`DECAS_HDR_M_LSB + `DECAS_HDR_M_BITS > WB || `DECAS_HDR_DEGREE_LSB + `DECAS_HDR_DEGREE_BITS > WB
@@ -334,17 +351,26 @@ module decas_core #(
             assign vel_bad = 1'b0;  // paper mode has its own check (the integrand overflow)
             assign o_d1 = {(AXES*DIFF_WIDTH){1'b0}};  // no D_1 registers in paper mode
         end else begin : g_exact
-            // Per-segment constants of the velocity check (s = DEGREE*m), decoded from the
-            // header like the one-hot m: bit i of the mask is set for i >= s, the unit is 2^s.
+            // Per-segment constants of the velocity check (s = DEGREE*m + FRAC_BITS), decoded
+            // from the header like the one-hot m: bit i of the mask is set for i >= s, the unit
+            // is 2^s.
             reg  [DIFF_WIDTH-2:0] r_hi_mask;
             reg  [DIFF_WIDTH-1:0] r_unit;
             wire [DIFF_WIDTH-2:0] new_hi_mask;
             wire [DIFF_WIDTH-1:0] new_unit;
             for (i = 0; i < DIFF_WIDTH; i = i + 1) begin : g_vdec
                 if (i < DIFF_WIDTH - 1) begin : g_mask
-                    assign new_hi_mask[i] = (hdr_m32 <= i / DEGREE);
+                    if (i < FRAC_BITS) begin : g_below_f
+                        assign new_hi_mask[i] = 1'b0;  // s >= FRAC_BITS + DEGREE > i
+                    end else begin : g_at_f
+                        assign new_hi_mask[i] = (hdr_m32 <= (i - FRAC_BITS) / DEGREE);
+                    end
                 end
-                assign new_unit[i] = (i % DEGREE == 0) && (hdr_m32 == i / DEGREE);
+                if (i < FRAC_BITS) begin : g_unit_below_f
+                    assign new_unit[i] = 1'b0;
+                end else begin : g_unit_at_f
+                    assign new_unit[i] = ((i - FRAC_BITS) % DEGREE == 0) && (hdr_m32 == (i - FRAC_BITS) / DEGREE);
+                end
             end
             always @(posedge i_clk) begin
                 if (i_reset) begin
@@ -366,7 +392,7 @@ module decas_core #(
                     assign init[exact_init_lsb(t) +: exact_diff_width(t)] =
                         image[WB * (1 + a * EXACT_WORDS_PER_AXIS + exact_reg_word_offset(t)) +: exact_diff_width(t)];
                 end
-                decas_exact_axis #(.N(DEGREE), .M_MAX(M_MAX), .XW(X_WIDTH), .DW(DIFF_WIDTH),
+                decas_exact_axis #(.N(DEGREE), .M_MAX(M_MAX), .F(FRAC_BITS), .XW(X_WIDTH), .DW(DIFF_WIDTH),
                                    .DWS(exact_diff_widths(DEGREE)), .IW(EXACT_INIT_WIDTH)) u_axis (
                     .i_clk     (i_clk),
                     .i_reset   (i_reset),
@@ -541,8 +567,8 @@ module decas_core #(
     // at and above s are free). Then the signed o_step of each segment's o_ticks add up to
     // P_d - P_0 at its o_seg_last. Bounded (BMC), see docs/formal.md.
     generate
-        if (MODE != `DECAS_MODE_EXACT || AXES != 1 || DEGREE > 2 || exact_reg_words(1) != 1) begin : g_formal_landing
-            $error("decas_core: DECAS_FORMAL_CORE_LANDING needs exact mode, AXES = 1, DEGREE <= 2, S + 2 <= 32");
+        if (MODE != `DECAS_MODE_EXACT || AXES != 1 || DEGREE > 2 || FRAC_BITS != 0 || exact_reg_words(1) != 1) begin : g_formal_landing
+            $error("decas_core: DECAS_FORMAL_CORE_LANDING needs exact mode, AXES = 1, DEGREE <= 2, FRAC_BITS = 0, S + 2 <= 32");
             decas_formal_core_landing_unsupported u_illegal ();
         end
     endgenerate
@@ -644,7 +670,7 @@ module decas_core #(
             // The velocity check's constants belong to the active segment's m (the axes prove
             // that o_vel_bad is then exactly |D_1| > 2^s).
             always @(*) if (f_past_valid && r_active)
-                assert(g_exact.r_unit == ({{(DIFF_WIDTH-1){1'b0}}, 1'b1} << (DEGREE * f_m))
+                assert(g_exact.r_unit == ({{(DIFF_WIDTH-1){1'b0}}, 1'b1} << (DEGREE * f_m + FRAC_BITS))
                        && g_exact.r_hi_mask == ~(g_exact.r_unit[DIFF_WIDTH-2:0] - 1'b1));
             // An iteration is never performed while an axis breaks the velocity rule.
             always @(*) if (f_past_valid) assert(!(iterate && (|g_exact.axis_vel_bad)));

@@ -20,7 +20,8 @@
 //   * i_uart_rx / o_uart_tx: the host link pins of a motion card, reserved (not used yet;
 //     o_uart_tx idles high).
 //
-// Parameters: DEGREE, AXES, M_MAX, MODE as decas_core (passed through); CE_DIV >= 1.
+// Parameters: DEGREE, AXES, M_MAX, MODE, FRAC_BITS as decas_core (passed through; FRAC_BITS
+// default 0, the synthesised core); CE_DIV >= 1.
 `default_nettype none
 `include "decas_defs.vh"
 
@@ -29,6 +30,7 @@ module decas_core_synth_top #(
     parameter integer AXES   = 3,   // see decas_core
     parameter integer M_MAX  = 20,  // see decas_core
     parameter integer MODE   = 0,   // see decas_core
+    parameter integer FRAC_BITS = 0, // see decas_core
     parameter integer CE_DIV = 1    // iterations at most every CE_DIV clocks (1 .. 2^16)
 ) (
     input  wire            i_clk,
@@ -139,14 +141,14 @@ module decas_core_synth_top #(
     wire [`DECAS_LD_ERROR_COUNT_BITS-1:0] ld_errors;
     /* verilator lint_off UNUSEDSIGNAL */ // the feed governor's inputs: this wrapper has no governor (decas_governed_synth_top has)
     wire                          unused_activate;
-    wire [AXES*(DEGREE*M_MAX+2)-1:0] unused_d1;
+    wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] unused_d1;
     wire [M_MAX:0]                unused_m_onehot;
     /* verilator lint_on UNUSEDSIGNAL */
     /* verilator lint_off UNUSEDSIGNAL */ // reserved host link, not used by this wrapper yet
     wire        unused_uart_rx = i_uart_rx;
     /* verilator lint_on UNUSEDSIGNAL */
 
-    decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(MODE)) u_core (
+    decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(MODE), .FRAC_BITS(FRAC_BITS)) u_core (
         .i_clk     (i_clk),
         .i_reset   (reset),
         .i_ld_valid(r_word_valid),

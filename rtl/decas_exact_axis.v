@@ -7,7 +7,7 @@
 // with D_{t+1} sign-extended from W_{t+1} to W_t bits. Section 4.5.1 proves that under the
 // velocity rule D_t (t >= 2) always fits signed in W_t bits when W_t < W_{t-1}, so this is
 // bit-exact with full-width registers.
-// The step of the iteration is X[s] xor X'[s], s = N*m, selected by the one-hot i_m_onehot
+// The step of the iteration is X[s] xor X'[s], s = N*m + F, selected by the one-hot i_m_onehot
 // (bit m set); the direction is the sign of the old D_1 (1 = negative). o_step/o_dir are
 // combinational from the registers: the core registers them at the iteration's edge.
 // o_vel_bad says that D_1, read as a signed DW-bit number, is outside [-2^s, 2^s] (the velocity
@@ -18,9 +18,11 @@
 //
 // Parameters (the core derives the widths, docs/algorithm.md sections 4.5, 4.5.1):
 //   N       scale degree (the core's DEGREE), number of difference registers D_1 .. D_N
-//   M_MAX   largest m; bit s = N*m of X exists for every m <= M_MAX
-//   XW      width of X, N*M_MAX + 1
-//   DW      width of D_1, N*M_MAX + 2
+//   M_MAX   largest m; bit s = N*m + F of X exists for every m <= M_MAX
+//   F       fraction bits of the control points (the core's FRAC_BITS, docs/algorithm.md 4.7):
+//           the binary point is s = N*m + F
+//   XW      width of X, N*M_MAX + F + 1
+//   DW      width of D_1, N*M_MAX + F + 2
 //   DWS     W_t of D_t at [16*(t-1) +: 16], t = 1 .. N (W_1 = DW, W_t <= W_{t-1}, W_t >= 2)
 //   IW      width of i_init, XW + W_1 + .. + W_N
 `default_nettype none
@@ -28,8 +30,9 @@
 module decas_exact_axis #(
     parameter integer      N     = 3,    // scale degree (DEGREE)
     parameter integer      M_MAX = 20,   // largest m
-    parameter integer      XW    = 61,   // X width = N*M_MAX + 1
-    parameter integer      DW    = 62,   // D_1 width = N*M_MAX + 2
+    parameter integer      F     = 0,    // fraction bits (binary point s = N*m + F)
+    parameter integer      XW    = 61,   // X width = N*M_MAX + F + 1
+    parameter integer      DW    = 62,   // D_1 width = N*M_MAX + F + 2
     parameter [16*N-1:0]   DWS   = 48'h0019_002C_003E,  // W_3, W_2, W_1 of (3, 20)
     parameter integer      IW    = 192   // width of i_init, XW + W_1 + .. + W_N
 ) (
@@ -39,7 +42,7 @@ module decas_exact_axis #(
     input  wire                  i_iter,      // perform one iteration (ignored when i_load)
     input  wire [IW-1:0]         i_init,       // X at [XW-1:0], D_t at [init_lsb(t) +: W_t]
     input  wire [M_MAX:0]        i_m_onehot,  // bit m set: m of the active segment
-    input  wire [DW-2:0]         i_hi_mask,   // bits s .. DW-2 set (s = N*m of the active segment)
+    input  wire [DW-2:0]         i_hi_mask,   // bits s .. DW-2 set (s = N*m + F of the active segment)
     input  wire [DW-1:0]         i_unit,      // 2^s
     output wire                  o_step,      // this iteration steps the axis
     output wire                  o_dir,       // 1 = negative direction (only meaningful with o_step)
@@ -70,8 +73,8 @@ module decas_exact_axis #(
         end
     endfunction
     generate
-        if (XW != N * M_MAX + 1 || DW != N * M_MAX + 2 || widths_ok(N) == 0 || IW != init_lsb(N + 1)) begin : g_bad_widths
-            $error("decas_exact_axis: widths inconsistent with N and M_MAX");
+        if (F < 0 || XW != N * M_MAX + F + 1 || DW != N * M_MAX + F + 2 || widths_ok(N) == 0 || IW != init_lsb(N + 1)) begin : g_bad_widths
+            $error("decas_exact_axis: widths inconsistent with N, M_MAX and F");
             decas_illegal_parameter_exact_axis_widths u_illegal ();
         end
     endgenerate
@@ -118,13 +121,13 @@ module decas_exact_axis #(
         end
     endgenerate
 
-    // Candidates for the step: bit N*m of X xor X' for m = 0 .. M_MAX (m = 0 is never selected
-    // by a legal header; it is bit 0 to keep the vector regular).
+    // Candidates for the step: bit s = N*m + F of X xor X' for m = 0 .. M_MAX (m = 0 is never
+    // selected by a legal header; it is bit F to keep the vector regular).
     wire [M_MAX:0] cand;
     genvar m;
     generate
         for (m = 0; m <= M_MAX; m = m + 1) begin : g_cand
-            assign cand[m] = r_x[N*m] ^ x_next[N*m];
+            assign cand[m] = r_x[N*m + F] ^ x_next[N*m + F];
         end
     endgenerate
 
@@ -171,7 +174,7 @@ module decas_exact_axis #(
     always @(*) begin
         f_unit_of_m = {DW{1'b0}};
         for (f_k = 1; f_k <= M_MAX; f_k = f_k + 1)
-            if (i_m_onehot[f_k]) f_unit_of_m = {{(DW-1){1'b0}}, 1'b1} << (N * f_k);
+            if (i_m_onehot[f_k]) f_unit_of_m = {{(DW-1){1'b0}}, 1'b1} << (N * f_k + F);
     end
     wire f_constants_match = (|i_m_onehot[M_MAX:1]) && i_unit == f_unit_of_m
                              && i_hi_mask == ~(f_unit_of_m[DW-2:0] - 1'b1);
@@ -187,20 +190,24 @@ module decas_exact_axis #(
     endgenerate
     always @(*) if (!f_past_valid) assume(i_reset);
 
-    // The segment: degree d (1..N), m (1..M_MAX), legs L1 = P1 - P0, L2 = P2 - P1 (0 if d = 1);
-    // P0 enters only through X(0), whose bits at and above s are arbitrary (P0 mod 2^(XW-s)).
-    // Wide arithmetic (QW bits, signed) never wraps for these parameters.
-    localparam integer LW = M_MAX + 2;           // a leg, |L| <= 2^m
-    localparam integer QW = XW + M_MAX + 4;      // X(j) - X(0), D_1(j), positions
+    // The segment: degree d (1..N), m (1..M_MAX), legs L1 = P1 - P0, L2 = P2 - P1 (0 if d = 1)
+    // in units of 2^-F BLU; P0 enters only through X(0) = 2^(s-F) P0 + 2^(s-1), whose bits
+    // below s are those of its fraction part P0 mod 2^F (f_in_p0f) and whose bits at and above
+    // s are arbitrary. Wide arithmetic (QW bits, signed) never wraps for these parameters.
+    localparam integer LW = M_MAX + F + 2;       // a leg, |L| <= 2^(m+F)
+    localparam integer QW = XW + M_MAX + F + 4;  // X(j) - X(0), D_1(j), positions
     localparam integer JW = M_MAX + 2;           // iteration index 0 .. 2^m
+    localparam integer PW = F + 1;               // P0 mod 2^F, as a non-negative signed number
     (* anyseq *) wire [3:0]           f_in_m;
     (* anyseq *) wire [3:0]           f_in_d;
     (* anyseq *) wire signed [LW-1:0] f_in_l1;
     (* anyseq *) wire signed [LW-1:0] f_in_l2;
+    (* anyseq *) wire [PW-1:0]        f_in_p0f;
 
     reg                  f_loaded;   // a segment was loaded since reset
     reg [3:0]            f_m, f_d;
     reg signed [LW-1:0]  f_l1, f_l2;
+    reg [PW-1:0]         f_p0f;      // P0 mod 2^F
     reg [XW-1:0]         f_x0;       // X(0) as loaded
     reg [JW-1:0]         f_j;        // iterations since the load
     reg signed [QW-1:0]  f_pos;      // sum of the signed steps since the load
@@ -232,49 +239,58 @@ module decas_exact_axis #(
             else           f_dd = (wl2 - wl1) <<< ((N - 2) * m + 1);
         end
     endfunction
-    // floor((X(j) - X(0) + 2^(s-1)) / 2^s) = floor(B(u_j) + 1/2) - P0: the lattice position
+    // floor((X(j) - X(0) + 2^(s-F) (P0 mod 2^F) + 2^(s-1)) / 2^s)
+    //   = floor(B(u_j) + 1/2) - floor(P0 / 2^F): the lattice position (B in BLU)
     function signed [QW-1:0] f_lattice;
         input [3:0] m;
+        input [PW-1:0] p0f;
         input signed [QW-1:0] q;
-        reg signed [QW-1:0] half;
+        reg signed [QW-1:0] half, frac;
         begin
-            half = $signed({{(QW-1){1'b0}}, 1'b1}) <<< (N * m - 1);
-            f_lattice = (q + half) >>> (N * m);
+            half = $signed({{(QW-1){1'b0}}, 1'b1}) <<< (N * m + F - 1);
+            frac = $signed({{(QW-PW){1'b0}}, p0f}) <<< (N * m);
+            f_lattice = (q + frac + half) >>> (N * m + F);
         end
     endfunction
 
-    wire [4:0]           f_s       = N * f_m;                              // binary point
+    wire [5:0]           f_s       = N * f_m + F;                          // binary point
     wire [JW-1:0]        f_len     = {{(JW-1){1'b0}}, 1'b1} << f_m;        // 2^m
     wire signed [QW-1:0] f_q_j     = f_q(f_m, f_d, f_l1, f_l2, f_j);
     wire signed [QW-1:0] f_q_next  = f_q(f_m, f_d, f_l1, f_l2, f_j + 1'b1);
     wire signed [QW-1:0] f_d1_j    = f_q_next - f_q_j;                     // D_1(j)
     wire signed [QW-1:0] f_d2      = f_dd(f_m, f_d, f_l1, f_l2);          // D_2
     wire signed [QW-1:0] f_unit    = $signed({{(QW-1){1'b0}}, 1'b1}) <<< f_s;  // 2^s
-    wire signed [QW-1:0] f_delta   = f_lattice(f_m, f_q_next) - f_lattice(f_m, f_q_j);
-    wire signed [QW-1:0] f_end     = (f_d == 4'd1) ? f_l1 : f_l1 + f_l2;   // P_d - P_0
+    wire signed [QW-1:0] f_delta   = f_lattice(f_m, f_p0f, f_q_next) - f_lattice(f_m, f_p0f, f_q_j);
+    wire signed [QW-1:0] f_lsum    = (f_d == 4'd1) ? f_l1 : f_l1 + f_l2;   // P_d - P_0 (2^-F BLU)
+    wire signed [QW-1:0] f_p0f_q   = $signed({{(QW-PW){1'b0}}, f_p0f});
+    wire signed [QW-1:0] f_half_f  = $signed({{(QW-1){1'b0}}, 1'b1}) <<< F >>> 1;  // 2^(F-1), 0 if F = 0
+    // the rounded end minus the rounded start: round(P_d) - round(P_0), floor(x + 1/2) in BLU
+    wire signed [QW-1:0] f_end     = ((f_p0f_q + f_lsum + f_half_f) >>> F) - ((f_p0f_q + f_half_f) >>> F);
     wire signed [QW-1:0] f_step_v  = o_step ? (o_dir ? -1 : 1) : 0;
     wire signed [QW-1:0] f_a1      = f_l1 < 0 ? -f_l1 : f_l1;
     wire signed [QW-1:0] f_a2      = f_l2 < 0 ? -f_l2 : f_l2;
-    wire signed [QW-1:0] f_2m      = $signed({{(QW-1){1'b0}}, 1'b1}) <<< f_m;
+    wire signed [QW-1:0] f_2m      = $signed({{(QW-1){1'b0}}, 1'b1}) <<< (f_m + F);  // 2^(m+F)
     wire [XW-1:0]        f_low     = ({{(XW-1){1'b0}}, 1'b1} << f_s) - 1'b1;
 
     // Values of the segment being loaded (i_init must be their set-up, section 4.6).
-    wire [4:0]           f_in_s    = N * f_in_m;
+    wire [5:0]           f_in_s    = N * f_in_m + F;
     wire [XW-1:0]        f_in_low  = ({{(XW-1){1'b0}}, 1'b1} << f_in_s) - 1'b1;  // bits below s
     wire signed [QW-1:0] f_in_q1   = f_q(f_in_m, f_in_d, f_in_l1, f_in_l2, {{(JW-1){1'b0}}, 1'b1});
     wire signed [QW-1:0] f_in_d2   = f_dd(f_in_m, f_in_d, f_in_l1, f_in_l2);
     wire signed [QW-1:0] f_in_a1   = f_in_l1 < 0 ? -f_in_l1 : f_in_l1;
     wire signed [QW-1:0] f_in_a2   = f_in_l2 < 0 ? -f_in_l2 : f_in_l2;
-    wire signed [QW-1:0] f_in_2m   = $signed({{(QW-1){1'b0}}, 1'b1}) <<< f_in_m;
+    wire signed [QW-1:0] f_in_2m   = $signed({{(QW-1){1'b0}}, 1'b1}) <<< (f_in_m + F);
     always @(*) if (i_load && !i_reset) begin
         assume(f_in_m >= 1 && f_in_m <= M_MAX);
         assume(f_in_d >= 1 && f_in_d <= N);
         if (f_in_d == 4'd1) assume(f_in_l2 == 0);
-        // velocity rule (section 4.3): d * max |P_{k+1} - P_k| <= 2^m
+        // velocity rule (sections 4.3, 4.7): d * max |P_{k+1} - P_k| <= 2^(m+F)
         assume(f_in_a1 * $signed({1'b0, f_in_d}) <= f_in_2m);
         assume(f_in_a2 * $signed({1'b0, f_in_d}) <= f_in_2m);
-        // the image: X(0) = 2^s P0 + 2^(s-1), D_1(0), D_2 (mod the register widths)
-        assume((i_init[XW-1:0] & f_in_low) == ({{(XW-1){1'b0}}, 1'b1} << (f_in_s - 1'b1)));
+        // the image: X(0) = 2^(s-F) P0 + 2^(s-1), D_1(0), D_2 (mod the register widths)
+        assume(f_in_p0f[PW-1] == 1'b0);  // 0 <= P0 mod 2^F < 2^F
+        assume((i_init[XW-1:0] & f_in_low) == ((({{(XW-PW){1'b0}}, f_in_p0f} << (f_in_s - F))
+                                               + ({{(XW-1){1'b0}}, 1'b1} << (f_in_s - 1'b1))) & f_in_low));
         assume(i_init[XW +: DW] == f_in_q1[DW-1:0]);  // D_1 is DW bits
     end
     generate
@@ -300,6 +316,7 @@ module decas_exact_axis #(
             f_d  <= f_in_d;
             f_l1 <= f_in_l1;
             f_l2 <= f_in_l2;
+            f_p0f <= f_in_p0f;
             f_x0 <= i_init[XW-1:0];
             f_j  <= {JW{1'b0}};
             f_pos <= {QW{1'b0}};
@@ -314,14 +331,17 @@ module decas_exact_axis #(
         assert(f_m >= 1 && f_m <= M_MAX && f_d >= 1 && f_d <= N);
         if (f_d == 4'd1) assert(f_l2 == 0);
         assert(f_a1 * $signed({1'b0, f_d}) <= f_2m && f_a2 * $signed({1'b0, f_d}) <= f_2m);
-        assert((f_x0 & f_low) == ({{(XW-1){1'b0}}, 1'b1} << (f_s - 1'b1)));
+        assert(f_p0f[PW-1] == 1'b0);
+        assert((f_x0 & f_low) == ((({{(XW-PW){1'b0}}, f_p0f} << (f_s - F))
+                                   + ({{(XW-1){1'b0}}, 1'b1} << (f_s - 1'b1))) & f_low));
         assert(f_j <= f_len);
         // the registers hold the exact forward differences of the segment (mod their widths;
         // D_2 sign-extended is D_2 itself: W_2 is wide enough, section 4.5.1)
         assert(r_x == f_x0 + f_q_j[XW-1:0]);
         assert(d1 == f_d1_j[DW-1:0]);
-        // the step counter is the lattice position floor(B(u_j) + 1/2) - P0
-        assert(f_pos == f_lattice(f_m, f_q_j));
+        // the step counter is the lattice position floor(B(u_j) + 1/2) - floor(P0 / 2^F)
+        // less its value at j = 0
+        assert(f_pos == f_lattice(f_m, f_p0f, f_q_j) - f_lattice(f_m, f_p0f, {QW{1'b0}}));
         if (f_j < f_len) begin
             // velocity rule => |D_1| <= 2^s => the lattice position moves by at most one unit
             assert(f_d1_j <= f_unit && -f_d1_j <= f_unit);
@@ -331,7 +351,7 @@ module decas_exact_axis #(
             // the core's velocity check does not fire on a segment that obeys the rule
             assert(!o_vel_bad);
         end
-        // exact landing: after the 2^m iterations the steps add up to P_d - P_0
+        // exact landing: after the 2^m iterations the steps add up to round(P_d) - round(P_0)
         if (f_j == f_len) assert(f_pos == f_end);
     end
     generate

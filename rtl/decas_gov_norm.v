@@ -2,7 +2,7 @@
 //
 // Every clock it samples the core's D_1 registers (i_d1) and the active segment's one-hot m
 // (i_m_onehot); P = 1 + (AXES-1)*n clocks later o_norm holds the Euclidean norm of that sample's
-// D_1 / 2^s vector, s = DEGREE*m, in units of 2^-CF BLU, times the gain G = K^(AXES-1):
+// D_1 / 2^s vector, s = DEGREE*m + FRAC_BITS, in units of 2^-CF BLU, times the gain G = K^(AXES-1):
 //   1. normalize (stage register 0): x_a = floor(|D_1,a| 2^CF / 2^s) mod 2^(CF+1), i.e. bits
 //      s-CF .. s of |D_1,a| (|D_1,a| as an unsigned DW-bit number), the one-hot AND-OR choice
 //      over the M_MAX+1 values of m (no shifter); 0 when i_m_onehot is 0.
@@ -17,10 +17,12 @@
 // (the core faults then).
 //
 // Parameters (as decas_core; the widths are derived):
-//   DEGREE  1 .. DECAS_MAX_DEGREE: the core's DEGREE (binary point s = DEGREE*m)
+//   DEGREE  1 .. DECAS_MAX_DEGREE: the core's DEGREE (binary point s = DEGREE*m + FRAC_BITS)
 //   AXES    1 .. DECAS_MAX_AXES
 //   M_MAX   DECAS_MIN_M .. DECAS_CORE_MAX_M
-// Derived: DW = DEGREE*M_MAX + 2 (the core's D_1 width), NW = CF + AXES + 2 (signed width of
+//   FRAC_BITS 0 .. DECAS_MAX_FRACTION_BITS: the core's FRAC_BITS (docs/algorithm.md 4.7); the
+//           normalization shift is s - CF, as normalize_d1 of the model
+// Derived: DW = DEGREE*M_MAX + FRAC_BITS + 2 (the core's D_1 width), NW = CF + AXES + 2 (signed width of
 // the pipeline and of o_norm), P = 1 + (AXES-1)*n (latency).
 `default_nettype none
 `include "decas_defs.vh"
@@ -28,18 +30,19 @@
 module decas_gov_norm #(
     parameter integer DEGREE = 3,   // the core's DEGREE
     parameter integer AXES   = 3,   // the core's AXES
-    parameter integer M_MAX  = 20   // the core's M_MAX
+    parameter integer M_MAX  = 20,  // the core's M_MAX
+    parameter integer FRAC_BITS = 0 // the core's FRAC_BITS
 ) (
     input  wire                                   i_clk,
     input  wire                                   i_reset,     // synchronous: clears the pipeline
-    input  wire [AXES*(DEGREE*M_MAX+2)-1:0]       i_d1,        // D_1 of axis a at [a*DW +: DW] (the core's o_d1)
+    input  wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] i_d1,        // D_1 of axis a at [a*DW +: DW] (the core's o_d1)
     input  wire [M_MAX:0]                         i_m_onehot,  // bit m set (the core's o_m_onehot)
     output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+1:0] o_norm,   // registered, >= 0: G |D_1 / 2^s| 2^CF of the sample P clocks ago
     output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+1:0] o_norm_next  // the value o_norm takes at the next edge (combinational)
 );
     localparam integer CF = `DECAS_GOV_NORM_FRAC_BITS;
     localparam integer NS = `DECAS_GOV_CORDIC_STAGES;
-    localparam integer DW = DEGREE * M_MAX + 2;
+    localparam integer DW = DEGREE * M_MAX + FRAC_BITS + 2;
     localparam integer NW /*verilator public*/ = CF + AXES + 2;
     /* verilator lint_off UNUSEDPARAM */ // P, for testbenches (verilator public) and the formal checks
     localparam integer LATENCY /*verilator public*/ = 1 + (AXES - 1) * NS;
@@ -61,6 +64,10 @@ module decas_gov_norm #(
             $error("decas_gov_norm: M_MAX must be DECAS_MIN_M .. DECAS_CORE_MAX_M");
             decas_illegal_parameter_M_MAX u_illegal ();
         end
+        if (FRAC_BITS < 0 || FRAC_BITS > `DECAS_MAX_FRACTION_BITS) begin : g_bad_frac_bits
+            $error("decas_gov_norm: FRAC_BITS must be 0 .. DECAS_MAX_FRACTION_BITS");
+            decas_illegal_parameter_FRAC_BITS u_illegal ();
+        end
     endgenerate
 
 
@@ -75,8 +82,8 @@ module decas_gov_norm #(
             wire [XW*(M_MAX+1)-1:0] cand;
             for (mm = 0; mm <= M_MAX; mm = mm + 1) begin : g_m
                 for (b = 0; b < XW; b = b + 1) begin : g_bit
-                    if (DEGREE * mm - CF + b >= 0) begin : g_in
-                        assign cand[mm*XW + b] = mag[DEGREE * mm - CF + b];
+                    if (DEGREE * mm + FRAC_BITS - CF + b >= 0) begin : g_in
+                        assign cand[mm*XW + b] = mag[DEGREE * mm + FRAC_BITS - CF + b];
                     end else begin : g_below
                         assign cand[mm*XW + b] = 1'b0;
                     end

@@ -15,14 +15,16 @@
 // whatever o_ce, and the governor then warms up for P = 1 + (AXES-1)*DECAS_GOV_CORDIC_STAGES
 // clocks before its first fire.
 //
-// Parameters: DEGREE, AXES, M_MAX as decas_core (MODE is fixed: exact).
+// Parameters: DEGREE, AXES, M_MAX, FRAC_BITS as decas_core (MODE is fixed: exact); the
+// governor's norm normalizes D_1 at the binary point s = DEGREE*m + FRAC_BITS.
 `default_nettype none
 `include "decas_defs.vh"
 
 module decas_governed_core #(
     parameter integer DEGREE = 3,   // see decas_core
     parameter integer AXES   = 3,   // see decas_core
-    parameter integer M_MAX  = 20   // see decas_core
+    parameter integer M_MAX  = 20,  // see decas_core
+    parameter integer FRAC_BITS = 0 // see decas_core
 ) (
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: core and governor
@@ -61,11 +63,11 @@ module decas_governed_core #(
     output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+1:0] o_norm     // c
 );
     wire                            activate;
-    wire [AXES*(DEGREE*M_MAX+2)-1:0] d1;
+    wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] d1;
     wire [M_MAX:0]                  m_onehot;
     wire                            ce;
 
-    decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(`DECAS_MODE_EXACT)) u_core (
+    decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(`DECAS_MODE_EXACT), .FRAC_BITS(FRAC_BITS)) u_core (
         .i_clk       (i_clk),
         .i_reset     (i_reset),
         .i_ld_valid  (i_ld_valid),
@@ -88,7 +90,7 @@ module decas_governed_core #(
         .o_m_onehot  (m_onehot)
     );
 
-    decas_governor #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX)) u_governor (
+    decas_governor #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS)) u_governor (
         .i_clk       (i_clk),
         .i_reset     (i_reset),
         .i_enable    (i_enable),

@@ -25,9 +25,10 @@
 // raises o_fault (DECAS_GOV_FAULT_NO_PROFILE) at that edge.
 //
 // Parameters (as decas_core; the widths of section 1 are derived):
-//   DEGREE  1 .. DECAS_MAX_DEGREE: the core's DEGREE (binary point s = DEGREE*m)
+//   DEGREE  1 .. DECAS_MAX_DEGREE: the core's DEGREE (binary point s = DEGREE*m + FRAC_BITS)
 //   AXES    1 .. DECAS_MAX_AXES
 //   M_MAX   DECAS_MIN_M .. DECAS_CORE_MAX_M
+//   FRAC_BITS the core's FRAC_BITS (docs/algorithm.md 4.7; passed to decas_gov_norm)
 // Derived (docs/governor.md 1): NW = CF+AXES+2, P = 1+(AXES-1)n, VW = CF+AXES+SH,
 // BW = VW + clog2(P+2) + 1, CAP = 2^(BW-1) - 1; k is M_MAX+2 bits.
 `default_nettype none
@@ -36,7 +37,8 @@
 module decas_governor #(
     parameter integer DEGREE = 3,   // the core's DEGREE
     parameter integer AXES   = 3,   // the core's AXES
-    parameter integer M_MAX  = 20   // the core's M_MAX
+    parameter integer M_MAX  = 20,  // the core's M_MAX
+    parameter integer FRAC_BITS = 0 // the core's FRAC_BITS
 ) (
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: clears every register
@@ -51,7 +53,7 @@ module decas_governor #(
     input  wire              i_busy,       // the core's o_busy
     input  wire              i_activate,   // the core's o_activate (combinational, depends on o_ce)
     input  wire              i_core_fault, // the core's o_fault: hold
-    input  wire [AXES*(DEGREE*M_MAX+2)-1:0] i_d1,  // the core's o_d1
+    input  wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] i_d1,  // the core's o_d1
     input  wire [M_MAX:0]    i_m_onehot,   // the core's o_m_onehot
     // decision and status
     output wire              o_ce,         // iterate at this edge (combinational from registers)
@@ -143,7 +145,7 @@ module decas_governor #(
     wire [NW-1:0] c;
     wire [NW-1:0] c_next;
 `ifndef DECAS_FORMAL_GOVERNOR_FREE_NORM
-    decas_gov_norm #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX)) u_norm (
+    decas_gov_norm #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS)) u_norm (
         .i_clk      (i_clk),
         .i_reset    (i_reset),
         .i_d1       (i_d1),

@@ -16,11 +16,13 @@ if(NOT verilator_FOUND)  # found by the top-level CMakeLists.txt
   return()
 endif()
 
-# An entry is DEGREE,AXES[,M_MAX[,MODE]]: M_MAX defaults to DECAS_VCORE_M_MAX, MODE (exact or
-# paper) to both. 5,1,2,paper: a small M_MAX whose integrand corrections 2r exceed 2^M_MAX;
-# 9,4,8,exact: a degree above 7 on 4 axes, 3 words per register; 2,5,6: 5 axes, a small M_MAX.
-set(DECAS_VCORE_SETS "1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact;2,5,6" CACHE STRING
-    "DEGREE,AXES[,M_MAX[,MODE]] sets verilated for the verilator backend and the tests")
+# An entry is DEGREE,AXES[,M_MAX[,MODE[,FRAC_BITS]]]: M_MAX defaults to DECAS_VCORE_M_MAX, MODE
+# (exact or paper) to both, FRAC_BITS to 0 (a core with FRAC_BITS > 0 is exact only; its name
+# gets the suffix _f<FRAC_BITS>). 5,1,2,paper: a small M_MAX whose integrand corrections 2r
+# exceed 2^M_MAX; 9,4,8,exact: a degree above 7 on 4 axes, 3 words per register; 2,5,6: 5 axes,
+# a small M_MAX; 3,3,20,exact,8: control points with 8 fraction bits (docs/algorithm.md 4.7).
+set(DECAS_VCORE_SETS "1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact;2,5,6;3,3,20,exact,8" CACHE STRING
+    "DEGREE,AXES[,M_MAX[,MODE[,FRAC_BITS]]] sets verilated for the verilator backend and the tests")
 set(DECAS_VCORE_M_MAX 20 CACHE STRING "M_MAX parameter of the verilated cores whose set does not give one")
 set(DECAS_VERILATOR_TRACE VCD CACHE STRING "Waveform format the cores are verilated with: VCD, FST or OFF")
 set_property(CACHE DECAS_VERILATOR_TRACE PROPERTY STRINGS VCD FST OFF)
@@ -70,10 +72,21 @@ foreach(pair IN LISTS DECAS_VCORE_SETS)
       message(FATAL_ERROR "decas: DECAS_VCORE_SETS entry ${pair}: mode must be one of ${DECAS_MODE_NAMES}")
     endif()
   endif()
+  set(frac_bits 0)
+  set(f_suffix "")
+  if(pair_length GREATER 4)
+    list(GET pair_list 4 frac_bits)
+    if(NOT frac_bits EQUAL 0)
+      if(NOT set_modes STREQUAL "exact")
+        message(FATAL_ERROR "decas: DECAS_VCORE_SETS entry ${pair}: FRAC_BITS > 0 needs MODE exact")
+      endif()
+      set(f_suffix _f${frac_bits})
+    endif()
+  endif()
   foreach(mode_name IN LISTS set_modes)
     set(mode_value ${DECAS_MODE_VALUE_${mode_name}})
-    set(name d${degree}_a${axes}${m_suffix}_${mode_name})
-    set(gparams -GDEGREE=${degree} -GAXES=${axes} -GM_MAX=${m_max} -GMODE=${mode_value})
+    set(name d${degree}_a${axes}${m_suffix}_${mode_name}${f_suffix})
+    set(gparams -GDEGREE=${degree} -GAXES=${axes} -GM_MAX=${m_max} -GMODE=${mode_value} -GFRAC_BITS=${frac_bits})
     # Lint first, so that an RTL that does not verilate does not break the configure step of
     # the whole project: the core is left out and a failing test shows Verilator's output.
     execute_process(
@@ -94,7 +107,8 @@ foreach(pair IN LISTS DECAS_VCORE_SETS)
     set(VAXES ${axes})
     set(VMMAX ${m_max})
     set(VMODE ${mode_value})
-    set(VDESC "DEGREE=${degree} AXES=${axes} M_MAX=${m_max} MODE=${mode_value}")
+    set(VFRAC ${frac_bits})
+    set(VDESC "DEGREE=${degree} AXES=${axes} M_MAX=${m_max} MODE=${mode_value} FRAC_BITS=${frac_bits}")
     configure_file(src/core_factory.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/factory_${name}.cpp @ONLY)
 
     add_library(decas_vcore_${name} STATIC ${CMAKE_CURRENT_BINARY_DIR}/factory_${name}.cpp)
@@ -106,19 +120,20 @@ foreach(pair IN LISTS DECAS_VCORE_SETS)
     target_link_libraries(decas_vcore_${name} PUBLIC decas_sim_config decas_verilated_runtime decas_kernel)
     set_target_properties(decas_vcore_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     list(APPEND decas_vcore_names ${name})
-    # Registry entries, sorted below by this key: degree, axes, mode.
-    math(EXPR sort_key "10000000 + ${degree} * 100000 + ${axes} * 1000 + ${m_max} * 10 + ${mode_value}")
+    # Registry entries, sorted below by this key: degree, axes, M_MAX, mode, FRAC_BITS.
+    math(EXPR sort_key "1000000000 + ${degree} * 10000000 + ${axes} * 100000 + ${m_max} * 1000 + ${mode_value} * 100 + ${frac_bits}")
     list(APPEND decas_vcore_entries
-      "${sort_key}|    {\"${name}\", CoreParams{${degree}, ${axes}, ${m_max}, static_cast<Mode>(${mode_value})}, &make_core_${name}},")
+      "${sort_key}|    {\"${name}\", CoreParams{${degree}, ${axes}, ${m_max}, static_cast<Mode>(${mode_value}), ${frac_bits}}, &make_core_${name}},")
     list(APPEND decas_vcore_decls "std::unique_ptr<Dut> make_core_${name}()")
   endforeach()
 endforeach()
 
 # Governed cores (decas_governed_core: decas_core in exact mode + the feed governor,
 # docs/governor.md), for `decas run --feed --backend verilator` and the governed lockstep.
-# An entry is DEGREE,AXES[,M_MAX]; the governor's norm is bit-exact only with AXES equal to the
-# path's axes, so the backend needs one per axis count it serves.
-set(DECAS_GOVERNED_SETS "3,3;5,2;7,3" CACHE STRING "DEGREE,AXES[,M_MAX] sets of the governed core verilated")
+# An entry is DEGREE,AXES[,M_MAX[,FRAC_BITS]]; the governor's norm is bit-exact only with AXES
+# equal to the path's axes, so the backend needs one per axis count it serves. 3,3,20,8: the
+# (3,3) governed core takes control points with 8 fraction bits (docs/algorithm.md 4.7).
+set(DECAS_GOVERNED_SETS "3,3,20,8;5,2;7,3" CACHE STRING "DEGREE,AXES[,M_MAX[,FRAC_BITS]] sets of the governed core verilated")
 set(decas_governed_names)
 set(decas_governed_entries)
 set(decas_governed_decls)
@@ -131,8 +146,16 @@ foreach(governed_set IN LISTS DECAS_GOVERNED_SETS)
   if(governed_length GREATER 2)
     list(GET governed_list 2 m_max)
   endif()
-  set(name d${degree}_a${axes}_m${m_max})
-  set(gparams -GDEGREE=${degree} -GAXES=${axes} -GM_MAX=${m_max})
+  set(frac_bits 0)
+  set(f_suffix "")
+  if(governed_length GREATER 3)
+    list(GET governed_list 3 frac_bits)
+    if(NOT frac_bits EQUAL 0)
+      set(f_suffix _f${frac_bits})
+    endif()
+  endif()
+  set(name d${degree}_a${axes}_m${m_max}${f_suffix})
+  set(gparams -GDEGREE=${degree} -GAXES=${axes} -GM_MAX=${m_max} -GFRAC_BITS=${frac_bits})
   set(governed_args -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
       --top-module decas_governed_core)
   set(VPREFIX Vdecas_governed_core_${name})
@@ -140,7 +163,8 @@ foreach(governed_set IN LISTS DECAS_GOVERNED_SETS)
   set(VDEGREE ${degree})
   set(VAXES ${axes})
   set(VMMAX ${m_max})
-  set(VDESC "DEGREE=${degree} AXES=${axes} M_MAX=${m_max}")
+  set(VFRAC ${frac_bits})
+  set(VDESC "DEGREE=${degree} AXES=${axes} M_MAX=${m_max} FRAC_BITS=${frac_bits}")
   configure_file(src/governed_factory.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/governed_factory_${name}.cpp @ONLY)
   add_library(decas_vgoverned_${name} STATIC ${CMAKE_CURRENT_BINARY_DIR}/governed_factory_${name}.cpp)
   verilate(decas_vgoverned_${name} ${decas_trace_option}
@@ -151,7 +175,7 @@ foreach(governed_set IN LISTS DECAS_GOVERNED_SETS)
   target_link_libraries(decas_vgoverned_${name} PUBLIC decas_sim_config decas_verilated_runtime decas_kernel)
   set_target_properties(decas_vgoverned_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   list(APPEND decas_governed_names ${name})
-  list(APPEND decas_governed_entries "    {\"governed_${name}\", CoreParams{${degree}, ${axes}, ${m_max}, Mode::Exact}, &make_governed_${name}},")
+  list(APPEND decas_governed_entries "    {\"governed_${name}\", CoreParams{${degree}, ${axes}, ${m_max}, Mode::Exact, ${frac_bits}}, &make_governed_${name}},")
   list(APPEND decas_governed_decls "std::unique_ptr<GovernedDut> make_governed_${name}()")
 endforeach()
 set(governed_registry_entries "")

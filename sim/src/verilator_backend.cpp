@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -19,15 +20,47 @@ namespace decas::verilator_backend {
 
 namespace {
 
+// Exact mode: a core takes the path's points when its FRAC_BITS is at least the path's F
+// (make_load_image shifts them up, exactly). Paper mode runs the rounded points on any core.
+bool takes_fraction_bits(const sim::CoreParams& core, Mode mode, int path_fraction_bits) {
+    return mode == Mode::Paper || core.frac_bits >= path_fraction_bits;
+}
+
+// "the path has F fraction bits; the cores that hold it have FRAC_BITS 0, 4"
+std::string fraction_bits_refusal(int path_fraction_bits, const std::set<int>& frac_bits) {
+    std::string text = "the path's control points have " + std::to_string(path_fraction_bits) +
+                       " fraction bits (F), more than the FRAC_BITS of every verilated core that holds it (";
+    bool first = true;
+    for (int f : frac_bits) {
+        text += (first ? "" : ", ") + std::to_string(f);
+        first = false;
+    }
+    return text + ")";
+}
+
 const sim::CoreInfo& choose(const Path& path, Mode mode, const std::vector<int>& ms) {
     const int degree = path.max_degree();
     const int axes = path.axis_count();
+    const int fraction_bits = path.fraction_bits();
     const int m = ms.empty() ? 1 : *std::max_element(ms.begin(), ms.end());
     const sim::CoreInfo* best = nullptr;
+    std::set<int> too_few_fraction_bits;  // FRAC_BITS of the cores that fit but for F
     for (const sim::CoreInfo& core : sim::verilated_cores()) {
         const sim::CoreParams& p = core.params;
         if (p.mode != mode || p.degree < degree || p.axes < axes || p.m_max < m) continue;
-        if (best == nullptr || std::pair(p.degree, p.axes) < std::pair(best->params.degree, best->params.axes)) best = &core;
+        if (!takes_fraction_bits(p, mode, fraction_bits)) {
+            too_few_fraction_bits.insert(p.frac_bits);
+            continue;
+        }
+        // The smallest core; among equal ones the fewest fraction bits (the narrowest registers).
+        if (best == nullptr || std::tuple(p.degree, p.axes, p.frac_bits) <
+                                   std::tuple(best->params.degree, best->params.axes, best->params.frac_bits)) {
+            best = &core;
+        }
+    }
+    if (best == nullptr && !too_few_fraction_bits.empty()) {
+        throw InputError("--backend verilator: " + fraction_bits_refusal(fraction_bits, too_few_fraction_bits) +
+                         "; available: " + available_cores());
     }
     if (best == nullptr) {
         throw InputError("--backend verilator: no verilated core holds degree " + std::to_string(degree) + " with " +
@@ -42,10 +75,12 @@ const sim::CoreInfo& choose(const Path& path, Mode mode, const std::vector<int>&
 std::string available_cores() {
     std::set<std::pair<int, int>> sets;
     std::set<int> m_max;
+    std::set<int> frac_bits;
     std::set<std::string> modes;
     for (const sim::CoreInfo& core : sim::verilated_cores()) {
         sets.insert({core.params.degree, core.params.axes});
         m_max.insert(core.params.m_max);
+        frac_bits.insert(core.params.frac_bits);
         modes.insert(mode_name(core.params.mode));
     }
     std::ostringstream out;
@@ -57,6 +92,8 @@ std::string available_cores() {
     }
     out << "; M_MAX";
     for (int m : m_max) out << " " << m;
+    out << "; FRAC_BITS";
+    for (int f : frac_bits) out << " " << f;
     out << "; modes";
     for (const auto& m : modes) out << " " << m;
     return out.str();
@@ -174,11 +211,11 @@ RunResult run_planned(const Path& path, const std::vector<int>& ms, const RunOpt
 
 std::string available_governed_cores() {
     std::ostringstream out;
-    out << "(DEGREE, AXES, M_MAX) =";
+    out << "(DEGREE, AXES, M_MAX, FRAC_BITS) =";
     bool first = true;
     for (const sim::GovernedCoreInfo& core : sim::governed_cores()) {
         out << (first ? " " : ", ") << "(" << core.params.degree << ", " << core.params.axes << ", " << core.params.m_max
-            << ")";
+            << ", " << core.params.frac_bits << ")";
         first = false;
     }
     if (first) out << " none";
@@ -192,12 +229,25 @@ governor::GovernedRun run_governed(const Path& path, const std::vector<int>& ms,
     }
     const int degree = path.max_degree();
     const int axes = path.axis_count();
+    const int fraction_bits = path.fraction_bits();
     const int m = ms.empty() ? 1 : *std::max_element(ms.begin(), ms.end());
     const sim::GovernedCoreInfo* info = nullptr;
+    std::set<int> too_few_fraction_bits;  // FRAC_BITS of the governed cores that fit but for F
     for (const sim::GovernedCoreInfo& core : sim::governed_cores()) {
         const sim::CoreParams& p = core.params;
         if (p.axes != axes || p.degree < degree || p.m_max < m) continue;
-        if (info == nullptr || p.degree < info->params.degree) info = &core;
+        if (!takes_fraction_bits(p, Mode::Exact, fraction_bits)) {
+            too_few_fraction_bits.insert(p.frac_bits);
+            continue;
+        }
+        if (info == nullptr || std::pair(p.degree, p.frac_bits) < std::pair(info->params.degree, info->params.frac_bits)) {
+            info = &core;
+        }
+    }
+    if (info == nullptr && !too_few_fraction_bits.empty()) {
+        throw InputError("--backend verilator with --feed: " +
+                         fraction_bits_refusal(fraction_bits, too_few_fraction_bits) +
+                         "; available: " + available_governed_cores());
     }
     if (info == nullptr) {
         throw InputError("--backend verilator with --feed: no verilated governed core has " + std::to_string(axes) +

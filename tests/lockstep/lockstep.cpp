@@ -18,7 +18,7 @@ std::string describe_segment(const SegmentSpec& spec) {
     std::ostringstream out;
     out << "degree " << spec.segment.degree() << ", "
         << (spec.segment.points.empty() ? 0 : spec.segment.points.front().size()) << " axes, m " << spec.m
-        << ", points [";
+        << ", " << spec.segment.fraction_bits << " fraction bits, points [";
     for (std::size_t k = 0; k < spec.segment.points.size(); ++k) {
         out << (k ? ", " : "") << "[";
         for (std::size_t a = 0; a < spec.segment.points[k].size(); ++a) {
@@ -40,9 +40,12 @@ void InterfaceModel::push_job(std::shared_ptr<const Job> job) { loading_.push_ba
 
 std::unique_ptr<InterfaceModel::Active> InterfaceModel::make_active(std::shared_ptr<const Job> job) const {
     auto active = std::make_unique<Active>();
-    // Exact mode: the core's binary point is DEGREE * m, so the model runs with scale degree N.
-    active->cascade = make_cascade(job->spec.segment, params_.mode, job->spec.m,
-                                   params_.mode == Mode::Exact ? params_.degree : 0);
+    // Exact mode: the core's binary point is DEGREE * m + FRAC_BITS, so the model runs with
+    // scale degree N and the points shifted up to the core's fraction bits (as the image is).
+    const bool exact = params_.mode == Mode::Exact;
+    const Segment& segment = job->spec.segment;
+    active->cascade = make_cascade(exact ? with_fraction_bits(segment, params_.frac_bits) : segment, params_.mode,
+                                   job->spec.m, exact ? params_.degree : 0);
     active->job = std::move(job);
     return active;
 }
@@ -419,7 +422,11 @@ std::int64_t uniform(std::mt19937_64& rng, std::int64_t lo, std::int64_t hi) {
     return uniform_int(rng, lo, hi);
 }
 
-std::int64_t clamp_coord(std::int64_t v) { return std::clamp<std::int64_t>(v, -kCoordLimit, kCoordLimit); }
+// The coordinate limit in units of 2^-F BLU.
+std::int64_t coord_limit(int fraction_bits) { return kCoordLimit << fraction_bits; }
+std::int64_t clamp_coord(std::int64_t v, int fraction_bits) {
+    return std::clamp<std::int64_t>(v, -coord_limit(fraction_bits), coord_limit(fraction_bits));
+}
 
 // Smallest m for the mode up to m_max, or -1. Paper mode searches only a few m above the
 // velocity rule (each candidate is a dry run of 2^m iterations).
@@ -427,8 +434,14 @@ int minimum_m(const Segment& segment, Mode mode, int m_max) {
     return smallest_valid_m(segment, mode, m_max, 4).value_or(-1);
 }
 
-Segment make_points(std::mt19937_64& rng, int degree, int axes, std::int64_t leg, SegmentKind kind) {
+// Points in units of 2^-F BLU (F = fraction_bits; `leg` in the same units), so that with F > 0
+// the start and every leg have random fraction bits.
+Segment make_points(std::mt19937_64& rng, int degree, int axes, std::int64_t leg, SegmentKind kind,
+                    int fraction_bits) {
+    const std::int64_t limit = coord_limit(fraction_bits);
+    const std::int64_t near = std::int64_t{1000} << fraction_bits;
     Segment seg;
+    seg.fraction_bits = fraction_bits;
     seg.points.assign(static_cast<std::size_t>(degree) + 1, Point(static_cast<std::size_t>(axes), 0));
     for (int a = 0; a < axes; ++a) {
         std::int64_t start = 0;
@@ -436,16 +449,16 @@ Segment make_points(std::mt19937_64& rng, int degree, int axes, std::int64_t leg
         case SegmentKind::NearLimits: {
             const std::int64_t sign = (rng() & 1U) ? 1 : -1;
             // At the limit itself, or within one leg-span of it.
-            start = (rng() % 4 == 0) ? sign * kCoordLimit : sign * (kCoordLimit - uniform(rng, 0, leg * degree));
+            start = (rng() % 4 == 0) ? sign * limit : sign * (limit - uniform(rng, 0, leg * degree));
             break;
         }
-        case SegmentKind::LongLegs: start = uniform(rng, -(kCoordLimit / 2), kCoordLimit / 2); break;
+        case SegmentKind::LongLegs: start = uniform(rng, -(limit / 2), limit / 2); break;
         case SegmentKind::Degenerate:
-            start = (rng() % 4 == 0) ? ((rng() & 1U) ? kCoordLimit : -kCoordLimit) : uniform(rng, -kCoordLimit, kCoordLimit);
+            start = (rng() % 4 == 0) ? ((rng() & 1U) ? limit : -limit) : uniform(rng, -limit, limit);
             break;
-        default: start = (rng() % 2 == 0) ? uniform(rng, -1000, 1000) : uniform(rng, -kCoordLimit, kCoordLimit); break;
+        default: start = (rng() % 2 == 0) ? uniform(rng, -near, near) : uniform(rng, -limit, limit); break;
         }
-        seg.points[0][a] = clamp_coord(start);
+        seg.points[0][a] = clamp_coord(start, fraction_bits);
         // LongLegs: one leg of every axis is exactly +-leg (the velocity rule's bound).
         const int full_leg = static_cast<int>(rng() % static_cast<unsigned>(degree));
         for (int k = 1; k <= degree; ++k) {
@@ -454,7 +467,7 @@ Segment make_points(std::mt19937_64& rng, int degree, int axes, std::int64_t leg
                 const bool at_bound = (kind == SegmentKind::LongLegs && k - 1 == full_leg) || rng() % 4 == 0;
                 delta = at_bound ? ((rng() & 1U) ? leg : -leg) : uniform(rng, -leg, leg);
             }
-            seg.points[k][a] = clamp_coord(seg.points[k - 1][a] + delta);
+            seg.points[k][a] = clamp_coord(seg.points[k - 1][a] + delta, fraction_bits);
         }
     }
     return seg;
@@ -471,6 +484,9 @@ SegmentSpec random_segment(std::mt19937_64& rng, const CoreParams& core, const S
     const int max_axes = options.max_axes > 0 ? std::min(options.max_axes, core.axes) : core.axes;
     const int min_axes = std::clamp(options.min_axes, 1, max_axes);
     const int cap = std::clamp(options.m_cap, 1, core.m_max);
+    // Exact mode: points with the core's fraction bits (the velocity rule's legs are then up
+    // to 2^(m+F) / degree units of 2^-F BLU); paper mode works on whole BLU.
+    const int fraction_bits = core.mode == Mode::Exact ? core.frac_bits : 0;
     for (int attempt = 0;; ++attempt) {
         const int degree = static_cast<int>(uniform(rng, 1, core.degree));
         const int axes = static_cast<int>(uniform(rng, min_axes, max_axes));
@@ -483,8 +499,8 @@ SegmentSpec random_segment(std::mt19937_64& rng, const CoreParams& core, const S
         }
         // Paper mode needs more m than the velocity rule; shrink the legs on later attempts.
         const int shrink = core.mode == Mode::Paper && kind != SegmentKind::LongLegs ? std::min(attempt / 4, m_target) : 0;
-        const std::int64_t leg = (std::int64_t{1} << (m_target - shrink)) / degree;
-        Segment seg = make_points(rng, degree, axes, leg, kind);
+        const std::int64_t leg = (std::int64_t{1} << (m_target - shrink + fraction_bits)) / degree;
+        Segment seg = make_points(rng, degree, axes, leg, kind, fraction_bits);
         const int m_min = minimum_m(seg, core.mode, core.m_max);
         if (m_min < 0 || m_min > core.m_max) continue;
         int m = m_min;
@@ -506,7 +522,7 @@ std::optional<SegmentSpec> overflowing_paper_segment(std::mt19937_64& rng, const
         const int axes = static_cast<int>(uniform(rng, 1, core.axes));
         const int m_target = static_cast<int>(uniform(rng, 2, std::min(core.m_max, 8)));
         const std::int64_t leg = (std::int64_t{1} << m_target) / degree;
-        Segment seg = make_points(rng, degree, axes, leg, SegmentKind::Random);
+        Segment seg = make_points(rng, degree, axes, leg, SegmentKind::Random, 0);
         const int m = velocity_m(seg);
         if (m > core.m_max || m_is_valid(seg, Mode::Paper, m)) continue;
         return SegmentSpec{std::move(seg), m};

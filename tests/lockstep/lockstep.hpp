@@ -233,7 +233,8 @@ struct SegmentOptions {
 };
 
 // A random segment that runs on the core: degree <= DEGREE, axes <= AXES, m <= M_MAX, and in
-// paper mode free of integrand overflow at its m.
+// paper mode free of integrand overflow at its m. In exact mode its points have the core's
+// FRAC_BITS fraction bits (random fractional control points, docs/algorithm.md 4.7).
 SegmentSpec random_segment(std::mt19937_64& rng, const CoreParams& core, const SegmentOptions& options);
 
 // A paper-mode segment whose integrands overflow at its m (velocity-rule m): the core must

@@ -38,6 +38,18 @@ void expect_same(const Path& path, const RunOptions& options, const std::string&
     }
 }
 
+// Whether a verilated core of the mode holds degree, axes, m and (exact mode) F fraction bits.
+bool some_core_holds(Mode mode, int degree, int axes, int fraction_bits, int m = 1) {
+    for (const CoreInfo& core : verilated_cores()) {
+        const CoreParams& p = core.params;
+        if (p.mode == mode && p.degree >= degree && p.axes >= axes && p.m_max >= m &&
+            (mode == Mode::Paper || p.frac_bits >= fraction_bits)) {
+            return true;
+        }
+    }
+    return false;
+}
+
 TEST(VerilatorBackend, RandomPathsEqualTheModel) {
     std::mt19937_64 rng(20261213);
     std::uint64_t iterations = 0;
@@ -55,6 +67,84 @@ TEST(VerilatorBackend, RandomPathsEqualTheModel) {
         }
     }
     std::printf("backend: %llu iterations equal to the model\n", static_cast<unsigned long long>(iterations));
+}
+
+TEST(VerilatorBackend, FractionalRandomPathsEqualTheModel) {
+    // Control points with 8 fraction bits, byte for byte as the model: exact mode on a core with
+    // FRAC_BITS >= 8, paper mode (the rounded points) on any core; every degree and axis count
+    // some core holds.
+    if (!some_core_holds(Mode::Exact, 1, 1, 8)) GTEST_SKIP() << "no exact core with FRAC_BITS >= 8";
+    std::mt19937_64 rng(20261215);
+    std::uint64_t iterations = 0;
+    int paths = 0;
+    for (Mode mode : {Mode::Exact, Mode::Paper}) {
+        for (int degree = 1; degree <= 7; ++degree) {
+            for (int axes : {1, 2, 3}) {
+                const Path path = test::random_path(rng, degree, axes, 6, mode, 9, 20, degree, 8);
+                const std::vector<int> ms = plan_path(path, mode, 0);
+                if (!some_core_holds(mode, degree, axes, 8, *std::max_element(ms.begin(), ms.end()))) continue;
+                RunOptions options;
+                options.mode = mode;
+                const std::string what = std::string(mode_name(mode)) + " degree " + std::to_string(degree) + " axes " +
+                                         std::to_string(axes) + " F 8 on " + verilator_backend::select_core(path, options);
+                expect_same(path, options, what);
+                iterations += decas::run_path(path, options).total_iterations;
+                ++paths;
+            }
+        }
+    }
+    std::printf("backend: %d paths with 8 fraction bits, %llu iterations equal to the model\n", paths,
+                static_cast<unsigned long long>(iterations));
+    EXPECT_GT(iterations, 0U);
+}
+
+TEST(VerilatorBackend, ACoreWithEnoughFractionBitsIsChosen) {
+    // Exact mode: F = 8 needs FRAC_BITS >= 8; F = 0 prefers the core without fraction bits.
+    if (find_core("d3_a3_exact") == nullptr || find_core("d3_a3_exact_f8") == nullptr) {
+        GTEST_SKIP() << "needs the cores d3_a3_exact and d3_a3_exact_f8";
+    }
+    std::mt19937_64 rng(17);
+    RunOptions options;
+    for (int degree = 1; degree <= 3; ++degree) {
+        const Path whole = test::random_path(rng, degree, 3, 2, Mode::Exact, 8, 20, degree, 0);
+        const Path fractional = test::random_path(rng, degree, 3, 2, Mode::Exact, 8, 20, degree, 8);
+        EXPECT_EQ(verilator_backend::select_core(whole, options), "d3_a3_exact");
+        EXPECT_EQ(verilator_backend::select_core(fractional, options), "d3_a3_exact_f8");
+        // A path with fewer fraction bits than the core's is shifted up, exactly.
+        const Path fewer = test::random_path(rng, degree, 3, 3, Mode::Exact, 8, 20, degree, 5);
+        EXPECT_EQ(verilator_backend::select_core(fewer, options), "d3_a3_exact_f8");
+        expect_same(fewer, options, "F 5 on d3_a3_exact_f8, degree " + std::to_string(degree));
+    }
+}
+
+TEST(VerilatorBackend, MoreFractionBitsThanEveryCoreIsAnInputError) {
+    // F = 9 in exact mode: no core has FRAC_BITS >= 9; the message names F and the FRAC_BITS
+    // of the cores that would hold the path otherwise. Paper mode runs the rounded points.
+    int most = -1;
+    for (const CoreInfo& core : verilated_cores()) {
+        if (core.params.mode == Mode::Exact && core.params.degree >= 2 && core.params.axes >= 2) {
+            most = std::max(most, core.params.frac_bits);
+        }
+    }
+    if (most < 0 || most >= kMaxFractionBits) GTEST_SKIP() << "no exact core of (2, 2) or one with the most fraction bits";
+    const int f = most + 1;
+    std::mt19937_64 rng(19);
+    const Path path = test::random_path(rng, 2, 2, 2, Mode::Exact, 6, 20, 2, f);
+    RunOptions options;
+    try {
+        verilator_backend::run_path(path, options);
+        FAIL() << "a path with " << f << " fraction bits ran";
+    } catch (const InputError& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("have " + std::to_string(f) + " fraction bits (F), more than the FRAC_BITS of every "
+                               "verilated core that holds it ("), std::string::npos) << message;
+        EXPECT_NE(message.find(std::to_string(most) + ")"), std::string::npos) << message;
+        std::printf("%s\n", message.c_str());
+    }
+    if (some_core_holds(Mode::Paper, 2, 2, 0)) {
+        options.mode = Mode::Paper;
+        expect_same(path, options, "paper, F " + std::to_string(f));
+    }
 }
 
 TEST(VerilatorBackend, ForcedMAndScaleDegree) {

@@ -191,7 +191,9 @@ private:
         std::vector<std::int64_t> x(static_cast<std::size_t>(kAxes), 0);
         if (const Cascade* c = model_.active_cascade()) {
             for (int a = 0; a < kAxes && a < c->axes(); ++a) {
-                x[static_cast<std::size_t>(a)] = governor::normalize_d1(c->exact_register(a, 1), dut_.params().degree * c->m());
+                // binary point s = DEGREE m + FRAC_BITS (the model cascade runs at the core's F)
+                x[static_cast<std::size_t>(a)] = governor::normalize_d1(
+                    c->exact_register(a, 1), dut_.params().degree * c->m() + dut_.params().frac_bits);
             }
         }
         const bool hold = !gin.enable || model_.faulted();

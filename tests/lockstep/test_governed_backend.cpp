@@ -48,21 +48,34 @@ Compared expect_same_governed(const Path& path, const governor::FeedRequest& req
 TEST(GovernedBackend, RandomPathsEqualTheModel) {
     std::mt19937_64 rng(20261215);
     Compared total;
+    Compared fractional;
     for (const sim::GovernedCoreInfo& core : sim::governed_cores()) {
-        for (int degree = 1; degree <= core.params.degree; degree += 2) {
-            const Path path = test::random_path(rng, degree, core.params.axes, 5, Mode::Exact, 9, 20, degree);
-            governor::FeedRequest request;
-            request.clock_hz = 1e6;  // short runs: 0.1 BLU per clock at the feed
-            request.feed = 1e5;
-            request.accel = 1e8;
-            const Compared c = expect_same_governed(path, request, core.name + " degree " + std::to_string(degree));
-            total.clocks += c.clocks;
-            total.steps += c.steps;
+        // Whole-BLU points, and on a core with FRAC_BITS > 0 points with that many fraction bits.
+        for (int fraction_bits : {0, core.params.frac_bits}) {
+            for (int degree = 1; degree <= core.params.degree; degree += 2) {
+                const Path path =
+                    test::random_path(rng, degree, core.params.axes, 5, Mode::Exact, 9, 20, degree, fraction_bits);
+                governor::FeedRequest request;
+                request.clock_hz = 1e6;  // short runs: 0.1 BLU per clock at the feed
+                request.feed = 1e5;
+                request.accel = 1e8;
+                const Compared c = expect_same_governed(path, request, core.name + " degree " + std::to_string(degree) +
+                                                                          " F " + std::to_string(fraction_bits));
+                Compared& sum = fraction_bits > 0 ? fractional : total;
+                sum.clocks += c.clocks;
+                sum.steps += c.steps;
+            }
+            if (core.params.frac_bits == 0) break;  // {0, 0}: once
         }
     }
-    std::printf("governed backend: matched %llu clocks, %llu step records against the model\n",
-                static_cast<unsigned long long>(total.clocks), static_cast<unsigned long long>(total.steps));
+    std::printf("governed backend: matched %llu clocks, %llu step records (F = 0) and %llu clocks, %llu step records "
+                "(fractional points) against the model\n",
+                static_cast<unsigned long long>(total.clocks), static_cast<unsigned long long>(total.steps),
+                static_cast<unsigned long long>(fractional.clocks), static_cast<unsigned long long>(fractional.steps));
     EXPECT_GT(total.steps, 0U);
+    for (const sim::GovernedCoreInfo& core : sim::governed_cores()) {
+        if (core.params.frac_bits > 0) EXPECT_GT(fractional.steps, 0U) << "no fractional path on " << core.name;
+    }
 }
 
 TEST(GovernedBackend, APathWithoutAGovernedCoreOfItsAxesIsAnInputError) {
@@ -79,7 +92,7 @@ TEST(GovernedBackend, APathWithoutAGovernedCoreOfItsAxesIsAnInputError) {
     } catch (const InputError& error) {
         const std::string message = error.what();
         EXPECT_NE(message.find("no verilated governed core has 1 axes"), std::string::npos) << message;
-        EXPECT_NE(message.find("available: (DEGREE, AXES, M_MAX) = "), std::string::npos) << message;
+        EXPECT_NE(message.find("available: (DEGREE, AXES, M_MAX, FRAC_BITS) = "), std::string::npos) << message;
     }
 }
 

@@ -97,6 +97,57 @@ TEST_P(Lock, WordsPerSegmentMatchesModel) {
     EXPECT_EQ(dut_->rtl_words_per_segment(), to_config(core()).words_per_segment());
 }
 
+TEST_P(Lock, RegisterWidthsMatchModel) {
+    // X and D_1 (S+1 and S+2 bits, S = DEGREE*M_MAX + FRAC_BITS) as the RTL has them.
+    if (dut_->rtl_x_width() < 0) GTEST_SKIP() << "X_WIDTH is not /*verilator public*/";
+    const CoreConfig config = to_config(core());
+    EXPECT_EQ(dut_->rtl_x_width(), config.x_width());
+    EXPECT_EQ(dut_->rtl_diff_width(), config.diff_width(1));
+    EXPECT_EQ(config.binary_point_max(), core().degree * core().m_max + core().frac_bits);
+}
+
+TEST_P(Lock, RandomSegmentsCarryTheCoresFractionBits) {
+    // Exact mode: the random segments are in units of 2^-FRAC_BITS BLU and use those bits (so
+    // that a core with FRAC_BITS > 0 is run with fractional control points, not whole BLU).
+    const int f = core().mode == Mode::Exact ? core().frac_bits : 0;
+    std::mt19937_64 rng(seed_for(name_) + 8);
+    int fractional = 0;
+    for (int i = 0; i < 50; ++i) {
+        const SegmentSpec spec = random_segment(rng, core(), SegmentOptions{});
+        ASSERT_EQ(spec.segment.fraction_bits, f);
+        for (const Point& p : spec.segment.points) {
+            for (const std::int64_t c : p) fractional += (c & ((std::int64_t{1} << f) - 1)) != 0;
+        }
+    }
+    if (f > 0) {
+        EXPECT_GT(fractional, 100) << "few control points with fraction bits";
+    } else {
+        EXPECT_EQ(fractional, 0);
+    }
+}
+
+TEST_P(Lock, FractionalLinesLandOnTheRoundedEnd) {
+    // Exact mode with FRAC_BITS > 0: lines from x0 to x1 (units of 2^-F BLU) around the ties
+    // of the rounding floor(x + 1/2): the steps add up to round(x1) - round(x0).
+    const int f = core().frac_bits;
+    if (core().mode != Mode::Exact || f == 0) GTEST_SKIP() << "needs exact mode with FRAC_BITS > 0";
+    const std::int64_t unit = std::int64_t{1} << f, half = unit / 2;
+    std::vector<SegmentSpec> specs;
+    std::int64_t expected = 0;
+    for (const std::int64_t x0 : {-half - 1, -half, half - 1, half, 3 * unit + half}) {
+        for (const std::int64_t x1 : {x0 + 1, x0 + half, x0 + unit + 3, x0 - 7 * unit - half, -x0}) {
+            Segment line = axis0_segment({x0, x1});
+            line.fraction_bits = f;
+            const int m = velocity_m(line);
+            if (m > core().m_max) continue;
+            expected += std::abs(with_fraction_bits(x1, f, 0) - with_fraction_bits(x0, f, 0));
+            specs.push_back(SegmentSpec{line, m});
+        }
+    }
+    const LockstepStats stats = run(list_source(std::move(specs)), StimulusOptions{});
+    EXPECT_EQ(stats.steps, static_cast<std::uint64_t>(expected));
+}
+
 TEST_P(Lock, BackToBackCeAlwaysHigh) {
     SegmentOptions seg;
     seg.kind = SegmentKind::Mixed;
@@ -388,7 +439,7 @@ TEST_P(Lock, CheckerCatchesACorruptedImage) {
     stim.corrupt_first_image = [&](std::vector<std::uint32_t>& image) {
         if (core().mode == Mode::Exact) {
             const int words = config.words_of_register(0);  // X comes first
-            const int bit = core().degree * m - 1;  // D_1 of axis 0, bit s-1
+            const int bit = core().degree * m + core().frac_bits - 1;  // D_1 of axis 0, bit s-1
             image[static_cast<std::size_t>(1 + words + bit / 32)] ^= std::uint32_t{1} << (bit % 32);
         } else {
             image[1] ^= 16U;  // Y_0^1 of axis 0: 100 -> 116

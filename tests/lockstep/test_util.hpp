@@ -20,27 +20,29 @@
 namespace decas::tb::test {
 
 // A random continuous path: `segments` segments of degree 1..max_degree (exactly `degree`
-// when > 0), `axes` axes, legs up to 2^leg_log2 / degree. In paper mode, retries until the m
-// plan exists with every m <= m_max.
+// when > 0), `axes` axes, legs up to 2^leg_log2 / degree BLU, control points with
+// `fraction_bits` fraction bits (units of 2^-F BLU, random fractions). In paper mode, retries
+// until the m plan exists with every m <= m_max.
 inline Path random_path(std::mt19937_64& rng, int max_degree, int axes, int segments, Mode mode, int leg_log2,
-                        int m_max = 20, int degree = 0) {
+                        int m_max = 20, int degree = 0, int fraction_bits = 0) {
+    const std::int64_t limit = kCoordLimit << fraction_bits;
     static const char* names[] = {"X", "Y", "Z", "A", "B", "C"};
     for (int attempt = 0;; ++attempt) {
         Path path;
         for (int a = 0; a < axes; ++a) path.axes.push_back(names[a]);
         Point at(static_cast<std::size_t>(axes));
-        for (auto& c : at) c = uniform_int(rng, -100000, 100000);
+        for (auto& c : at) c = uniform_int(rng, -(std::int64_t{100000} << fraction_bits), std::int64_t{100000} << fraction_bits);
         const int shrink = mode == Mode::Paper ? std::min(attempt / 3, leg_log2 - 1) : 0;
         for (int s = 0; s < segments; ++s) {
             const int d = degree > 0 ? degree : static_cast<int>(uniform_int(rng, 1, max_degree));
-            const std::int64_t leg = std::max<std::int64_t>(1, (std::int64_t{1} << (leg_log2 - shrink)) / d);
+            const std::int64_t leg = std::max<std::int64_t>(1, (std::int64_t{1} << (leg_log2 - shrink + fraction_bits)) / d);
             Segment seg;
+            seg.fraction_bits = fraction_bits;
             seg.points.push_back(at);
             for (int k = 1; k <= d; ++k) {
                 Point next = seg.points.back();
                 for (auto& c : next) {
-                    c = std::clamp<std::int64_t>(c + uniform_int(rng, -leg, leg),
-                                                 -kCoordLimit, kCoordLimit);
+                    c = std::clamp<std::int64_t>(c + uniform_int(rng, -leg, leg), -limit, limit);
                 }
                 seg.points.push_back(next);
             }

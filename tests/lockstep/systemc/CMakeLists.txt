@@ -30,18 +30,22 @@ target_compile_definitions(decas_sc_lockstep PRIVATE DECAS_SC_M_MAX=${DECAS_VCOR
 add_test(NAME lockstep.systemc_lockstep COMMAND decas_sc_lockstep --seed 1 --segments 400)
 set_tests_properties(lockstep.systemc_lockstep PROPERTIES TIMEOUT 300 LABELS verilator)
 
-# SystemC lockstep of the governed core (decas_core + the feed governor), (3, 3), every clock.
+# SystemC lockstep of the governed core (decas_core + the feed governor), (3, 3), every clock,
+# with FRAC_BITS = 8 and fractional control points (the core bench above covers FRAC_BITS = 0).
 set(DECAS_SC_GOV_M_MAX 8)
+set(DECAS_SC_GOV_FRAC_BITS 8)
 add_executable(decas_sc_governed sc_governed.cpp)
 verilate(decas_sc_governed SYSTEMC
   PREFIX Vsc_decas_governed_core_d3_a3
   SOURCES ${DECAS_RTL_DIR}/decas_governed_core.v
   VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
                  --top-module decas_governed_core -GDEGREE=3 -GAXES=3 -GM_MAX=${DECAS_SC_GOV_M_MAX}
+                 -GFRAC_BITS=${DECAS_SC_GOV_FRAC_BITS}
   OPT_SLOW -O1)
 verilator_link_systemc(decas_sc_governed)
 target_link_libraries(decas_sc_governed PRIVATE decas_lockstep decas_kernel decas_governor)
 target_compile_definitions(decas_sc_governed PRIVATE DECAS_SC_GOV_M_MAX=${DECAS_SC_GOV_M_MAX}
+                           DECAS_SC_GOV_FRAC_BITS=${DECAS_SC_GOV_FRAC_BITS}
                            SC_CPLUSPLUS=${DECAS_SYSTEMC_CPLUSPLUS})
 add_test(NAME lockstep.systemc_governed COMMAND decas_sc_governed --seed 1 --segments 200)
 set_tests_properties(lockstep.systemc_governed PROPERTIES TIMEOUT 300 LABELS verilator)

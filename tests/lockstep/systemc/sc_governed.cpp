@@ -1,5 +1,6 @@
 // sc_governed.cpp -- SystemC lockstep bench of the governed core (rtl/decas_governed_core.v,
-// DEGREE 3, AXES 3) verilated with --sc, beside the model wrapped as SystemC modules:
+// DEGREE 3, AXES 3, FRAC_BITS DECAS_SC_GOV_FRAC_BITS = 8: random fractional control points,
+// docs/algorithm.md 4.7) verilated with --sc, beside the model wrapped as SystemC modules:
 //   Loader     SC_CTHREAD: per segment the governor's profile frame, then the core's image
 //              frame, with random valid gaps and rare resets
 //   ModelCore  SC_METHOD on the rising edge: decas::tb::InterfaceModel (the core) and
@@ -36,6 +37,7 @@ namespace {
 
 constexpr int kDegree = 3;
 constexpr int kAxes = 3;
+constexpr int kFracBits = DECAS_SC_GOV_FRAC_BITS;
 bool g_failed = false;
 
 SC_MODULE(ModelCore) {
@@ -76,7 +78,9 @@ SC_MODULE(ModelCore) {
         std::vector<std::int64_t> x(kAxes, 0);
         if (const decas::Cascade* c = model.active_cascade()) {
             for (int a = 0; a < kAxes && a < c->axes(); ++a) {
-                x[static_cast<std::size_t>(a)] = decas::governor::normalize_d1(c->exact_register(a, 1), kDegree * c->m());
+                // binary point s = DEGREE m + FRAC_BITS
+                x[static_cast<std::size_t>(a)] =
+                    decas::governor::normalize_d1(c->exact_register(a, 1), kDegree * c->m() + kFracBits);
             }
         }
         const bool fire = !in.reset && governor.fire(busy);
@@ -350,13 +354,13 @@ int sc_main(int argc, char* argv[]) {
         }
     }
     sc_clock clk("clk", 10, SC_NS);
-    const CoreParams params{kDegree, kAxes, DECAS_SC_GOV_M_MAX, decas::Mode::Exact};
+    const CoreParams params{kDegree, kAxes, DECAS_SC_GOV_M_MAX, decas::Mode::Exact, kFracBits};
     auto bench = std::make_unique<Bench>(clk, params, seed, segments);
     sc_start();
     const Checker& c = bench->checker;
-    std::printf("[governed d3_a3] SystemC seed %llu, %llu segments, %llu resets: matched %llu clocks, %llu iterations, "
+    std::printf("[governed d3_a3_f%d] SystemC seed %llu, %llu segments, %llu resets: matched %llu clocks, %llu iterations, "
                 "%llu steps (%llu fires)%s\n",
-                static_cast<unsigned long long>(seed), static_cast<unsigned long long>(segments),
+                kFracBits, static_cast<unsigned long long>(seed), static_cast<unsigned long long>(segments),
                 static_cast<unsigned long long>(bench->loader.resets), static_cast<unsigned long long>(c.clocks),
                 static_cast<unsigned long long>(c.iterations), static_cast<unsigned long long>(c.steps),
                 static_cast<unsigned long long>(bench->model.fires), c.finished ? "" : " (not finished)");

@@ -19,6 +19,7 @@ struct CoreParams {
     int axes = 3;
     int m_max = 20;
     Mode mode = Mode::Exact;
+    int frac_bits = 0;  // FRAC_BITS: fraction bits of the control points (exact mode only)
 };
 
 // The model's view of the same core (widths, words per segment, load image).
@@ -28,6 +29,7 @@ inline CoreConfig to_config(const CoreParams& params) {
     c.axes = params.axes;
     c.m_max = params.m_max;
     c.mode = params.mode;
+    c.frac_bits = params.frac_bits;
     return c;
 }
 
@@ -64,6 +66,10 @@ public:
     // Words of one segment image as the RTL counts them (its public localparam
     // WORDS_PER_SEGMENT), or -1 when the RTL does not expose it.
     virtual int rtl_words_per_segment() const = 0;
+    // The exact-mode register widths as the RTL has them (public localparams X_WIDTH = S+1 and
+    // DIFF_WIDTH = S+2, S = DEGREE*M_MAX + FRAC_BITS), or -1 when the RTL does not expose them.
+    virtual int rtl_x_width() const = 0;
+    virtual int rtl_diff_width() const = 0;
 
     virtual void set_inputs(const DutInputs& inputs) = 0;
     virtual void eval() = 0;               // settle combinational outputs (clock low)

@@ -16,8 +16,10 @@ namespace decas::sim {
 template <class V>
 class Harness final : public Dut {
 public:
-    Harness(CoreParams params, std::string name, int rtl_words_per_segment)
-        : params_(params), name_(std::move(name)), rtl_words_(rtl_words_per_segment), v_("decas_core") {
+    Harness(CoreParams params, std::string name, int rtl_words_per_segment, int rtl_x_width = -1,
+            int rtl_diff_width = -1)
+        : params_(params), name_(std::move(name)), rtl_words_(rtl_words_per_segment), rtl_x_width_(rtl_x_width),
+          rtl_diff_width_(rtl_diff_width), v_("decas_core") {
         set_inputs(DutInputs{});
         v_.top().i_reset = 1;
         v_.eval();
@@ -26,6 +28,8 @@ public:
     const CoreParams& params() const override { return params_; }
     const std::string& name() const override { return name_; }
     int rtl_words_per_segment() const override { return rtl_words_; }
+    int rtl_x_width() const override { return rtl_x_width_; }
+    int rtl_diff_width() const override { return rtl_diff_width_; }
 
     void set_inputs(const DutInputs& in) override {
         V& t = v_.top();
@@ -74,6 +78,8 @@ private:
     CoreParams params_;
     std::string name_;
     int rtl_words_;
+    int rtl_x_width_;
+    int rtl_diff_width_;
     VerilatedTop<V> v_;
 };
 

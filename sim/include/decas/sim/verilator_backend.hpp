@@ -11,12 +11,14 @@
 
 namespace decas::verilator_backend {
 
-// Runs `path` on the smallest verilated parameter set (by DEGREE, then AXES) of the mode that
-// holds the path's degree and axes with M_MAX >= every segment's m (the m plan is
-// decas::plan_path's). i_ce is high every clock and the images are loaded back to back.
+// Runs `path` on the smallest verilated parameter set (by DEGREE, then AXES, then FRAC_BITS) of
+// the mode that holds the path's degree and axes with M_MAX >= every segment's m (the m plan is
+// decas::plan_path's) and, in exact mode, FRAC_BITS >= the path's fraction bits F (the points
+// are shifted up to the core's F, exactly; paper mode runs the rounded points on any core). i_ce is high every clock and the images are loaded back to back.
 // The result (segments, steps, ticks = iterations = o_tick pulses) equals decas::run_path's
 // for the same options. Throws InputError when no verilated core fits (the message lists the
-// available ones) or the m plan fails, std::runtime_error if the core misbehaves (o_fault,
+// available ones; a path whose F exceeds the FRAC_BITS of every core that holds it otherwise
+// gets a message naming F and those FRAC_BITS) or the m plan fails, std::runtime_error if the core misbehaves (o_fault,
 // wrong tag, a stall). With DECAS_TRACE=<file> in the environment the run is traced.
 RunResult run_path(const Path& path, const RunOptions& options);
 
@@ -27,7 +29,8 @@ RunResult run_planned(const Path& path, const std::vector<int>& ms, const RunOpt
 
 // `decas run --feed --backend verilator`: runs `path` (m of every segment in `ms`) on the
 // smallest verilated governed core (decas_governed_core, by DEGREE) with exactly the path's
-// axes (the governor's norm is bit-exact only then, docs/governor.md) and M_MAX >= every m,
+// axes (the governor's norm is bit-exact only then, docs/governor.md), M_MAX >= every m and
+// FRAC_BITS >= the path's F (the fewest such fraction bits among equal degrees),
 // streaming each segment's governor profile (plan.profiles) and image as soon as the core
 // takes them. The result equals decas::governor::run_governed(path, ms, plan): ticks are
 // clocks from the first clock with the first segment active. Throws InputError when no
@@ -39,13 +42,13 @@ RunResult run_planned(const Path& path, const std::vector<int>& ms, const RunOpt
 governor::GovernedRun run_governed(const Path& path, const std::vector<int>& ms, const governor::GovernorPlan& plan,
                                    const governor::GovernedRunOptions& options = {});
 
-// The governed cores: "(DEGREE, AXES, M_MAX) = (3, 3, 20), ...".
+// The governed cores: "(DEGREE, AXES, M_MAX, FRAC_BITS) = (3, 3, 20, 8), ...".
 std::string available_governed_cores();
 
 // The name of the core run_path would use (e.g. "d3_a3_exact"); throws like run_path.
 std::string select_core(const Path& path, const RunOptions& options);
 
-// "(DEGREE, AXES) = (1, 2), (3, 3), ... M_MAX 20, exact and paper".
+// "(DEGREE, AXES) = (1, 2), (3, 3), ...; M_MAX 20; FRAC_BITS 0 8; modes exact paper".
 std::string available_cores();
 
 }  // namespace decas::verilator_backend
