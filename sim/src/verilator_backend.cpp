@@ -26,7 +26,8 @@ bool takes_fraction_bits(const sim::CoreParams& core, Mode mode, int path_fracti
     return mode == Mode::Paper || core.frac_bits >= path_fraction_bits;
 }
 
-// "the path has F fraction bits; the cores that hold it have FRAC_BITS 0, 4"
+// "the path's control points have 9 fraction bits (F), more than the FRAC_BITS of every
+// verilated core that holds it (0, 8)"
 std::string fraction_bits_refusal(int path_fraction_bits, const std::set<int>& frac_bits) {
     std::string text = "the path's control points have " + std::to_string(path_fraction_bits) +
                        " fraction bits (F), more than the FRAC_BITS of every verilated core that holds it (";
