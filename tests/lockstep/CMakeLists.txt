@@ -60,5 +60,8 @@ gtest_discover_tests(decas_synth_top_tests TEST_PREFIX "lockstep.synth_top." DIS
 add_executable(decas_governed_tests test_governed.cpp test_governed_backend.cpp)
 target_link_libraries(decas_governed_tests PRIVATE decas_lockstep decas_sim decas_governor decas_import GTest::gtest GTest::gtest_main)
 target_compile_options(decas_governed_tests PRIVATE -Wall -Wextra)
+# How many governed sets were asked for: every one must be in the registry.
+list(LENGTH DECAS_GOVERNED_SETS decas_governed_set_count)
+target_compile_definitions(decas_governed_tests PRIVATE DECAS_GOVERNED_SET_COUNT=${decas_governed_set_count})
 gtest_discover_tests(decas_governed_tests TEST_PREFIX "lockstep.governed." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 LABELS verilator)

@@ -51,12 +51,20 @@ bool some_core_holds(Mode mode, int degree, int axes, int fraction_bits, int m =
 }
 
 TEST(VerilatorBackend, RandomPathsEqualTheModel) {
+    // Every degree and axis count some core holds (all of them with the default
+    // DECAS_VCORE_SETS; a reduced build skips the others and says how many).
     std::mt19937_64 rng(20261213);
     std::uint64_t iterations = 0;
+    int skipped = 0;
     for (Mode mode : {Mode::Exact, Mode::Paper}) {
         for (int degree = 1; degree <= 7; ++degree) {
             for (int axes : {1, 2, 3}) {
                 const Path path = test::random_path(rng, degree, axes, 6, mode, 9, 20, degree);
+                const std::vector<int> ms = plan_path(path, mode, 0);
+                if (!some_core_holds(mode, degree, axes, 0, *std::max_element(ms.begin(), ms.end()))) {
+                    ++skipped;
+                    continue;
+                }
                 RunOptions options;
                 options.mode = mode;
                 const std::string what = std::string(mode_name(mode)) + " degree " + std::to_string(degree) + " axes " +
@@ -66,7 +74,9 @@ TEST(VerilatorBackend, RandomPathsEqualTheModel) {
             }
         }
     }
-    std::printf("backend: %llu iterations equal to the model\n", static_cast<unsigned long long>(iterations));
+    std::printf("backend: %llu iterations equal to the model (%d paths without a core skipped)\n",
+                static_cast<unsigned long long>(iterations), skipped);
+    EXPECT_GT(iterations, 0U);
 }
 
 TEST(VerilatorBackend, FractionalRandomPathsEqualTheModel) {
@@ -188,7 +198,12 @@ TEST(VerilatorBackend, NoCoreFitsIsAnInputError) {
     } catch (const InputError& error) {
         const std::string message = error.what();
         EXPECT_NE(message.find("no verilated core holds degree 12 with 2 axes"), std::string::npos) << message;
-        EXPECT_NE(message.find("available: (DEGREE, AXES) = (1, 2)"), std::string::npos) << message;
+        std::pair<int, int> smallest{99, 99};  // the first set of the list
+        for (const CoreInfo& core : verilated_cores()) smallest = std::min(smallest, std::pair(core.params.degree, core.params.axes));
+        EXPECT_NE(message.find("available: (DEGREE, AXES) = (" + std::to_string(smallest.first) + ", " +
+                               std::to_string(smallest.second) + ")"),
+                  std::string::npos)
+            << message;
         std::printf("%s\n", message.c_str());
     }
     const Path wide = test::random_path(rng, 5, 5, 1, Mode::Exact, 5, 20, 5);  // 5 axes: (2, 5) and (3, 6) have them

@@ -375,8 +375,11 @@ std::vector<const sim::GovernedCoreInfo*> all_governed_cores() {
 INSTANTIATE_TEST_SUITE_P(Governed, GovernedCoreTest, ::testing::ValuesIn(all_governed_cores()),
                          [](const ::testing::TestParamInfo<const sim::GovernedCoreInfo*>& info) { return info.param->name; });
 
-// An empty registry would make the suite above vacuous.
-TEST(GovernedCores, AtLeastThreeAreVerilated) { EXPECT_GE(sim::governed_cores().size(), 3U); }
+// An empty registry would make the suite above vacuous: every set of DECAS_GOVERNED_SETS is in it.
+TEST(GovernedCores, EveryConfiguredSetIsVerilated) {
+    EXPECT_GE(sim::governed_cores().size(), 1U);
+    EXPECT_EQ(sim::governed_cores().size(), static_cast<std::size_t>(DECAS_GOVERNED_SET_COUNT));
+}
 
 }  // namespace
 }  // namespace decas::tb

@@ -74,7 +74,9 @@ TEST(GovernedBackend, RandomPathsEqualTheModel) {
                 static_cast<unsigned long long>(fractional.clocks), static_cast<unsigned long long>(fractional.steps));
     EXPECT_GT(total.steps, 0U);
     for (const sim::GovernedCoreInfo& core : sim::governed_cores()) {
-        if (core.params.frac_bits > 0) EXPECT_GT(fractional.steps, 0U) << "no fractional path on " << core.name;
+        if (core.params.frac_bits > 0) {
+            EXPECT_GT(fractional.steps, 0U) << "no fractional path on " << core.name;
+        }
     }
 }
 
