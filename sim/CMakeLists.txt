@@ -21,8 +21,15 @@ endif()
 # gets the suffix _f<FRAC_BITS>). 5,1,2,paper: a small M_MAX whose integrand corrections 2r
 # exceed 2^M_MAX; 9,4,8,exact: a degree above 7 on 4 axes, 3 words per register; 2,5,6: 5 axes,
 # a small M_MAX; 3,3,20,exact,8: control points with 8 fraction bits (docs/algorithm.md 4.7).
-set(DECAS_VCORE_SETS "1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact;2,5,6;3,3,20,exact,8" CACHE STRING
+set(DECAS_VCORE_SETS_DEFAULT "1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact;2,5,6;3,3,20,exact,8")
+set(DECAS_VCORE_SETS "${DECAS_VCORE_SETS_DEFAULT}" CACHE STRING
     "DEGREE,AXES[,M_MAX[,MODE[,FRAC_BITS]]] sets verilated for the verilator backend and the tests")
+# The tests that need every default core (tests/lockstep/test_cli_backend.cpp) ask whether these are they.
+if(DECAS_VCORE_SETS STREQUAL DECAS_VCORE_SETS_DEFAULT)
+  set(DECAS_VCORE_SETS_ARE_DEFAULT 1 PARENT_SCOPE)
+else()
+  set(DECAS_VCORE_SETS_ARE_DEFAULT 0 PARENT_SCOPE)
+endif()
 set(DECAS_VCORE_M_MAX 20 CACHE STRING "M_MAX parameter of the verilated cores whose set does not give one")
 set(DECAS_VERILATOR_TRACE VCD CACHE STRING "Waveform format the cores are verilated with: VCD, FST or OFF")
 set_property(CACHE DECAS_VERILATOR_TRACE PROPERTY STRINGS VCD FST OFF)

@@ -23,6 +23,8 @@ gtest_discover_tests(decas_lockstep_tests TEST_PREFIX "lockstep." DISCOVERY_TIME
 add_executable(decas_cli_backend_tests test_cli_backend.cpp)
 target_link_libraries(decas_cli_backend_tests PRIVATE decas_kernel decas_formats decas_import decas_test_support GTest::gtest)
 target_compile_options(decas_cli_backend_tests PRIVATE -Wall -Wextra)
+# With the default DECAS_VCORE_SETS every random path must fit a core; a reduced build may skip some.
+target_compile_definitions(decas_cli_backend_tests PRIVATE DECAS_VCORE_SETS_ARE_DEFAULT=${DECAS_VCORE_SETS_ARE_DEFAULT})
 add_test(NAME lockstep.cli_backend
          COMMAND decas_cli_backend_tests --decas $<TARGET_FILE:decas> --examples ${DECAS_EXAMPLES_DIR}
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_backend_work)

@@ -137,8 +137,11 @@ TEST(CliBackend, BundledExamplesWithAFeed) {
 }
 
 TEST(CliBackend, RandomPathsDegrees1To7) {
+    // Every path must fit a core of the default DECAS_VCORE_SETS; a reduced build skips (and
+    // counts) those it has no core for.
+    constexpr bool must_fit = DECAS_VCORE_SETS_ARE_DEFAULT != 0;
     std::mt19937_64 rng(424242);
-    int compared = 0;
+    int compared = 0, skipped = 0;
     for (const char* mode : {"exact", "paper"}) {
         const decas::Mode m = std::string(mode) == "exact" ? decas::Mode::Exact : decas::Mode::Paper;
         for (int degree = 1; degree <= 7; ++degree) {
@@ -147,17 +150,20 @@ TEST(CliBackend, RandomPathsDegrees1To7) {
             const std::string tag = std::string("random_") + mode + "_d" + std::to_string(degree);
             const fs::path file = g_workdir / (tag + ".json");
             std::ofstream(file) << decas::path_to_json(path);
-            EXPECT_TRUE(compare_backends(file, mode, tag, true));
-            ++compared;
+            (compare_backends(file, mode, tag, must_fit) ? compared : skipped) += 1;
         }
         // A mixed-degree path, 6 axes (only the (3, 6) core holds it when degrees <= 3).
         const decas::Path mixed = decas::tb::test::random_path(rng, 3, 6, 8, m, 8);
         const fs::path file = g_workdir / (std::string("random_") + mode + "_mixed6.json");
         std::ofstream(file) << decas::path_to_json(mixed);
-        EXPECT_TRUE(compare_backends(file, mode, std::string("random_") + mode + "_mixed6", true));
-        ++compared;
+        (compare_backends(file, mode, std::string("random_") + mode + "_mixed6", must_fit) ? compared : skipped) += 1;
     }
-    std::printf("random paths: %d runs compared byte for byte\n", compared);
+    std::printf("random paths: %d runs compared byte for byte, %d skipped (no core in this build)\n", compared,
+                skipped);
+    EXPECT_GT(compared, 0);
+    if (must_fit) {
+        EXPECT_EQ(skipped, 0);
+    }
 }
 
 TEST(CliBackend, NoCoreIsExitStatus2) {
