@@ -23,6 +23,8 @@ gtest_discover_tests(decas_lockstep_tests TEST_PREFIX "lockstep." DISCOVERY_TIME
 add_executable(decas_cli_backend_tests test_cli_backend.cpp)
 target_link_libraries(decas_cli_backend_tests PRIVATE decas_kernel decas_formats decas_import decas_test_support GTest::gtest)
 target_compile_options(decas_cli_backend_tests PRIVATE -Wall -Wextra)
+# With the default DECAS_VCORE_SETS every random path must fit a core; a reduced build may skip some.
+target_compile_definitions(decas_cli_backend_tests PRIVATE DECAS_VCORE_SETS_ARE_DEFAULT=${DECAS_VCORE_SETS_ARE_DEFAULT})
 add_test(NAME lockstep.cli_backend
          COMMAND decas_cli_backend_tests --decas $<TARGET_FILE:decas> --examples ${DECAS_EXAMPLES_DIR}
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_backend_work)
@@ -60,5 +62,8 @@ gtest_discover_tests(decas_synth_top_tests TEST_PREFIX "lockstep.synth_top." DIS
 add_executable(decas_governed_tests test_governed.cpp test_governed_backend.cpp)
 target_link_libraries(decas_governed_tests PRIVATE decas_lockstep decas_sim decas_governor decas_import GTest::gtest GTest::gtest_main)
 target_compile_options(decas_governed_tests PRIVATE -Wall -Wextra)
+# How many governed sets were asked for: every one must be in the registry.
+list(LENGTH DECAS_GOVERNED_SETS decas_governed_set_count)
+target_compile_definitions(decas_governed_tests PRIVATE DECAS_GOVERNED_SET_COUNT=${decas_governed_set_count})
 gtest_discover_tests(decas_governed_tests TEST_PREFIX "lockstep.governed." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 LABELS verilator)

@@ -191,7 +191,9 @@ private:
         std::vector<std::int64_t> x(static_cast<std::size_t>(kAxes), 0);
         if (const Cascade* c = model_.active_cascade()) {
             for (int a = 0; a < kAxes && a < c->axes(); ++a) {
-                x[static_cast<std::size_t>(a)] = governor::normalize_d1(c->exact_register(a, 1), dut_.params().degree * c->m());
+                // binary point s = DEGREE m + FRAC_BITS (the model cascade runs at the core's F)
+                x[static_cast<std::size_t>(a)] = governor::normalize_d1(
+                    c->exact_register(a, 1), dut_.params().degree * c->m() + dut_.params().frac_bits);
             }
         }
         const bool hold = !gin.enable || model_.faulted();
@@ -373,8 +375,11 @@ std::vector<const sim::GovernedCoreInfo*> all_governed_cores() {
 INSTANTIATE_TEST_SUITE_P(Governed, GovernedCoreTest, ::testing::ValuesIn(all_governed_cores()),
                          [](const ::testing::TestParamInfo<const sim::GovernedCoreInfo*>& info) { return info.param->name; });
 
-// An empty registry would make the suite above vacuous.
-TEST(GovernedCores, AtLeastThreeAreVerilated) { EXPECT_GE(sim::governed_cores().size(), 3U); }
+// An empty registry would make the suite above vacuous: every set of DECAS_GOVERNED_SETS is in it.
+TEST(GovernedCores, EveryConfiguredSetIsVerilated) {
+    EXPECT_GE(sim::governed_cores().size(), 1U);
+    EXPECT_EQ(sim::governed_cores().size(), static_cast<std::size_t>(DECAS_GOVERNED_SET_COUNT));
+}
 
 }  // namespace
 }  // namespace decas::tb
