@@ -19,9 +19,9 @@ endif()
 # An entry is DEGREE,AXES[,M_MAX[,MODE[,FRAC_BITS]]]: M_MAX defaults to DECAS_VCORE_M_MAX, MODE
 # (exact or paper) to both, FRAC_BITS to 0 (a core with FRAC_BITS > 0 is exact only; its name
 # gets the suffix _f<FRAC_BITS>). 5,1,2,paper: a small M_MAX whose integrand corrections 2r
-# exceed 2^M_MAX; 9,4,8,exact: a degree above 7 on 4 axes, 3 words per register; 2,5,6: 5 axes,
+# exceed 2^M_MAX; 9,4,8,exact,8: a degree above 7 on 4 axes, 3 words per register, 8 fraction bits and a small M_MAX (the planner cuts segments for it, docs/algorithm.md 4.8); 2,5,6: 5 axes,
 # a small M_MAX; 3,3,20,exact,8: control points with 8 fraction bits (docs/algorithm.md 4.7).
-set(DECAS_VCORE_SETS_DEFAULT "1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact;2,5,6;3,3,20,exact,8")
+set(DECAS_VCORE_SETS_DEFAULT "1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact,8;2,5,6;3,3,20,exact,8")
 set(DECAS_VCORE_SETS "${DECAS_VCORE_SETS_DEFAULT}" CACHE STRING
     "DEGREE,AXES[,M_MAX[,MODE[,FRAC_BITS]]] sets verilated for the verilator backend and the tests")
 # The tests that need every default core (tests/lockstep/test_cli_backend.cpp) ask whether these are they.
@@ -140,7 +140,7 @@ endforeach()
 # An entry is DEGREE,AXES[,M_MAX[,FRAC_BITS]]; the governor's norm is bit-exact only with AXES
 # equal to the path's axes, so the backend needs one per axis count it serves. 3,3,20,8: the
 # (3,3) governed core takes control points with 8 fraction bits (docs/algorithm.md 4.7).
-set(DECAS_GOVERNED_SETS "3,3,20,8;5,2;7,3" CACHE STRING "DEGREE,AXES[,M_MAX[,FRAC_BITS]] sets of the governed core verilated")
+set(DECAS_GOVERNED_SETS "3,3,20,8;5,2,20,8;7,3" CACHE STRING "DEGREE,AXES[,M_MAX[,FRAC_BITS]] sets of the governed core verilated")
 set(decas_governed_names)
 set(decas_governed_entries)
 set(decas_governed_decls)

@@ -147,6 +147,21 @@ void check_backend(const std::string& backend) {
 #endif
 }
 
+#ifdef DECAS_HAVE_VERILATOR_BACKEND
+// Cuts the segments whose m no verilated core takes into exact pieces that one does
+// (docs/algorithm.md 4.8). `m_max_to_fit`: the backend's answer, 0 when the path runs as it is.
+template <class Query>
+void fit_to_backend(decas::app::LoadedToolpath& loaded, const std::string& input, Query m_max_to_fit) {
+    int m_max = 0;
+    try {
+        m_max = m_max_to_fit();
+    } catch (const decas::InputError& error) {
+        throw decas::InputError(input + ": " + error.what());
+    }
+    if (m_max > 0) decas::app::fit_to_m_max(loaded, m_max, input);
+}
+#endif
+
 int do_run(const RunArgs& args) {
     if (args.feed.any()) return do_run_feed(args);
     if (args.interpolator.name == "chords" || args.interpolator.chord_tolerance) return do_run_chords(args);
@@ -160,12 +175,17 @@ int do_run(const RunArgs& args) {
     outputs.add("--report", report_name);
     outputs.add("--plot", plot_name);
 
-    const decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
+    decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
     decas::RunOptions options;
     options.mode = decas::parse_mode(args.mode.c_str());
     options.m = args.m;
     options.progress = decas::app::terminal_progress("decas: running " + args.backend + ", iterations");
 
+#ifdef DECAS_HAVE_VERILATOR_BACKEND
+    if (args.backend == "verilator") {
+        fit_to_backend(loaded, args.input, [&] { return decas::verilator_backend::m_max_to_fit(loaded.path, options); });
+    }
+#endif
     decas::RunResult run;
     try {  // the kernel names the segment, this names the file
         const std::vector<int> ms = plan_within_limit(loaded.path, options, args.max_steps);
@@ -297,8 +317,13 @@ int do_run_feed(const RunArgs& args) {
     outputs.add("--report", report_name);
     outputs.add("--plot", plot_name);
 
-    const decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
+    decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
     const decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
+#ifdef DECAS_HAVE_VERILATOR_BACKEND
+    if (args.backend == "verilator" && args.m == 0) {
+        fit_to_backend(loaded, args.input, [&] { return decas::verilator_backend::governed_m_max_to_fit(loaded.path); });
+    }
+#endif
     decas::RunOptions options;
     options.mode = decas::Mode::Exact;
     options.m = args.m;

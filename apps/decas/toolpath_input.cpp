@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -177,15 +178,19 @@ void fit_to_m_max(LoadedToolpath& loaded, int m_max, const std::string& filename
     if (fitted.split_segments == 0) return;
     std::vector<SegmentNote> notes;
     notes.reserve(fitted.path.segments.size());
+    std::vector<int> pieces;  // per segment as read: a fit of an already fitted path counts from the first
     for (int source : fitted.source) {
         SegmentNote note = static_cast<std::size_t>(source) < loaded.notes.size() ? loaded.notes[source] : SegmentNote{};
-        note.piece_of = source;
+        if (!note.piece_of) note.piece_of = source;
+        if (pieces.size() <= static_cast<std::size_t>(*note.piece_of)) pieces.resize(*note.piece_of + 1, 0);
+        ++pieces[*note.piece_of];
         notes.push_back(std::move(note));
     }
     SubdivisionReport report;
     report.m_max = m_max;
-    report.segments_read = static_cast<int>(loaded.path.segments.size());
-    report.split_segments = fitted.split_segments;
+    report.segments_read =
+        loaded.subdivision ? loaded.subdivision->segments_read : static_cast<int>(loaded.path.segments.size());
+    report.split_segments = static_cast<int>(std::count_if(pieces.begin(), pieces.end(), [](int n) { return n > 1; }));
     report.rounding_bound = fitted.rounding_bound;
     loaded.path = std::move(fitted.path);
     loaded.notes = std::move(notes);

@@ -100,6 +100,43 @@ std::string available_cores() {
     return out.str();
 }
 
+int m_max_to_fit(const Path& path, const RunOptions& options) {
+    const std::vector<int> ms = plan_path(path, options.mode, options.m);
+    const int m = *std::max_element(ms.begin(), ms.end());
+    try {
+        choose(path, options.mode, ms);
+        return 0;
+    } catch (const InputError&) {
+        if (options.mode != Mode::Exact || options.m > 0) throw;  // a forced m is not cut
+        int largest = 0;  // M_MAX of the cores that hold the path but for its m
+        for (const sim::CoreInfo& core : sim::verilated_cores()) {
+            const sim::CoreParams& p = core.params;
+            if (p.mode == Mode::Exact && p.degree >= path.max_degree() && p.axes >= path.axis_count() &&
+                takes_fraction_bits(p, Mode::Exact, path.fraction_bits()) && p.m_max < m) {
+                largest = std::max(largest, p.m_max);
+            }
+        }
+        if (largest == 0) throw;
+        return largest;
+    }
+}
+
+int governed_m_max_to_fit(const Path& path) {
+    const std::vector<int> ms = plan_path(path, Mode::Exact, 0);
+    const int m = *std::max_element(ms.begin(), ms.end());
+    int largest = 0;
+    for (const sim::GovernedCoreInfo& core : sim::governed_cores()) {
+        const sim::CoreParams& p = core.params;
+        if (p.axes != path.axis_count() || p.degree < path.max_degree() ||
+            !takes_fraction_bits(p, Mode::Exact, path.fraction_bits())) {
+            continue;
+        }
+        if (p.m_max >= m) return 0;
+        largest = std::max(largest, p.m_max);
+    }
+    return largest;  // 0 also when no governed core holds the path: run_governed says why
+}
+
 std::string select_core(const Path& path, const RunOptions& options) {
     return choose(path, options.mode, plan_path(path, options.mode, options.m)).name;
 }

@@ -1,4 +1,5 @@
 // test_backend.cpp -- decas::verilator_backend::run_path against decas::run_path, in process.
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -8,6 +9,7 @@
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/plan.hpp"
 #include "decas/kernel/run.hpp"
+#include "decas/kernel/subdivide.hpp"
 #include "decas/sim/cores.hpp"
 #include "test_util.hpp"
 #include "decas/sim/verilator_backend.hpp"
@@ -36,6 +38,15 @@ void expect_same(const Path& path, const RunOptions& options, const std::string&
     for (std::size_t i = 0; i < model.steps.size(); ++i) {
         ASSERT_EQ(rtl.steps[i], model.steps[i]) << what << ": step record " << i << " (tick " << model.steps[i].tick << ")";
     }
+}
+
+// B(u) on one axis in the segment's units, de Casteljau in long double relative to P_0.
+long double curve_axis(const Segment& segment, int axis, long double u) {
+    std::vector<long double> w;
+    for (const Point& p : segment.points) w.push_back(static_cast<long double>(p[axis] - segment.points[0][axis]));
+    for (std::size_t level = 1; level < w.size(); ++level)
+        for (std::size_t k = 0; k + level < w.size(); ++k) w[k] = (1 - u) * w[k] + u * w[k + 1];
+    return w[0] + static_cast<long double>(segment.points[0][axis]);
 }
 
 // Whether a verilated core of the mode holds degree, axes, m and (exact mode) F fraction bits.
@@ -157,6 +168,65 @@ TEST(VerilatorBackend, MoreFractionBitsThanEveryCoreIsAnInputError) {
     }
 }
 
+TEST(VerilatorBackend, SegmentsBeyondEveryMMaxAreCutIntoExactPieces) {
+    // docs/algorithm.md 4.8, the aim of issue 9: random degree 4..7 paths on 4 axes with 8
+    // fraction bits need m up to 12; only (9, 4) with M_MAX 8 holds 4 axes. The backend's answer
+    // is that M_MAX, the pieces run on it byte for byte as the model, the tool lands exactly on the
+    // rounded end of every original segment and stays within 0.5 + 2^-9 BLU per axis of the
+    // original curve at every iteration.
+    if (!some_core_holds(Mode::Exact, 7, 4, 8) || some_core_holds(Mode::Exact, 7, 4, 8, 12)) {
+        GTEST_SKIP() << "needs an exact core holding degree 7, 4 axes and F 8 with M_MAX below 12 (the default sets)";
+    }
+    std::mt19937_64 rng(99);
+    RunOptions options;
+    long double worst = 0;
+    std::uint64_t iterations = 0;
+    int pieces = 0, landings = 0;
+    for (int trial = 0; trial < 4; ++trial) {
+        const Path path = test::random_path(rng, 7, 4, 3, Mode::Exact, 12, 32, 4 + trial, 8);
+        const int m_max = verilator_backend::m_max_to_fit(path, options);
+        ASSERT_GT(m_max, 0) << "trial " << trial << ": no cut needed";
+        EXPECT_THROW(verilator_backend::run_path(path, options), InputError);  // as it is: refused
+        const FittedPath fitted = fit_to_m_max(path, m_max);
+        EXPECT_EQ(verilator_backend::m_max_to_fit(fitted.path, options), 0);
+        expect_same(fitted.path, options, "trial " + std::to_string(trial) + " cut for M_MAX " + std::to_string(m_max));
+        const RunResult run = verilator_backend::run_path(fitted.path, options);
+        Point position = fitted.path.start();
+        std::size_t next = 0;
+        int r = 0;  // the piece's place in its segment: it covers [r, r + 1] / n of the original parameter
+        for (std::size_t piece = 0; piece < fitted.path.segments.size(); ++piece) {
+            const int source = fitted.source[piece];
+            const Segment& original = path.segments[source];
+            r = piece > 0 && fitted.source[piece - 1] == source ? r + 1 : 0;
+            const long double n = fitted.pieces[source];
+            const SegmentTiming& timing = run.segments[piece];
+            for (std::uint64_t k = 0; k < timing.iterations; ++k) {
+                while (next < run.steps.size() && run.steps[next].tick == timing.first_tick + k) {
+                    for (int a = 0; a < 4; ++a) position[a] += run.steps[next].step[a];
+                    ++next;
+                }
+                const long double u = (r + static_cast<long double>(k + 1) / timing.iterations) / n;
+                for (int a = 0; a < 4; ++a) {
+                    const long double exact = std::ldexp(curve_axis(original, a, u), -8);
+                    worst = std::max(worst, std::fabs(static_cast<long double>(position[a]) - exact));
+                }
+            }
+            iterations += timing.iterations;
+            if (piece + 1 == fitted.path.segments.size() || fitted.source[piece + 1] != source) {
+                EXPECT_EQ(position, nearest_lattice_point(original.points.back(), 8)) << "trial " << trial << " segment " << source;
+                ++landings;
+            }
+        }
+        pieces += static_cast<int>(fitted.path.segments.size());
+    }
+    std::printf("backend: 4 paths of 3 segments cut into %d pieces, %llu iterations, %d exact landings, worst axis error "
+                "%.6Lf BLU from the original curves\n",
+                pieces, static_cast<unsigned long long>(iterations), landings, worst);
+    EXPECT_EQ(landings, 12);
+    EXPECT_LE(worst, 0.5L + std::ldexp(1.0L, -9) + 1e-9L);
+    EXPECT_GT(iterations, 0U);
+}
+
 TEST(VerilatorBackend, ForcedMAndScaleDegree) {
     std::mt19937_64 rng(7);
     const Path path = test::random_path(rng, 3, 3, 4, Mode::Exact, 6);
@@ -168,10 +238,10 @@ TEST(VerilatorBackend, ForcedMAndScaleDegree) {
 }
 
 TEST(VerilatorBackend, ChoosesTheSmallestCore) {
-    // Written for the default DECAS_VCORE_SETS (1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact;2,5,6): the
+    // Written for the default DECAS_VCORE_SETS (1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact,8;2,5,6): the
     // smallest (DEGREE, AXES) that holds the path and its m wins.
     for (const char* name : {"d1_a2_exact", "d3_a3_exact", "d5_a2_exact", "d7_a3_exact", "d3_a6_exact", "d3_a6_paper",
-                             "d2_a5_m6_exact", "d9_a4_m8_exact"}) {
+                             "d2_a5_m6_exact", "d9_a4_m8_exact_f8"}) {
         if (find_core(name) == nullptr) GTEST_SKIP() << "not the default parameter sets: no " << name;
     }
     std::mt19937_64 rng(11);

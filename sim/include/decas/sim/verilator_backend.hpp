@@ -45,6 +45,15 @@ governor::GovernedRun run_governed(const Path& path, const std::vector<int>& ms,
 // The governed cores: "(DEGREE, AXES, M_MAX, FRAC_BITS) = (3, 3, 20, 8), ...".
 std::string available_governed_cores();
 
+// Exact host subdivision for the verilated cores (docs/algorithm.md 4.8): 0 when a core runs
+// `path` as it is (run_path would not refuse it for its m); otherwise, in exact mode, the largest
+// M_MAX among the cores that hold the path's degree, axes and fraction bits, to which
+// decas::fit_to_m_max cuts it so that a core runs every piece. Throws like run_path when no core
+// holds the path's degree, axes and fraction bits at all (or, in paper mode, its m).
+int m_max_to_fit(const Path& path, const RunOptions& options);
+// The same for run_governed and the governed cores (their AXES equal to the path's).
+int governed_m_max_to_fit(const Path& path);
+
 // The name of the core run_path would use (e.g. "d3_a3_exact"); throws like run_path.
 std::string select_core(const Path& path, const RunOptions& options);
 
