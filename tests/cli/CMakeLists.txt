@@ -1,37 +1,23 @@
 # The decas command end to end (GoogleTest driving the binary), and the layering checks.
-add_executable(decas_cli_tests test_cli.cpp)
-target_link_libraries(decas_cli_tests PRIVATE decas_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(decas_cli_tests PRIVATE
-  DECAS_BINARY="$<TARGET_FILE:decas>" DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
-add_dependencies(decas_cli_tests decas)
-gtest_discover_tests(decas_cli_tests DISCOVERY_MODE PRE_TEST)
+# decas_add_cli_test(TARGET SOURCE): a GoogleTest program that drives the built `decas`
+# (DECAS_BINARY) on the bundled examples (DECAS_EXAMPLES_DIR).
+function(decas_add_cli_test target source)
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE decas_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(${target} PRIVATE
+    DECAS_BINARY="$<TARGET_FILE:decas>" DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  add_dependencies(${target} decas)
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST)
+endfunction()
 
+decas_add_cli_test(decas_cli_tests test_cli.cpp)
 # The chord baseline through the command (--interpolator chords, check of its step file).
-add_executable(decas_cli_chords_tests test_cli_chords.cpp)
-target_link_libraries(decas_cli_chords_tests PRIVATE decas_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(decas_cli_chords_tests PRIVATE
-  DECAS_BINARY="$<TARGET_FILE:decas>" DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
-target_compile_options(decas_cli_chords_tests PRIVATE -Wall -Wextra -Wpedantic)
-add_dependencies(decas_cli_chords_tests decas)
-gtest_discover_tests(decas_cli_chords_tests DISCOVERY_MODE PRE_TEST)
-
+decas_add_cli_test(decas_cli_chords_tests test_cli_chords.cpp)
 # Governed runs through the command (--feed, --accel: tick=clock step files, the feed measured).
-add_executable(decas_cli_feed_tests test_cli_feed.cpp)
-target_link_libraries(decas_cli_feed_tests PRIVATE decas_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(decas_cli_feed_tests PRIVATE
-  DECAS_BINARY="$<TARGET_FILE:decas>" DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
-target_compile_options(decas_cli_feed_tests PRIVATE -Wall -Wextra -Wpedantic)
-add_dependencies(decas_cli_feed_tests decas)
-gtest_discover_tests(decas_cli_feed_tests DISCOVERY_MODE PRE_TEST)
-
+decas_add_cli_test(decas_cli_feed_tests test_cli_feed.cpp)
 # Fractional control points and exact subdivision through the command (--fraction-bits, --m-max).
-add_executable(decas_cli_fraction_tests test_cli_fraction.cpp)
-target_link_libraries(decas_cli_fraction_tests PRIVATE decas_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(decas_cli_fraction_tests PRIVATE
-  DECAS_BINARY="$<TARGET_FILE:decas>" DECAS_EXAMPLES_DIR="${DECAS_EXAMPLES_DIR}")
-target_compile_options(decas_cli_fraction_tests PRIVATE -Wall -Wextra -Wpedantic)
-add_dependencies(decas_cli_fraction_tests decas)
-gtest_discover_tests(decas_cli_fraction_tests DISCOVERY_MODE PRE_TEST)
+decas_add_cli_test(decas_cli_fraction_tests test_cli_fraction.cpp)
 
 # Layering: the shipped command links no test code (no symbol of the lockstep benches, of
 # GoogleTest or of the test support library), and no kernel header includes a higher layer.

@@ -81,7 +81,8 @@ protected:
         return names;
     }
     std::vector<std::string> entries() { return entries(dir_); }
-    static std::string quote(const fs::path& path) { return "'" + path.string() + "'"; }
+    // Built by append: "'" + string trips GCC 12's -Wrestrict false positive (GCC bug 105329).
+    static std::string quote(const fs::path& path) { return std::string("'").append(path.string()).append("'"); }
     fs::path dir_;
 };
 

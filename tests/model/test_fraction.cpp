@@ -17,19 +17,7 @@
 namespace decas {
 namespace {
 
-// A random segment with coordinates in 2^-F BLU, |c| < 2^(range + F).
-Segment random_fractional_segment(std::mt19937_64& rng, int degree, int axes, int fraction_bits, int range) {
-    std::uniform_int_distribution<std::int64_t> coordinate(-(std::int64_t{1} << (range + fraction_bits)) + 1,
-                                                           (std::int64_t{1} << (range + fraction_bits)) - 1);
-    Segment segment;
-    segment.fraction_bits = fraction_bits;
-    for (int k = 0; k <= degree; ++k) {
-        Point p;
-        for (int a = 0; a < axes; ++a) p.push_back(coordinate(rng));
-        segment.points.push_back(p);
-    }
-    return segment;
-}
+using test::random_fractional_segment;
 
 TEST(Fraction, NearestLatticePointRoundsHalvesUp) {
     // 3.5 -> 4, -3.5 -> -3, 3.49 -> 3, -3.51 -> -4 (floor(x + 1/2)), in units of 2^-8 BLU.

@@ -11,22 +11,12 @@
 #include "decas/kernel/setup.hpp"
 #include "decas/kernel/subdivide.hpp"
 #include "decas/kernel/wide_int.hpp"
+#include "test_support.hpp"
 
 namespace decas {
 namespace {
 
-Segment random_segment_f(std::mt19937_64& rng, int degree, int axes, int fraction_bits, int range) {
-    std::uniform_int_distribution<std::int64_t> c(-(std::int64_t{1} << (range + fraction_bits)),
-                                                  std::int64_t{1} << (range + fraction_bits));
-    Segment s;
-    s.fraction_bits = fraction_bits;
-    for (int k = 0; k <= degree; ++k) {
-        Point p;
-        for (int a = 0; a < axes; ++a) p.push_back(c(rng));
-        s.points.push_back(p);
-    }
-    return s;
-}
+using test::random_fractional_segment;
 
 TEST(WideInt, ShiftedRightIsFloorDivision) {
     EXPECT_EQ(WideInt(-7).shifted_right(1), WideInt(-4));
@@ -42,7 +32,7 @@ TEST(Subdivide, PiecesJoinExactlyAndStayWithinTheRoundingBound) {
     int pieces_checked = 0;
     for (int fraction_bits : {0, 8}) {
         for (int degree = 1; degree <= 7; ++degree) {
-            const Segment segment = random_segment_f(rng, degree, 3, fraction_bits, 12);
+            const Segment segment = random_fractional_segment(rng, degree, 3, fraction_bits, 12);
             for (int k : {1, 3, 5}) {
                 const std::vector<Segment> pieces = split_dyadic(segment, k);
                 ASSERT_EQ(pieces.size(), std::size_t{1} << k);
@@ -75,7 +65,7 @@ TEST(Subdivide, FitToMMaxCutsOnlyWhatItMustAndLandsExactly) {
     Path path;
     path.axes = {"X", "Y"};
     for (int degree = 4; degree <= 7; ++degree) {
-        Segment s = random_segment_f(rng, degree, 2, 8, 11);
+        Segment s = random_fractional_segment(rng, degree, 2, 8, 11);
         if (!path.segments.empty()) s.points.front() = path.segments.back().points.back();
         path.segments.push_back(s);
     }

@@ -25,4 +25,19 @@ inline long double bezier_axis(const Segment& segment, int axis, long double u) 
     return w[0] + static_cast<long double>(origin);
 }
 
+// A random segment of `degree` with `fraction_bits` fraction bits: coordinates in units of
+// 2^-F BLU, uniform in |c| < 2^(range + F).
+inline Segment random_fractional_segment(std::mt19937_64& rng, int degree, int axes, int fraction_bits, int range) {
+    std::uniform_int_distribution<std::int64_t> coordinate(-(std::int64_t{1} << (range + fraction_bits)) + 1,
+                                                           (std::int64_t{1} << (range + fraction_bits)) - 1);
+    Segment segment;
+    segment.fraction_bits = fraction_bits;
+    for (int k = 0; k <= degree; ++k) {
+        Point p;
+        for (int a = 0; a < axes; ++a) p.push_back(coordinate(rng));
+        segment.points.push_back(p);
+    }
+    return segment;
+}
+
 }  // namespace decas::test
