@@ -20,7 +20,8 @@ std::string excerpt(std::string_view text, std::size_t limit = kExcerptBytes);
 
 // The excerpt in single quotes, as messages quote a word of the input.
 inline std::string quoted_excerpt(std::string_view text, std::size_t limit = kExcerptBytes) {
-    return "'" + excerpt(text, limit) + "'";
+    // Built by append: "'" + string trips GCC 12's -Wrestrict false positive (GCC bug 105329).
+    return std::string("'").append(excerpt(text, limit)).append("'");
 }
 
 // One character decoded from UTF-8.
