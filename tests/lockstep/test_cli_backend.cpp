@@ -166,6 +166,27 @@ TEST(CliBackend, RandomPathsDegrees1To7) {
     }
 }
 
+TEST(CliBackend, SegmentsBeyondEveryMMaxAreCutAsMMaxCutsThem) {
+    // docs/algorithm.md 4.8: 4 axes, degree 5, 8 fraction bits, m up to 12: only the (9, 4) core
+    // with M_MAX 8 holds it, so the verilator backend cuts it for M_MAX 8, which is what the
+    // model backend does with --m-max 8: byte-identical step files.
+    std::mt19937_64 rng(4242);
+    const decas::Path path = decas::tb::test::random_path(rng, 5, 4, 3, decas::Mode::Exact, 12, 32, 5, 8);
+    const fs::path file = g_workdir / "cut_d5_a4.json";
+    std::ofstream(file) << decas::path_to_json(path);
+    const Outcome rtl = run_decas(file, "verilator", "exact", "cut_d5_a4");
+    if (DECAS_VCORE_SETS_ARE_DEFAULT == 0 && rtl.status == 2) GTEST_SKIP() << "no core for it in this build: " << rtl.log;
+    ASSERT_EQ(rtl.status, 0) << rtl.log;
+    const Outcome model = run_decas(file, "model", "exact", "cut_d5_a4", "--m-max 8");
+    ASSERT_EQ(model.status, 0) << model.log;
+    EXPECT_FALSE(model.steps.empty());
+    EXPECT_TRUE(rtl.steps == model.steps) << "step files differ; see " << (g_workdir / "cut_d5_a4.*.steps.txt").string();
+    const std::string report = slurp(g_workdir / "cut_d5_a4.verilator.report.json");
+    EXPECT_NE(report.find("\"subdivision\""), std::string::npos) << report.substr(0, 2000);
+    EXPECT_NE(report.find("\"m_max\": 8"), std::string::npos);
+    std::printf("cut for M_MAX 8: %zu bytes of step file, equal on both backends\n", model.steps.size());
+}
+
 TEST(CliBackend, NoCoreIsExitStatus2) {
     std::mt19937_64 rng(99);
     const decas::Path path = decas::tb::test::random_path(rng, 12, 2, 2, decas::Mode::Exact, 6, 20, 12);
