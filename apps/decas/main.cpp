@@ -95,6 +95,22 @@ std::string output_name(const OutputName& name, const std::string& input, const 
     return std::filesystem::path(input).stem().string() + suffix;
 }
 
+// The three files of a run: --steps, --report, --plot or their defaults from the input's stem.
+struct RunOutputNames {
+    std::string steps, report, plot;
+};
+
+// Names the run's outputs and adds them to `outputs` (a bad name fails here, before any work).
+RunOutputNames add_run_outputs(const RunArgs& args, decas::OutputSet& outputs) {
+    RunOutputNames names{output_name(args.steps, args.input, ".steps.txt"),
+                         output_name(args.report, args.input, ".report.json"),
+                         output_name(args.plot, args.input, ".plot.svg")};
+    outputs.add("--steps", names.steps);
+    outputs.add("--report", names.report);
+    outputs.add("--plot", names.plot);
+    return names;
+}
+
 // The summary goes to stdout unless an output already does ("-"), then to stderr.
 void print_summary(std::FILE* out, const decas::Report& report, const std::string& steps_file) {
     std::int64_t total_steps = 0;
@@ -168,12 +184,7 @@ int do_run(const RunArgs& args) {
     check_backend(args.backend);
     // The outputs first: a bad name fails before any work, a missing folder too.
     decas::OutputSet outputs({args.input});
-    const std::string steps_name = output_name(args.steps, args.input, ".steps.txt");
-    const std::string report_name = output_name(args.report, args.input, ".report.json");
-    const std::string plot_name = output_name(args.plot, args.input, ".plot.svg");
-    outputs.add("--steps", steps_name);
-    outputs.add("--report", report_name);
-    outputs.add("--plot", plot_name);
+    const RunOutputNames names = add_run_outputs(args, outputs);
 
     decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
     decas::RunOptions options;
@@ -223,8 +234,8 @@ int do_run(const RunArgs& args) {
     outputs.commit({steps_writer, text_writer(report_text), text_writer(plot_text)});
     if (!args.quiet) {
         std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
-        print_summary(out, report, steps_name);
-        std::fprintf(out, "report: %s\nplot: %s\n", report_name.c_str(), plot_name.c_str());
+        print_summary(out, report, names.steps);
+        std::fprintf(out, "report: %s\nplot: %s\n", names.report.c_str(), names.plot.c_str());
     }
     return kExitOk;
 }
@@ -310,12 +321,7 @@ void check_feed_args(const RunArgs& args) {
 int do_run_feed(const RunArgs& args) {
     check_feed_args(args);
     decas::OutputSet outputs({args.input});
-    const std::string steps_name = output_name(args.steps, args.input, ".steps.txt");
-    const std::string report_name = output_name(args.report, args.input, ".report.json");
-    const std::string plot_name = output_name(args.plot, args.input, ".plot.svg");
-    outputs.add("--steps", steps_name);
-    outputs.add("--report", report_name);
-    outputs.add("--plot", plot_name);
+    const RunOutputNames names = add_run_outputs(args, outputs);
 
     decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
     const decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
@@ -384,7 +390,7 @@ int do_run_feed(const RunArgs& args) {
     outputs.commit({steps_writer, text_writer(report_text), text_writer(plot_text)});
     if (!args.quiet) {
         std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
-        print_summary(out, report, steps_name);
+        print_summary(out, report, names.steps);
         const decas::FeedReport& f = *report.feed;
         std::fprintf(out, "feed %s BLU/s, accel %s BLU/s^2, clock %s Hz: time %.6f s (planned %.6f s)",
                      decas::format_number(f.feed, 6).c_str(), decas::format_number(f.accel, 6).c_str(),
@@ -395,7 +401,7 @@ int do_run_feed(const RunArgs& args) {
         }
         std::fprintf(out, "\n");
         if (!f.caps.empty()) std::fprintf(out, "feed capped on %zu segments (see the report's feed_caps)\n", f.caps.size());
-        std::fprintf(out, "report: %s\nplot: %s\n", report_name.c_str(), plot_name.c_str());
+        std::fprintf(out, "report: %s\nplot: %s\n", names.report.c_str(), names.plot.c_str());
     }
     return kExitOk;
 }
@@ -421,12 +427,7 @@ int do_run_chords(const RunArgs& args) {
                                 decas::format_number(decas::kMinChordTolerance, 6) + " BLU");
     }
     decas::OutputSet outputs({args.input});
-    const std::string steps_name = output_name(args.steps, args.input, ".steps.txt");
-    const std::string report_name = output_name(args.report, args.input, ".report.json");
-    const std::string plot_name = output_name(args.plot, args.input, ".plot.svg");
-    outputs.add("--steps", steps_name);
-    outputs.add("--report", report_name);
-    outputs.add("--plot", plot_name);
+    const RunOutputNames names = add_run_outputs(args, outputs);
 
     const decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
     std::vector<decas::ChordLine> lines = decas::path_chord_lines(loaded.path, tolerance);
@@ -464,8 +465,8 @@ int do_run_chords(const RunArgs& args) {
         std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
         std::fprintf(out, "chords: %llu lines within %s BLU\n", static_cast<unsigned long long>(run.lines.size()),
                      decas::format_number(tolerance, 6).c_str());
-        print_summary(out, report, steps_name);
-        std::fprintf(out, "report: %s\nplot: %s\n", report_name.c_str(), plot_name.c_str());
+        print_summary(out, report, names.steps);
+        std::fprintf(out, "report: %s\nplot: %s\n", names.report.c_str(), names.plot.c_str());
     }
     return kExitOk;
 }

@@ -22,6 +22,22 @@ Point round_point(const DPoint& p, const std::string& file, const std::string& w
     return out;
 }
 
+std::optional<double> feed_along(const std::vector<DPoint>& blu, const std::array<double, 3>& blu_per_mm, double mm_per_s) {
+    double len_blu = 0, len_mm = 0;
+    for (std::size_t i = 1; i < blu.size(); ++i) {
+        double sb = 0, sm = 0;
+        for (std::size_t a = 0; a < blu[i].size(); ++a) {
+            const double d = blu[i][a] - blu[i - 1][a];
+            sb += d * d;
+            sm += (d / blu_per_mm[a]) * (d / blu_per_mm[a]);
+        }
+        len_blu += std::sqrt(sb);
+        len_mm += std::sqrt(sm);
+    }
+    if (len_mm <= 0) return std::nullopt;
+    return mm_per_s * len_blu / len_mm;
+}
+
 PathBuilder::PathBuilder(std::vector<std::string> axes, std::string file, int fraction_bits)
     : file_(std::move(file)), fraction_bits_(fraction_bits) {
     if (fraction_bits < 0 || fraction_bits > kMaxFractionBits)

@@ -158,20 +158,7 @@ private:
 
     std::optional<double> feed_for(const std::vector<DPoint>& blu) const {
         if (!feed_) return std::nullopt;
-        double len_blu = 0, len_mm = 0;
-        for (std::size_t i = 1; i < blu.size(); ++i) {
-            double sb = 0, sm = 0;
-            for (std::size_t a = 0; a < blu[i].size(); ++a) {
-                const double d = blu[i][a] - blu[i - 1][a];
-                sb += d * d;
-                sm += (d / scale_[a]) * (d / scale_[a]);
-            }
-            len_blu += std::sqrt(sb);
-            len_mm += std::sqrt(sm);
-        }
-        if (len_mm <= 0) return std::nullopt;
-        const double mm_per_s = *feed_ * unit_ / 60.0;
-        return mm_per_s * len_blu / len_mm;
+        return feed_along(blu, scale_, *feed_ * unit_ / 60.0);
     }
 
     void emit_bezier(const std::vector<P3>& mm, int line) {

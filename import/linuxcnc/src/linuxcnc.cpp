@@ -271,19 +271,7 @@ private:
     // BLU per second along the polygon of `blu`, from the feed in mm per minute.
     std::optional<double> feed_for(const std::vector<DPoint>& blu, std::optional<double> mm_per_minute) const {
         if (!mm_per_minute || *mm_per_minute <= 0) return std::nullopt;
-        double len_blu = 0, len_mm = 0;
-        for (std::size_t i = 1; i < blu.size(); ++i) {
-            double sb = 0, sm = 0;
-            for (std::size_t a = 0; a < blu[i].size(); ++a) {
-                const double d = blu[i][a] - blu[i - 1][a];
-                sb += d * d;
-                sm += (d / scale_[a]) * (d / scale_[a]);
-            }
-            len_blu += std::sqrt(sb);
-            len_mm += std::sqrt(sm);
-        }
-        if (len_mm <= 0) return std::nullopt;
-        return *mm_per_minute / 60.0 * len_blu / len_mm;
+        return feed_along(blu, scale_, *mm_per_minute / 60.0);
     }
 
     static std::string where(const CanonicalMove& m, const char* what = nullptr) {

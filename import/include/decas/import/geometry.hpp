@@ -3,6 +3,7 @@
 // NURBS-to-Bezier decomposition. Exposed for the tests.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -48,6 +49,12 @@ private:
     int fraction_bits_ = 0;
     bool has_position_ = false;
 };
+
+// The path speed in BLU/s of a motion programmed at `mm_per_s` along the control polygon `blu`
+// (BLU; axis a scaled by blu_per_mm[a]): mm/s times the polygon's length in BLU over its length
+// in mm (exact for lines, and it follows the direction when the axis scales differ;
+// docs/import.md, "F"). nullopt for a polygon of no length.
+std::optional<double> feed_along(const std::vector<DPoint>& blu, const std::array<double, 3>& blu_per_mm, double mm_per_s);
 
 // p (BLU) in units of 2^-F BLU, rounded to the nearest. Throws InputError (naming file and
 // where) for a coordinate that is not finite or beyond |c| <= 2^23 BLU.
