@@ -14,6 +14,12 @@
 `define DECAS_COORD_LIMIT_LOG2 23
 // Fraction bits F of control points: 0 .. DECAS_MAX_FRACTION_BITS (docs/algorithm.md 4.7).
 `define DECAS_MAX_FRACTION_BITS 16
+// Weights of rational segments: integers 1 .. 2^DECAS_MAX_WEIGHT_BITS - 1 (docs/algorithm.md 7).
+`define DECAS_MAX_WEIGHT_BITS 32
+// The rational core's default WEIGHT_BITS (weights below 2^31).
+`define DECAS_DEFAULT_WEIGHT_BITS 31
+// The importers scale the largest weight of a segment to 2^DECAS_IMPORT_WEIGHT_ONE_LOG2.
+`define DECAS_IMPORT_WEIGHT_ONE_LOG2 30
 // The importers' default F.
 `define DECAS_IMPORT_FRACTION_BITS 8
 // Axes of a path and of a core.
@@ -38,6 +44,8 @@
 // Values of the core's MODE parameter.
 `define DECAS_MODE_EXACT 0
 `define DECAS_MODE_PAPER 1
+// rational segments, docs/algorithm.md section 7 (polynomial segments run with equal weights)
+`define DECAS_MODE_RATIONAL 2
 
 // Values of the core's o_fault_code (sticky, first fault wins; 0 while o_fault is low).
 `define DECAS_FAULT_CODE_BITS 3
@@ -51,6 +59,9 @@
 // exact mode: an axis's D_1 register outside [-2^s, 2^s] (the velocity rule broken: the
 // iteration would move the axis by more than one step); the iteration is not performed
 `define DECAS_FAULT_VELOCITY 4
+// rational mode: an axis's remainder T'_0 outside [-V'_0, 2 V'_0) or V'_0 <= 0 (the iteration
+// would need two steps, or the image is corrupt); the iteration is not performed (docs/algorithm.md 7.4)
+`define DECAS_FAULT_RATIONAL 5
 
 // Width of the core's saturating count of rejected load frames (o_ld_errors).
 `define DECAS_LD_ERROR_COUNT_BITS 8

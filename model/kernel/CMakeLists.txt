@@ -3,6 +3,7 @@
 decas_library(kernel SOURCES
   src/cascade.cpp
   src/cascade_exact.cpp
+  src/cascade_rational.cpp
   src/cascade_paper.cpp
   src/core_config.cpp
   src/defs.cpp

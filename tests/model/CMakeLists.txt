@@ -9,6 +9,7 @@ add_executable(decas_model_tests
   test_fraction.cpp
   test_path_json_limits.cpp
   test_paper_mode.cpp
+  test_rational.cpp
   test_run.cpp
   test_subdivide.cpp
 )

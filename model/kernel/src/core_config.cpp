@@ -49,6 +49,7 @@ int CoreConfig::diff_width(int t) const {
 }
 
 int CoreConfig::words_per_segment() const {
+    if (mode == Mode::Rational) return 1 + (axes + 1) * (degree + 1) * words_for(rational_register_width());
     if (mode == Mode::Exact) {
         int words = 0;
         for (int t = 0; t <= degree; ++t) words += words_of_register(t);
@@ -64,6 +65,17 @@ void CoreConfig::validate() const {
     if (frac_bits < 0 || frac_bits > kMaxFractionBits)
         throw std::invalid_argument("core FRAC_BITS must be 0.." + std::to_string(kMaxFractionBits));
     if (mode == Mode::Paper && frac_bits != 0) throw std::invalid_argument("core FRAC_BITS must be 0 in paper mode");
+    if (weight_bits < 1 || weight_bits > kMaxWeightBits)
+        throw std::invalid_argument("core WEIGHT_BITS must be 1.." + std::to_string(kMaxWeightBits));
+}
+
+bool CoreConfig::takes_weights(const Segment& segment) const {
+    if (!segment.rational()) return true;
+    if (mode != Mode::Rational) return false;
+    for (std::int64_t w : segment.weights) {
+        if (w >= (std::int64_t{1} << weight_bits)) return false;
+    }
+    return true;
 }
 
 bool CoreConfig::exact_d1_within_velocity_rule(const WideInt& d1, int m) const {
@@ -101,17 +113,28 @@ std::vector<std::uint32_t> make_load_image(const Segment& segment, int m, std::u
     core.validate();
     const int d = segment.degree();
     const int segment_axes = static_cast<int>(segment.points.front().size());
-    const bool exact = core.mode == Mode::Exact;
+    const bool exact = lands_exactly(core.mode);
     if (d > core.degree || segment_axes > core.axes || m > core.m_max || m < kMinM ||
-        (exact && segment.fraction_bits > core.frac_bits)) {
+        (exact && segment.fraction_bits > core.frac_bits) || !core.takes_weights(segment)) {
         throw std::invalid_argument("segment (degree " + std::to_string(d) + ", " + std::to_string(segment_axes) +
                                     " axes, m " + std::to_string(m) + ", " + std::to_string(segment.fraction_bits) +
-                                    " fraction bits) does not fit the core");
+                                    " fraction bits" + (segment.rational() ? ", rational" : "") +
+                                    ") does not fit the core");
     }
     std::vector<std::uint32_t> image;
     image.reserve(static_cast<std::size_t>(core.words_per_segment()));
     image.push_back(image_header(m, d, tag));
-    if (core.mode == Mode::Exact) {
+    if (core.mode == Mode::Rational) {
+        const RationalSetup setup = make_rational_setup(with_fraction_bits(segment, core.frac_bits), m, core.degree);
+        const int words = CoreConfig::words_for(core.rational_register_width());
+        for (int t = 0; t <= core.degree; ++t) append_words(image, t <= d ? setup.v[t] : WideInt(0), words);
+        for (int a = 0; a < core.axes; ++a) {
+            for (int t = 0; t <= core.degree; ++t) {
+                const WideInt value = (a < segment_axes && t <= d) ? setup.remainder[a][t] : WideInt(0);
+                append_words(image, value, words);
+            }
+        }
+    } else if (core.mode == Mode::Exact) {
         const ExactSetup setup = make_exact_setup(with_fraction_bits(segment, core.frac_bits), m, core.degree);
         for (int a = 0; a < core.axes; ++a) {
             for (int t = 0; t <= core.degree; ++t) {

@@ -48,6 +48,10 @@ Path with_fraction_bits(const Path& path, int fraction_bits) {
     return result;
 }
 
+bool Path::has_rational() const {
+    return std::any_of(segments.begin(), segments.end(), [](const Segment& s) { return s.rational(); });
+}
+
 int Path::max_degree() const {
     int degree = 0;
     for (const auto& s : segments) degree = std::max(degree, s.degree());
@@ -98,6 +102,18 @@ void validate_path(const Path& path, const std::string& source) {
                                      std::to_string(limit) +
                                      (segment.fraction_bits > 0 ? " units of 2^-" + std::to_string(segment.fraction_bits) + " BLU" : std::string()) +
                                      ")");
+                }
+            }
+        }
+        if (segment.rational()) {
+            if (segment.weights.size() != segment.points.size()) {
+                throw InputError(where + std::to_string(segment.weights.size()) + " weights for " +
+                                 std::to_string(segment.points.size()) + " points (one weight per control point)");
+            }
+            for (std::size_t k = 0; k < segment.weights.size(); ++k) {
+                if (segment.weights[k] < 1 || segment.weights[k] > kMaxWeight) {
+                    throw InputError(where + "weight " + std::to_string(k) + ": " + std::to_string(segment.weights[k]) +
+                                     " is outside 1 .. " + std::to_string(kMaxWeight));
                 }
             }
         }

@@ -66,7 +66,8 @@ std::uint64_t step_record_bound(const Path& path, Mode mode, const std::vector<S
     std::uint64_t total = 0;
     for (std::size_t i = 0; i < path.segments.size(); ++i) {
         std::uint64_t records = timings[i].iterations;
-        if (mode == Mode::Exact) {
+        // A rational segment: no bound from the legs; at most one record per iteration.
+        if (lands_exactly(mode) && !path.segments[i].rational()) {
             std::uint64_t steps = 0;
             for (int a = 0; a < path.axis_count(); ++a) steps = saturating_add(steps, exact_axis_step_bound(path.segments[i], a));
             records = std::min(records, steps);

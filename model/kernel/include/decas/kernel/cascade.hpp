@@ -26,6 +26,9 @@ namespace decas {
 struct CascadeOverflowAt {
     std::uint64_t iteration = 0;
     int axis = 0, r = 0, k = 0;
+    // A rational segment (docs/algorithm.md 7.3): the iteration would need two steps on `axis`
+    // (m too small); r and k are unused.
+    bool rational = false;
     std::string describe() const;  // "paper-mode integrand overflow at iteration ..."
 };
 
@@ -51,6 +54,9 @@ public:
     virtual WideInt exact_register(int axis, int t) const;
     virtual std::int64_t paper_integrand(int axis, int r, int k) const;
     virtual std::int64_t paper_accumulator(int axis, int r, int k) const;
+    // Rational: T_t of an axis and the shared V_t (docs/algorithm.md 7.1), exact.
+    virtual WideInt rational_remainder(int axis, int t) const;
+    virtual WideInt rational_weight(int t) const;
 
 protected:
     Cascade(int axes, int m) : axes_(axes), m_(m) {}
@@ -63,9 +69,12 @@ protected:
 
 std::unique_ptr<Cascade> make_exact_cascade(const ExactSetup& setup);
 std::unique_ptr<Cascade> make_paper_cascade(const PaperSetup& setup);
+std::unique_ptr<Cascade> make_rational_cascade(const RationalSetup& setup);
 
 // Builds the cascade for `segment` in `mode` with the given m (scale degree for exact mode:
-// `scale_degree`, or the segment's degree when 0).
+// `scale_degree`, or the segment's degree when 0). A rational segment in exact mode, and every
+// segment in rational mode, runs the rational cascade; paper mode takes polynomial segments only
+// (std::invalid_argument otherwise).
 std::unique_ptr<Cascade> make_cascade(const Segment& segment, Mode mode, int m, int scale_degree = 0);
 
 }  // namespace decas

@@ -17,6 +17,7 @@ struct CoreConfig {
     int m_max = 20;   // M_MAX: largest m of a segment
     Mode mode = Mode::Exact;
     int frac_bits = 0;  // FRAC_BITS: fraction bits F of the control points (exact mode; 0 in paper mode)
+    int weight_bits = kDefaultWeightBits;  // WEIGHT_BITS (rational mode): weights below 2^WEIGHT_BITS
     int binary_point_max() const { return degree * m_max + frac_bits; }  // S = N * M_MAX + F
     int x_width() const { return binary_point_max() + 1; }           // X register
     // Width of the exact-mode register D_t, t = 1 .. degree (docs/algorithm.md 4.5.1): D_1 is
@@ -26,6 +27,8 @@ struct CoreConfig {
     int diff_width(int t) const;
     // Words of register t of the image (t = 0 is X, which takes the words of D_1).
     int words_of_register(int t) const { return words_for(diff_width(t == 0 ? 1 : t)); }
+    // Rational mode: every T_t and V_t register, S + WEIGHT_BITS + 3 bits (docs/algorithm.md 7.4).
+    int rational_register_width() const { return binary_point_max() + weight_bits + 3; }
     int paper_accumulator_width() const { return m_max; }
     int paper_integrand_width() const { return m_max + 2; }  // in the image
     // The integrand register (RTL PAPER_INTEGRAND_REG_WIDTH): the smallest width >= M_MAX+2 that
@@ -44,6 +47,9 @@ struct CoreConfig {
     void validate() const;
     // Whether a segment (degree, m) runs on this core.
     bool holds(int segment_degree, int m) const { return segment_degree <= degree && m <= m_max; }
+    // Whether the core takes this segment's weights: a polynomial segment always (a rational core
+    // runs it with equal weights); a rational one only on a rational core, weights below 2^WEIGHT_BITS.
+    bool takes_weights(const Segment& segment) const;
     // The exact-mode velocity check of the core (docs/rtl.md, "Faults"): the D_1 register as the
     // RTL holds it (d1 modulo 2^diff_width(1), read as a signed number) lies in [-2^s, 2^s],
     // s = degree * m + frac_bits. False means the core raises DECAS_FAULT_VELOCITY instead of iterating.
@@ -57,8 +63,9 @@ std::uint32_t image_header(int m, int degree, std::uint32_t tag);
 // The segment image of `segment` with the given m for `core` (tag: the segment's index; the
 // low 16 bits go in the header). Exact mode computes the set-up with scale degree core.degree
 // and the core's F: a segment with fewer fraction bits is shifted up (exact, the same steps).
+// A rational core gets the image of docs/algorithm.md 7.5 (V_t, then T_t per axis).
 // Throws std::invalid_argument if the segment does not fit the core (more fraction bits than
-// FRAC_BITS included).
+// FRAC_BITS, or weights it does not take, included).
 std::vector<std::uint32_t> make_load_image(const Segment& segment, int m, std::uint32_t tag,
                                            const CoreConfig& core);
 

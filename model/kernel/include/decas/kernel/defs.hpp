@@ -17,6 +17,10 @@ constexpr int kCoreMaxM = DECAS_CORE_MAX_M;
 constexpr std::int64_t kCoordLimit = std::int64_t{1} << DECAS_COORD_LIMIT_LOG2;  // BLU
 constexpr int kMaxFractionBits = DECAS_MAX_FRACTION_BITS;
 constexpr int kImportFractionBits = DECAS_IMPORT_FRACTION_BITS;
+constexpr int kMaxWeightBits = DECAS_MAX_WEIGHT_BITS;
+constexpr std::int64_t kMaxWeight = (std::int64_t{1} << kMaxWeightBits) - 1;
+constexpr int kDefaultWeightBits = DECAS_DEFAULT_WEIGHT_BITS;
+constexpr int kImportWeightOneLog2 = DECAS_IMPORT_WEIGHT_ONE_LOG2;
 constexpr int kLoadWordBits = DECAS_LOAD_WORD_BITS;
 // The segment tag the core reports on o_tag: the header's tag field, DECAS_HDR_TAG_BITS wide.
 constexpr int kTagBits = DECAS_HDR_TAG_BITS;
@@ -28,6 +32,7 @@ enum class FaultCode : int {
     BadM = DECAS_FAULT_BAD_M,
     BadDegree = DECAS_FAULT_BAD_DEGREE,
     Velocity = DECAS_FAULT_VELOCITY,
+    Rational = DECAS_FAULT_RATIONAL,
 };
 // "paper-mode integrand overflow", "m outside 1 .. M_MAX", ...; "unknown fault code N" otherwise.
 inline std::string fault_code_name(int code) {
@@ -37,11 +42,16 @@ inline std::string fault_code_name(int code) {
         case DECAS_FAULT_BAD_M: return "image header m outside 1 .. M_MAX";
         case DECAS_FAULT_VELOCITY: return "exact-mode D_1 beyond the velocity rule";
         case DECAS_FAULT_BAD_DEGREE: return "image header degree outside 1 .. DEGREE";
+        case DECAS_FAULT_RATIONAL: return "rational-mode remainder outside [-V, 2V) (two steps needed, or a corrupt image)";
         default: return "unknown fault code " + std::to_string(code);
     }
 }
 
-enum class Mode { Exact = DECAS_MODE_EXACT, Paper = DECAS_MODE_PAPER };
+// Exact: exact landing (section 4; rational segments by section 7). Paper: the published method.
+// Rational: every segment through the rational arithmetic of section 7 (what a rational core
+// runs; the same steps as Exact). Everything but the cascade treats Rational as Exact.
+enum class Mode { Exact = DECAS_MODE_EXACT, Paper = DECAS_MODE_PAPER, Rational = DECAS_MODE_RATIONAL };
+inline bool lands_exactly(Mode mode) { return mode != Mode::Paper; }
 
 const char* mode_name(Mode mode);
 Mode parse_mode(const char* text);  // throws InputError

@@ -26,7 +26,11 @@ struct Segment {
     // F: the points are in units of 2^-F BLU (0 .. kMaxFractionBits). Every segment of a path
     // has the same F (decas-path/1's top-level "fraction_bits").
     int fraction_bits = 0;
+    // Rational segments (docs/algorithm.md 7): one positive weight per control point, 1 ..
+    // kMaxWeight; empty for a polynomial segment.
+    std::vector<std::int64_t> weights;
 
+    bool rational() const { return !weights.empty(); }
     int degree() const { return static_cast<int>(points.size()) - 1; }
     bool operator==(const Segment& other) const = default;
 };
@@ -37,6 +41,7 @@ struct Path {
 
     int axis_count() const { return static_cast<int>(axes.size()); }
     int max_degree() const;
+    bool has_rational() const;  // some segment has weights
     int fraction_bits() const { return segments.empty() ? 0 : segments.front().fraction_bits; }
     // Where the tool starts: the lattice point nearest the first control point.
     Point start() const { return nearest_lattice_point(segments.front().points.front(), fraction_bits()); }

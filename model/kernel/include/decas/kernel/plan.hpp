@@ -21,8 +21,12 @@ inline bool m_is_valid(const Segment& segment, Mode mode, int m) { return m_prob
 
 // Paper mode: whether a dry run of the segment with this m keeps every integrand within 2^m.
 bool paper_runs_clean(const Segment& segment, int m);
+// A rational segment: whether the exact run with this m needs at most one step per iteration
+// (docs/algorithm.md 7.3). Exact for any m (the run is the exact arithmetic).
+bool rational_runs_clean(const Segment& segment, int m);
 
-// The smallest valid m up to `max_m`, or nullopt. Paper mode tries at most `paper_search`
+// The smallest valid m up to `max_m`, or nullopt. A rational segment: the smallest m whose dry
+// run is clean, up to the derivative bound's (never in paper mode). Paper mode tries at most `paper_search`
 // values of m above the velocity rule (each is a dry run of 2^m iterations).
 std::optional<int> smallest_valid_m(const Segment& segment, Mode mode, int max_m = kModelMaxM,
                                     int paper_search = kModelMaxM);

@@ -35,6 +35,27 @@ struct ExactSetup {
 };
 ExactSetup make_exact_setup(const Segment& segment, int m, int scale_degree);
 
+// Rational set-up (docs/algorithm.md 7.1): the shared V_t(0) = Delta^t V(0) and per axis
+// T_t(0) = Delta^t Y(0) - p(0) Delta^t V(0), t = 0..degree, with Y = 2 H + 2^F W^, V = 2^(F+1) W^
+// (H, W^ the homogeneous curve scaled by 2^(N m)). A polynomial segment gets equal weights.
+struct RationalSetup {
+    int degree = 0;
+    int m = 0;
+    int scale_degree = 0;   // N >= degree
+    int fraction_bits = 0;  // F
+    int weight_bits = 1;    // bits of the largest weight (1 for equal weights)
+    Point start;            // p(0), the lattice point nearest the first control point
+    std::vector<WideInt> v;                       // [t], t = 0..degree
+    std::vector<std::vector<WideInt>> remainder;  // [axis][t]: T_t(0)
+    int binary_point() const { return scale_degree * m + fraction_bits; }
+};
+RationalSetup make_rational_setup(const Segment& segment, int m, int scale_degree);
+
+// Rational segments: the smallest m >= 1 for which the derivative bound of docs/algorithm.md 7.3,
+// d (max w * max|P_{k+1} - P_k| + max|w_{k+1} - w_k| * extent) / min w <= 2^m on every axis,
+// holds (legs and extent in BLU). Every m from it up runs with one step per iteration.
+int rational_bound_m(const Segment& segment);
+
 // Paper-mode initial integrands Y_k^r(0) = r (P_{k+1} - P_k), per axis. The published method
 // works on whole BLU: a segment with fraction bits runs with its points rounded to the nearest
 // lattice points (with_fraction_bits(segment, 0)), as make_cascade and the planner do.
