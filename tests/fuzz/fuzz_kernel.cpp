@@ -2,7 +2,8 @@
 // small path (1..6 axes, 0..16 fraction bits F, 1..3 segments of degree 1..15 anywhere in
 // |c| <= 2^23 BLU, legs short
 // enough for the velocity rule's m <= kMaxVelocityM), a mode, an m up to kMaxRunM and a scale
-// degree, and run_path runs it. In exact mode
+// degree, and run_path runs it; in exact mode the segments may be rational (weights of 1 to 32
+// bits, spread up to 1:16, docs/algorithm.md 7), or the mode rational. In exact mode
 // every segment must land exactly on its end point (rounded to the lattice, 4.7), and after
 // every iteration i of 2^m the position must be within 0.5 BLU per axis of the curve point at
 // u = (i + 1) / 2^m (README; docs/algorithm.md), measured here in long double, not with analyse() (too slow per input).
@@ -36,7 +37,9 @@ Job make_job(FuzzedDataProvider& in) {
     Job job;
     const int axes = in.ConsumeIntegralInRange(1, decas::kMaxAxes);
     for (int a = 0; a < axes; ++a) job.path.axes.push_back(std::string(1, static_cast<char>('A' + a)));
-    job.options.mode = in.ConsumeBool() ? decas::Mode::Paper : decas::Mode::Exact;
+    job.options.mode = in.ConsumeBool() ? decas::Mode::Paper : (in.ConsumeBool() ? decas::Mode::Rational : decas::Mode::Exact);
+    // Weights only outside paper mode; 0 = polynomial segments.
+    const int weight_bits = job.options.mode == decas::Mode::Paper || in.ConsumeBool() ? 0 : in.ConsumeIntegralInRange(1, 32);
     const int fraction_bits = in.ConsumeBool() ? 0 : in.ConsumeIntegralInRange(1, decas::kMaxFractionBits);
     const std::int64_t limit = decas::kCoordLimit << fraction_bits;
     const int segments = in.ConsumeIntegralInRange(1, 3);
@@ -58,11 +61,17 @@ Job make_job(FuzzedDataProvider& in) {
         }
         position = segment.points.back();
         velocity = std::max(velocity, decas::velocity_m(segment));
+        if (weight_bits > 0) {
+            const std::int64_t top = (std::int64_t{1} << weight_bits) - 1;
+            for (int k = 0; k <= degree; ++k) segment.weights.push_back(in.ConsumeIntegralInRange(std::max<std::int64_t>(1, top >> 4), top));
+        }
         job.path.segments.push_back(std::move(segment));
     }
     // Paper mode always runs a requested m: choosing one searches up to 2^32 iterations.
     const int extra_m = in.ConsumeIntegralInRange(0, kMaxRunM - kMaxVelocityM);
-    if (job.options.mode == decas::Mode::Paper || extra_m > 0) job.options.m = std::min(velocity + extra_m, kMaxRunM);
+    // A rational path's m comes from the dry run (a requested one may need two steps: rejected).
+    if (job.options.mode == decas::Mode::Paper || (extra_m > 0 && weight_bits == 0))
+        job.options.m = std::min(velocity + extra_m, kMaxRunM);
     // Exact mode: the core runs every segment with its own DEGREE as the scale degree (>= the
     // segment's); 0 means the segment's degree.
     const int scale = in.ConsumeIntegralInRange(0, decas::kMaxDegree);
@@ -70,14 +79,22 @@ Job make_job(FuzzedDataProvider& in) {
     return job;
 }
 
-// Coordinate `axis` of the segment's Bezier at u (de Casteljau), in BLU.
+// Coordinate `axis` of the segment's Bezier at u (de Casteljau; a rational one in homogeneous
+// coordinates relative to P_0, so that large coordinates keep their precision), in BLU.
 long double curve_at(const decas::Segment& segment, int axis, long double u) {
-    std::array<long double, decas::kMaxDegree + 1> c;
+    std::array<long double, decas::kMaxDegree + 1> c, w;
     const std::size_t n = segment.points.size();
-    for (std::size_t k = 0; k < n; ++k) c[k] = static_cast<long double>(segment.points[k][axis]);
+    const auto origin = segment.points[0][axis];
+    for (std::size_t k = 0; k < n; ++k) {
+        w[k] = segment.rational() ? static_cast<long double>(segment.weights[k]) : 1.0L;
+        c[k] = w[k] * static_cast<long double>(segment.points[k][axis] - origin);
+    }
     for (std::size_t level = 1; level < n; ++level)
-        for (std::size_t k = 0; k + level < n; ++k) c[k] = (1 - u) * c[k] + u * c[k + 1];
-    return std::ldexp(c[0], -segment.fraction_bits);
+        for (std::size_t k = 0; k + level < n; ++k) {
+            c[k] = (1 - u) * c[k] + u * c[k + 1];
+            w[k] = (1 - u) * w[k] + u * w[k + 1];
+        }
+    return std::ldexp(c[0] / w[0] + static_cast<long double>(origin), -segment.fraction_bits);
 }
 
 // Replays the steps from the start; checks the exact-mode bounds after every iteration.
@@ -122,7 +139,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             decas::fuzz::finding(std::string("exact mode rejected a valid path: ") + error.what());
         }
         FUZZ_CHECK(run.segments.size() == job.path.segments.size(), "not one timing per segment");
-        if (job.options.mode == decas::Mode::Exact) check_exact(job.path, run);
+        if (job.options.mode != decas::Mode::Paper) check_exact(job.path, run);
     });
     return 0;
 }

@@ -40,4 +40,15 @@ inline Segment random_fractional_segment(std::mt19937_64& rng, int degree, int a
     return segment;
 }
 
+// A random rational segment: random_fractional_segment with weights in [2^(bits-4), 2^bits)
+// (spread up to 1:16, and more with `spread_log2`).
+inline Segment random_rational_segment(std::mt19937_64& rng, int degree, int axes, int fraction_bits, int range,
+                                       int bits = 24, int spread_log2 = 4) {
+    Segment segment = random_fractional_segment(rng, degree, axes, fraction_bits, range);
+    for (int k = 0; k <= degree; ++k) {
+        segment.weights.push_back(uniform_int(rng, std::int64_t{1} << (bits - spread_log2), (std::int64_t{1} << bits) - 1));
+    }
+    return segment;
+}
+
 }  // namespace decas::test

@@ -10,20 +10,39 @@
 
 namespace decas {
 
-CurveDistance::CurveDistance(const Segment& segment, double tolerance) : CurveDistance(to_dpoints(segment), tolerance) {}
+CurveDistance::CurveDistance(const Segment& segment, double tolerance) {
+    if (segment.rational()) {
+        flatten(to_homogeneous(segment), true, tolerance);
+    } else {
+        flatten(to_dpoints(segment), false, tolerance);
+    }
+}
 
-CurveDistance::CurveDistance(const std::vector<DPoint>& control, double tolerance) {
-    dims_ = static_cast<int>(control.front().size());
+CurveDistance::CurveDistance(const std::vector<DPoint>& control, double tolerance) { flatten(control, false, tolerance); }
+
+CurveDistance::CurveDistance(const Homogeneous& curve, double tolerance) { flatten(curve.control, true, tolerance); }
+
+void CurveDistance::flatten(const std::vector<DPoint>& control, bool homogeneous, double tolerance) {
+    // A rational piece is split in homogeneous coordinates; its projected control points hold
+    // the piece in their convex hull (positive weights), so their flatness bounds its deviation.
+    const auto euclidean = [&](const std::vector<DPoint>& points) {
+        if (!homogeneous) return points;
+        std::vector<DPoint> projected;
+        projected.reserve(points.size());
+        for (const DPoint& p : points) projected.push_back(project(p));
+        return projected;
+    };
+    dims_ = static_cast<int>(control.front().size()) - (homogeneous ? 1 : 0);
     // Adaptive flattening: each emitted chord is within `tolerance` of its piece of curve.
     struct Piece { std::vector<DPoint> control; double u0, u1; int depth; };
     std::vector<Piece> stack{{control, 0.0, 1.0, 0}};
-    vertices_.push_back(control.front());
+    vertices_.push_back(homogeneous ? project(control.front()) : control.front());
     vertex_u_.push_back(0.0);
     while (!stack.empty()) {
         Piece piece = std::move(stack.back());
         stack.pop_back();
-        if (piece.depth >= 40 || flatness(piece.control) <= tolerance) {
-            vertices_.push_back(piece.control.back());
+        if (piece.depth >= 40 || flatness(euclidean(piece.control)) <= tolerance) {
+            vertices_.push_back(homogeneous ? project(piece.control.back()) : piece.control.back());
             vertex_u_.push_back(piece.u1);
             continue;
         }

@@ -34,7 +34,9 @@ SegmentStats measure_segment(const Segment& segment, Mode mode, int m) {
             stats.steps += step[a] != 0;
             double w[kMaxDegree + 1];
             std::copy(control[a], control[a] + n + 1, w);
-            const double exact = de_casteljau_in_place(w, n, u);
+            const double exact = segment.rational()
+                                     ? bezier_point(segment, u)[a] - std::ldexp(static_cast<double>(segment.points[0][a]), -f)
+                                     : de_casteljau_in_place(w, n, u);
             stats.max_axis_error =
                 std::max(stats.max_axis_error, std::fabs(start_offset[a] + static_cast<double>(offset[a]) - exact));
         }

@@ -23,14 +23,18 @@ void check_tolerance(double tolerance) {
 }
 
 // The control points as one flat array, point k axis i at [k * axes + i].
+// A rational curve is held in homogeneous coordinates (the weight last, geometry/bezier.hpp
+// to_homogeneous): it splits like a polynomial one, and its projected control points bound it.
 struct FlatCurve {
     int degree = 0;
-    int axes = 0;
+    int axes = 0;  // coordinates per stored point (the weight included when homogeneous)
+    bool homogeneous = false;
     std::vector<double> points;
 };
 
-FlatCurve flatten(const std::vector<std::vector<double>>& control) {
+FlatCurve flatten(const std::vector<std::vector<double>>& control, bool homogeneous = false) {
     FlatCurve curve;
+    curve.homogeneous = homogeneous;
     curve.degree = static_cast<int>(control.size()) - 1;
     curve.axes = static_cast<int>(control.front().size());
     for (const auto& p : control) curve.points.insert(curve.points.end(), p.begin(), p.end());
@@ -73,8 +77,18 @@ double deviation_bound(const FlatCurve& curve, double u0, double u1, double limi
     // s.b = the curve over [0, u1]; then s.c = over [u0, u1].
     split_at(curve.points.data(), curve.degree, axes, u1, s.b.data(), s.a.data());
     split_at(s.b.data(), curve.degree, axes, u0 / u1, s.a.data(), s.c.data());
-    const std::vector<double> chord_a(s.c.begin(), s.c.begin() + axes);
-    const std::vector<double> chord_b(s.c.end() - axes, s.c.end());
+    // Euclidean coordinates of a stored point (projected when homogeneous).
+    const int euclidean = curve.homogeneous ? axes - 1 : axes;
+    double projected[kMaxAxes + 1];
+    const auto at = [&](const double* p) -> const double* {
+        if (!curve.homogeneous) return p;
+        for (int i = 0; i < euclidean; ++i) projected[i] = p[i] / p[euclidean];
+        return projected;
+    };
+    const double* first = at(s.c.data());
+    const std::vector<double> chord_a(first, first + euclidean);
+    const double* last_point = at(s.c.data() + (n - 1) * axes);
+    const std::vector<double> chord_b(last_point, last_point + euclidean);
     double worst = 0;
     for (int piece = 0; piece < kDeviationPieces; ++piece) {
         const bool last = piece + 1 == kDeviationPieces;
@@ -86,7 +100,7 @@ double deviation_bound(const FlatCurve& curve, double u0, double u1, double limi
             std::swap(s.a, s.c);
         }
         for (int k = 0; k < n; ++k) {
-            worst = std::max(worst, distance_to_segment(s.a.data() + k * axes, chord_a.data(), chord_b.data(), axes));
+            worst = std::max(worst, distance_to_segment(at(s.a.data() + k * axes), chord_a.data(), chord_b.data(), euclidean));
         }
         if (worst > limit) return worst;
     }
@@ -111,8 +125,8 @@ Point round_to_lattice(const std::vector<double>& point) {
 
 SegmentChords segment_chords(const Segment& segment, double tolerance) {
     check_tolerance(tolerance);
-    const std::vector<DPoint> control = to_dpoints(segment);
-    const FlatCurve curve = flatten(control);
+    const std::vector<DPoint> control = segment.rational() ? to_homogeneous(segment) : to_dpoints(segment);
+    const FlatCurve curve = flatten(control, segment.rational());
     Scratch scratch;
     scratch.size_for(curve);
     const auto fits = [&](double u0, double u1) { return deviation_bound(curve, u0, u1, tolerance, scratch) <= tolerance; };
@@ -159,7 +173,8 @@ SegmentChords segment_chords(const Segment& segment, double tolerance) {
         }
         chords.parameters.push_back(u1);
         const Point end = u1 >= 1 ? nearest_lattice_point(segment.points.back(), segment.fraction_bits)
-                                  : round_to_lattice(bezier_point(control, u1));
+                                  : round_to_lattice(segment.rational() ? project(bezier_point(control, u1))
+                                                                        : bezier_point(control, u1));
         if (end != chords.ends.back()) chords.ends.push_back(end);
         width = u1 - u0;
         u0 = u1;

@@ -312,8 +312,10 @@ StepFile parse_step_file(const std::string& text, const std::string& source) {
                     file.mode = Mode::Exact;
                 } else if (value == mode_name(Mode::Paper)) {
                     file.mode = Mode::Paper;
+                } else if (value == mode_name(Mode::Rational)) {
+                    file.mode = Mode::Rational;
                 } else {
-                    reader.fail("unknown mode " + quoted_excerpt(value) + " (expected exact or paper)");
+                    reader.fail("unknown mode " + quoted_excerpt(value) + " (expected exact, paper or rational)");
                 }
             } else if (!words.empty() && header_value(words[0], "interpolator", value)) {
                 file.chords = parse_interpolator(reader, words, value);

@@ -26,7 +26,28 @@ std::vector<DPoint> to_dpoints(const Segment& segment) {
     return points;
 }
 
-DPoint bezier_point(const Segment& segment, double u) { return bezier_point(to_dpoints(segment), u); }
+std::vector<DPoint> to_homogeneous(const Segment& segment) {
+    std::vector<DPoint> points = to_dpoints(segment);
+    const double largest =
+        segment.rational() ? static_cast<double>(*std::max_element(segment.weights.begin(), segment.weights.end())) : 1.0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const double w = segment.rational() ? static_cast<double>(segment.weights[k]) / largest : 1.0;
+        for (double& c : points[k]) c *= w;
+        points[k].push_back(w);
+    }
+    return points;
+}
+
+DPoint project(const DPoint& homogeneous) {
+    DPoint point(homogeneous.begin(), homogeneous.end() - 1);
+    for (double& c : point) c /= homogeneous.back();
+    return point;
+}
+
+DPoint bezier_point(const Segment& segment, double u) {
+    if (segment.rational()) return project(bezier_point(to_homogeneous(segment), u));
+    return bezier_point(to_dpoints(segment), u);
+}
 
 double de_casteljau_in_place(double* w, int n, double u) {
     for (int level = 1; level <= n; ++level) {

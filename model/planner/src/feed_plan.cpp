@@ -143,6 +143,14 @@ std::vector<double> end_tangent(const Segment& segment, bool at_end) {
 FeedPlan plan_feed(const Path& path, const PlanOptions& options) {
     check_options(options);
     check_path(path);
+    // The arc length, the governor's norm and its hardware work on polynomial segments.
+    for (std::size_t i = 0; i < path.segments.size(); ++i) {
+        if (path.segments[i].rational()) {
+            throw InputError("segment " + std::to_string(i) +
+                             " is rational (it has weights): the feed planner and governor take polynomial segments "
+                             "only; import arcs as cubics (--arcs cubic) to run with a feed");
+        }
+    }
     const std::size_t n = path.segments.size();
     const double accel = options.accel;
     FeedPlan plan;

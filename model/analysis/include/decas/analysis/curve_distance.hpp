@@ -14,6 +14,9 @@ public:
     explicit CurveDistance(const Segment& segment, double tolerance = 1e-3);
     // A curve given by its control points in BLU (doubles), e.g. an importer's unrounded ones.
     explicit CurveDistance(const std::vector<std::vector<double>>& control, double tolerance = 1e-3);
+    // A rational curve given by homogeneous control points (geometry/bezier.hpp to_homogeneous).
+    struct Homogeneous { std::vector<std::vector<double>> control; };
+    CurveDistance(const Homogeneous& curve, double tolerance);
     // `u_hint` (the curve parameter the point belongs to, if known) speeds up the search only.
     double distance(const std::vector<double>& point, double u_hint) const;
     const std::vector<std::vector<double>>& polyline() const { return vertices_; }
@@ -24,6 +27,7 @@ private:
     std::vector<double> vertex_u_;
     std::vector<Node> nodes_;
     int dims_;
+    void flatten(const std::vector<std::vector<double>>& control, bool homogeneous, double tolerance);
     void build(int node, int first, int count);
     double segment_distance(const std::vector<double>& p, int index) const;
 };

@@ -17,8 +17,14 @@ using DPoint = std::vector<double>;  // one coordinate per axis, in BLU
 // B(u) of the control points `points` (de Casteljau).
 DPoint bezier_point(const std::vector<DPoint>& points, double u);
 
-// B(u) of an integer segment, in doubles.
+// B(u) of an integer segment, in doubles (a rational one by its homogeneous form, projected).
 DPoint bezier_point(const Segment& segment, double u);
+
+// A rational segment's homogeneous control points (w x_0, ..., w x_{n-1}, w), x in BLU and
+// w the weight relative to the largest; a polynomial segment's with w = 1. The curve is the
+// projection (divide by the last coordinate) of the polynomial Bezier curve of these points.
+std::vector<DPoint> to_homogeneous(const Segment& segment);
+DPoint project(const DPoint& homogeneous);
 
 // The control points of `segment` as doubles, in BLU (its fraction bits applied).
 std::vector<DPoint> to_dpoints(const Segment& segment);

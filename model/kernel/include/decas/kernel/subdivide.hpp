@@ -18,7 +18,10 @@ namespace decas {
 constexpr int kMaxSplitLevels = 16;  // at most 2^16 pieces per segment
 
 // The 2^k pieces of `segment` on [i / 2^k, (i+1) / 2^k], i = 0 .. 2^k - 1.
-std::vector<Segment> split_dyadic(const Segment& segment, int k);
+// A rational segment splits in homogeneous coordinates (exact); each piece's points are the exact
+// quotients rounded to 2^-F, its weights rescaled below 2^30 and rounded, which moves the piece
+// by at most *weight_bound BLU per axis (set when not null; 0 for polynomial segments).
+std::vector<Segment> split_dyadic(const Segment& segment, int k, double* weight_bound = nullptr);
 
 struct FittedPath {
     Path path;                        // the pieces, in order (a segment that fits is one piece)
@@ -29,6 +32,8 @@ struct FittedPath {
     // points, at most 2^-(F+1) per axis (a convex combination), 2^-(F+1) sqrt(axes) in all; 0
     // when nothing was split.
     double rounding_bound = 0;
+    // Rational pieces: the per-axis part of rounding_bound due to the rescaled weights.
+    double weight_bound = 0;
 };
 
 // Splits every segment whose velocity m (velocity_m) exceeds `m_max` into the fewest 2^k pieces
