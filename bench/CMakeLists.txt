@@ -30,3 +30,8 @@ endif()
 add_executable(decas_bench_fraction bench_fraction.cpp)
 target_link_libraries(decas_bench_fraction PRIVATE decas_kernel decas_formats decas_analysis decas_import)
 target_compile_options(decas_bench_fraction PRIVATE -Wall -Wextra -Wpedantic)
+
+# Arcs and rational NURBS: exact rational segments against cubics (docs/import.md, "Arcs").
+add_executable(decas_bench_rational_arcs bench_rational_arcs.cpp)
+target_link_libraries(decas_bench_rational_arcs PRIVATE decas_kernel decas_import)
+target_compile_options(decas_bench_rational_arcs PRIVATE -Wall -Wextra -Wpedantic)

@@ -10,7 +10,8 @@
 //
 // Without SVG arguments: three GNOME symbolic icons of adwaita-icon-theme (skipped when the
 // package is not installed). Arcs (SVG "A", rare in these icons) are measured against their
-// cubic approximation, which the report lists as approximation error (issue 10 makes them exact).
+// cubic approximation (--arcs cubic), which the report lists as approximation error; as exact
+// rational segments they are measured by decas_bench_rational_arcs.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -111,6 +112,9 @@ int main(int argc, char** argv) {
                 decas::import::SvgOptions options;
                 options.scale = scale;
                 options.fraction_bits = f;
+                // Cubic arcs: the measure below evaluates polynomial segments (CurveDistance);
+                // rational arcs are decas_bench_rational_arcs's.
+                options.arcs = decas::import::ArcForm::Cubic;
                 row(std::filesystem::path(svg).filename().string() + " x" + decas::format_number(scale, 6), f,
                     decas::import::import_svg(decas::read_text_file(svg), svg, options));
             }

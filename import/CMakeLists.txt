@@ -7,6 +7,7 @@ add_library(decas_import STATIC
   src/builder.cpp
   src/approx.cpp
   src/nurbs.cpp
+  src/rational.cpp
   src/gcode.cpp
   src/svg.cpp
   src/text.cpp

@@ -150,6 +150,28 @@ std::vector<int> plan_within_limit(const decas::Path& path, decas::RunOptions& o
 int do_run_chords(const RunArgs& args);
 int do_run_feed(const RunArgs& args);
 
+// The import options of a run that takes no rational segments (`who`: the feed governor, paper
+// mode, the chord baseline): arcs as cubics unless --arcs says otherwise, and --arcs rational
+// refused. Throws InputError.
+decas::app::ImportOptions polynomial_import(const decas::app::ImportOptions& given, const std::string& who) {
+    decas::app::ImportOptions import = given;
+    if (import.arcs.empty()) import.arcs = "cubic";
+    if (decas::app::rational_arcs(import)) {
+        throw decas::InputError("--arcs rational: " + who +
+                                " takes no rational segments yet; use --arcs cubic (the default with it)");
+    }
+    return import;
+}
+
+// A decas-path/1 input with weights, for a run that takes none. Throws InputError.
+void refuse_rational(const decas::Path& path, const std::string& input, const std::string& who) {
+    for (std::size_t i = 0; i < path.segments.size(); ++i) {
+        if (path.segments[i].rational())
+            throw decas::InputError(input + ": segment " + std::to_string(i) + ": rational (\"weights\"): " + who +
+                                    " takes no rational segments yet");
+    }
+}
+
 // --backend: model, or verilator when this decas has the verilator backend. Throws InputError.
 void check_backend(const std::string& backend) {
     if (backend != "model" && backend != "verilator") {
@@ -186,9 +208,12 @@ int do_run(const RunArgs& args) {
     decas::OutputSet outputs({args.input});
     const RunOutputNames names = add_run_outputs(args, outputs);
 
-    decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
+    const decas::Mode mode = decas::parse_mode(args.mode.c_str());
+    const decas::app::ImportOptions import =
+        mode == decas::Mode::Paper ? polynomial_import(args.import, "paper mode (--mode paper)") : args.import;
+    decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, import);
     decas::RunOptions options;
-    options.mode = decas::parse_mode(args.mode.c_str());
+    options.mode = mode;
     options.m = args.m;
     options.progress = decas::app::terminal_progress("decas: running " + args.backend + ", iterations");
 
@@ -323,7 +348,9 @@ int do_run_feed(const RunArgs& args) {
     decas::OutputSet outputs({args.input});
     const RunOutputNames names = add_run_outputs(args, outputs);
 
-    decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
+    const std::string governor = "the feed governor (" + args.feed.first_given() + ")";
+    decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, polynomial_import(args.import, governor));
+    refuse_rational(loaded.path, args.input, governor);
     const decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
 #ifdef DECAS_HAVE_VERILATOR_BACKEND
     if (args.backend == "verilator" && args.m == 0) {
@@ -429,7 +456,9 @@ int do_run_chords(const RunArgs& args) {
     decas::OutputSet outputs({args.input});
     const RunOutputNames names = add_run_outputs(args, outputs);
 
-    const decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
+    const std::string baseline = "the chord baseline (--interpolator chords)";
+    const decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, polynomial_import(args.import, baseline));
+    refuse_rational(loaded.path, args.input, baseline);
     std::vector<decas::ChordLine> lines = decas::path_chord_lines(loaded.path, tolerance);
     const std::uint64_t records = decas::chord_step_records(loaded.path, lines);
     if (records > args.max_steps) {

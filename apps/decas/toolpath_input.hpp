@@ -25,6 +25,9 @@ struct ImportOptions {
     // F of the control points (2^-F BLU): the importers round to it (default
     // kImportFractionBits); a decas-path/1 input is re-expressed with it when given.
     std::optional<int> fraction_bits;
+    // Arcs, circles, ellipses and rational NURBS: "rational" (exact rational segments, the
+    // default) or "cubic" (cubic Beziers within 0.1 BLU); empty when --arcs is not given.
+    std::string arcs;
     // Cut every segment that needs m > m_max into exact dyadic pieces (decas::fit_to_m_max).
     std::optional<int> m_max;
     // G-code reader: "linuxcnc" (LinuxCNC's interpreter, when built with it: the default) or
@@ -33,6 +36,9 @@ struct ImportOptions {
     std::vector<std::string> subroutine_path;  // LinuxCNC reader: o<name> call folders
     static std::string default_gcode_reader();
 };
+
+// Whether `options` (after --arcs) makes rational arcs.
+bool rational_arcs(const ImportOptions& options);
 
 struct LoadedToolpath {
     Path path;

@@ -82,6 +82,7 @@ void PathBuilder::add(std::vector<DPoint> points, bool rapid, std::optional<doub
     note.approximation_error = approximation_error;
     result_.notes.push_back(std::move(note));
     result_.unrounded.push_back(std::move(points));
+    result_.unrounded_weights.emplace_back();
 }
 
 void PathBuilder::line_to(const DPoint& p, bool rapid, std::optional<double> feed,

@@ -132,7 +132,7 @@ public:
     Interpreter(const std::string& file, const GcodeOptions& options, bool use_z)
         : file_(file), builder_(use_z ? std::vector<std::string>{"X", "Y", "Z"}
                                       : std::vector<std::string>{"X", "Y"}, file, options.fraction_bits),
-          use_z_(use_z), on_move_(options.on_move) {
+          use_z_(use_z), on_move_(options.on_move), arcs_(options.arcs), max_m_(options.max_m) {
         const char letters[3] = {'X', 'Y', 'Z'};
         for (int a = 0; a < 3; ++a) {
             auto it = options.steps_per_mm.find(letters[a]);
@@ -254,6 +254,8 @@ private:
     PathBuilder builder_;
     bool use_z_;
     std::function<void(const CanonicalMove&)> on_move_;
+    ArcForm arcs_;
+    int max_m_;
     std::array<double, 3> scale_{};
     P3 pos_{0, 0, 0};
     double unit_ = 1.0;  // mm per program unit (G21: 1, G20: 25.4)
@@ -572,9 +574,24 @@ void Interpreter::arc(const Block& b, bool clockwise) {
         m.rotation = clockwise ? -turns : turns;
         on_move_(m);
     }
+    const char* what = clockwise ? "G2 arc" : "G3 arc";
+    if (arcs_ == ArcForm::Rational && z0 == z1) {
+        // The circle through the start (the end may be off it by LinuxCNC's tolerance: the last
+        // piece ends at the programmed end); a helix has no rational quadratic form.
+        EllipticArc circle;
+        circle.centre = to_blu({cx, cy, z0});
+        circle.u = to_blu({r0, 0, 0});
+        circle.v = to_blu({0, r0, 0});
+        circle.t0 = a0;
+        circle.sweep = sweep;
+        builder_.add_arc(circle, to_blu(end), [this](const std::vector<DPoint>& blu) { return feed_for(blu); },
+                         "line " + std::to_string(b.line) + " (" + what + ")", max_m_);
+        pos_ = end;
+        return;
+    }
     curve.at = [this, mm_at](double t) { return to_blu(mm_at(t)); };
     curve.derivative = [this, mm_d](double t) { return to_blu(mm_d(t)); };
-    emit_smooth(curve, b.line, b.words.front().column, clockwise ? "G2 arc" : "G3 arc");
+    emit_smooth(curve, b.line, b.words.front().column, what);
     pos_ = end;
 }
 
@@ -682,6 +699,11 @@ void Interpreter::nurbs_end(const Block& b) {
     for (const RationalBezier& piece : pieces) {
         if (polynomial) {
             builder_.add(piece.points, false, feed_for(piece.points), note);
+            continue;
+        }
+        if (arcs_ == ArcForm::Rational) {
+            builder_.add_rational_fitted(piece, [this](const std::vector<DPoint>& blu) { return feed_for(blu); },
+                                         note + " rational", max_m_);
             continue;
         }
         SmoothCurve curve;

@@ -431,6 +431,22 @@ void SvgImporter::add_elliptical_arc(const PathCursor& path, const ArcCenter& ar
     const Affine total = root_ * path.ctm;
     const double ex = x, ey = y;
     const double rx = arc.rx, ry = arc.ry, cp = arc.cos_phi, sp = arc.sin_phi, ecx = arc.cx, ecy = arc.cy;
+    if (options_.arcs == ArcForm::Rational) {
+        // The affine image of a circle: the ellipse's axes through the transform.
+        EllipticArc image;
+        image.centre = total.apply(ecx, ecy);
+        image.u = total.linear(cp * rx, sp * rx);
+        image.v = total.linear(-sp * ry, cp * ry);
+        image.t0 = arc.theta1;
+        image.sweep = arc.dtheta;
+        try {
+            builder_.add_arc(image, total.apply(ex, ey), [](const std::vector<DPoint>&) { return std::optional<double>(); },
+                             note(path.node, path.command), options_.max_m);
+        } catch (const InputError& e) {
+            path_error(path, std::string("arc: ") + e.what());
+        }
+        return;
+    }
     SmoothCurve curve;
     curve.t0 = arc.theta1;
     curve.t1 = arc.theta1 + arc.dtheta;

@@ -40,6 +40,7 @@ class CliFeed : public decas::test::CommandFolder {};
 
 TEST_F(CliFeed, BadFeedOptionsAreStatusTwoWithAMessageAndWriteNothing) {
     const fs::path fast = write("fast.json", R"({"format":"decas-path/1","axes":["X"],"segments":[{"bezier":[[0],[1000]],"feed":2000000}]})");
+    const fs::path rational = write("rational.json", R"({"format":"decas-path/1","axes":["X","Y"],"segments":[{"bezier":[[1000,0],[1000,1000],[0,1000]],"weights":[2,1,2]}]})");
     struct Case { std::string arguments, message; };
     const std::vector<Case> cases = {
         {kFlower + " --feed 5000", "--feed needs --accel A"},
@@ -68,6 +69,13 @@ TEST_F(CliFeed, BadFeedOptionsAreStatusTwoWithAMessageAndWriteNothing) {
         {kFlower + " --feed 5000 --accel 50000 --junction-deviation -1", "--junction-deviation -1: must be a finite number >= 0"},
         {kFlower + " --feed 5000 --accel 50000 --normal-accel 0", "--normal-accel 0: must be a number > 0 (BLU/s^2)"},
         {kFlower + " --junction-deviation 2", "--junction-deviation needs --feed F and --accel A"},
+        // The governor takes no rational segments yet: arcs are cubics in a feed run, and
+        // rational ones are refused, asked for or read.
+        {kShapes + " --feed 5000 --accel 50000 --arcs rational", "--arcs rational: the feed governor (--feed) takes no rational segments yet"},
+        {rational.string() + " --feed 5000 --accel 50000", "rational.json: segment 0: rational (\"weights\"): the feed governor (--feed)"},
+        {kShapes + " --interpolator chords --arcs rational", "--arcs rational: the chord baseline (--interpolator chords)"},
+        {kShapes + " --mode paper --arcs rational", "--arcs rational: paper mode (--mode paper)"},
+        {kShapes + " --arcs circles", "--arcs: unknown form 'circles' (rational or cubic)"},
         // flower.json: at most 63702 step records, 70658 iterations, whose clocks the measurement keeps.
         {kFlower + " --feed 5000 --accel 50000 --max-steps 65000" + kClock,
          "a feed run keeps the clock of every iteration (8 bytes each) to measure the feed: 70658 iterations, more than --max-steps 65000"},
@@ -76,13 +84,13 @@ TEST_F(CliFeed, BadFeedOptionsAreStatusTwoWithAMessageAndWriteNothing) {
         const Result r = run("run " + c.arguments + outputs("bad"));
         EXPECT_EQ(r.status, 2) << c.arguments << ": " << r.output;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << ": " << r.output;
-        EXPECT_EQ(entries(), std::vector<std::string>{"fast.json"}) << c.arguments;
+        EXPECT_EQ(entries(), (std::vector<std::string>{"fast.json", "rational.json"})) << c.arguments;
     }
     // A value that is not a number is the option parser's usage error, status 2 too.
     const Result r = run("run " + kFlower + " --feed fast --accel 5" + outputs("bad"));
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("--feed"), std::string::npos) << r.output;
-    EXPECT_EQ(entries(), std::vector<std::string>{"fast.json"});
+    EXPECT_EQ(entries(), (std::vector<std::string>{"fast.json", "rational.json"}));
 }
 
 TEST_F(CliFeed, AFeedRunWritesAClockStepFileThatCheckAccepts) {

@@ -38,15 +38,32 @@ TEST_F(CliFraction, ImportsKeepEightFractionBitsUnlessTold) {
     EXPECT_FALSE(std::filesystem::exists(dir_ / "bad.json"));
 }
 
+// Arcs as cubics (--arcs cubic): the report's contour error does not yet measure a rational
+// segment against its rational curve (model/analysis reads the control points as a polynomial
+// Bezier); RationalArcsRunAndCheckLandingExactly covers the default.
 TEST_F(CliFraction, AFractionalRunIsWithinTheLatticeLimitOfTheDrawingAndLandsExactly) {
-    ASSERT_EQ(run("run " + kDrawing + outputs("fine")).status, 0);
+    ASSERT_EQ(run("run " + kDrawing + " --arcs cubic" + outputs("fine")).status, 0);
     const nlohmann::json report = this->report("fine");
     EXPECT_EQ(report["closure_error"], 0.0);
     EXPECT_LE(report["max_contour_error"].get<double>(), 0.5 * std::sqrt(2.0) + 1e-9);
     // The step file checks against the fractional path it came from.
-    ASSERT_EQ(run("convert " + kDrawing + " -o " + (dir_ / "fine.json").string()).status, 0);
+    ASSERT_EQ(run("convert " + kDrawing + " --arcs cubic -o " + (dir_ / "fine.json").string()).status, 0);
     const auto check = run("check " + (dir_ / "fine.json").string() + " " + (dir_ / "fine.steps").string() + " --report " +
                            (dir_ / "check.json").string());
+    EXPECT_EQ(check.status, 0) << check.output;
+}
+
+TEST_F(CliFraction, RationalArcsRunAndCheckLandingExactly) {
+    // The default: the drawing's arcs and circles are rational segments ("weights").
+    const auto rational = dir_ / "rational.path.json", cubic = dir_ / "cubic.path.json";
+    ASSERT_EQ(run("convert " + kDrawing + " -o " + rational.string()).status, 0);
+    ASSERT_EQ(run("convert " + kDrawing + " --arcs cubic -o " + cubic.string()).status, 0);
+    EXPECT_NE(slurp(rational).find("\"weights\":[1073741824,"), std::string::npos);
+    EXPECT_EQ(slurp(cubic).find("weights"), std::string::npos);
+    ASSERT_EQ(run("run " + kDrawing + outputs("rational")).status, 0);
+    EXPECT_EQ(this->report("rational")["closure_error"], 0.0);
+    for (const auto& segment : this->report("rational")["per_segment"]) EXPECT_EQ(segment["closure"], 0.0);
+    const auto check = run("check " + rational.string() + " " + (dir_ / "rational.steps").string());
     EXPECT_EQ(check.status, 0) << check.output;
 }
 

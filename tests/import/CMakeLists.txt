@@ -8,6 +8,7 @@ add_executable(decas_import_tests
   test_text.cpp
   test_nurbs.cpp
   test_limits.cpp
+  test_rational_arcs.cpp
 )
 target_link_libraries(decas_import_tests PRIVATE decas_import decas_analysis decas_formats GTest::gtest_main)
 target_compile_definitions(decas_import_tests PRIVATE

@@ -14,6 +14,9 @@ Imported gcode(const std::string& text, std::map<char, double> steps = {}) {
     GcodeOptions options;
     options.steps_per_mm = std::move(steps);
     options.fraction_bits = 0;  // these tests check the importer's geometry on whole-BLU points
+    // Arcs as cubics (--arcs cubic): these tests check the cubic approximation; rational arcs,
+    // the default, are test_rational_arcs.cpp's.
+    options.arcs = ArcForm::Cubic;
     return import_gcode(text, "t.ngc", options);
 }
 

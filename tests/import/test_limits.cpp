@@ -19,15 +19,16 @@ namespace {
 
 constexpr const char* kFont = DECAS_TEST_FONT;
 
-Imported gcode(const std::string& text, std::map<char, double> steps = {}) {
+Imported gcode(const std::string& text, std::map<char, double> steps = {}, ArcForm arcs = ArcForm::Cubic) {
     GcodeOptions options;
     options.steps_per_mm = std::move(steps);
     options.fraction_bits = 0;  // these tests check the importer's geometry on whole-BLU points
+    options.arcs = arcs;  // the cubic approximation's limits unless a test says rational
     return import_gcode(text, "t.ngc", options);
 }
 
-std::string gcode_error(const std::string& text, std::map<char, double> steps = {}) {
-    return input_error([&] { gcode(text, std::move(steps)); });
+std::string gcode_error(const std::string& text, std::map<char, double> steps = {}, ArcForm arcs = ArcForm::Cubic) {
+    return input_error([&] { gcode(text, std::move(steps), arcs); });
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
@@ -91,6 +92,16 @@ TEST(GcodeLimits, AnArcNeedingTooManyPiecesIsRefusedQuickly) {
     EXPECT_LT(seconds_since(start), 20.0);  // the attempts that fail stop at their first bad piece
     // P100000 ran 41 s and took 256 MB: now it is refused at the word.
     EXPECT_TRUE(contains(gcode_error("G1 X10\nG2 X10 Y0 I1 J0 P100000\n"), "must be an integer from 1 to 1000"));
+}
+
+TEST(GcodeLimits, ARationalArcNeedingTooManyPiecesIsRefusedQuickly) {
+    // 1000 turns of radius 8.3e6 BLU: 4000 quarters, each needing m > 20, and 16000 pieces
+    // are more than kMaxCurvePieces.
+    const auto start = std::chrono::steady_clock::now();
+    const std::string message = gcode_error("G1 X83000\nG2 X83000 Y0 I-83000 J0 P1000\n", {}, ArcForm::Rational);
+    EXPECT_TRUE(contains(message, "t.ngc: line 2 (G2 arc): arc needs more than 8192 rational pieces to run with m <= 20"))
+        << message;
+    EXPECT_LT(seconds_since(start), 20.0);  // each attempt stops at its first piece that does not fit
 }
 
 TEST(GcodeLimits, ApproximationRefusesPieceCountsItCannotHold) {

@@ -18,6 +18,9 @@ Imported svg(const std::string& body, double scale = 1, bool flip = false, const
     options.scale = scale;
     options.flip_y = flip;
     options.fraction_bits = 0;  // these tests check the importer's geometry on whole-BLU points
+    // Arcs as cubics (--arcs cubic): these tests check the cubic approximation; rational arcs,
+    // the default, are test_rational_arcs.cpp's.
+    options.arcs = ArcForm::Cubic;
     return import_svg(doc(body, attrs), "t.svg", options);
 }
 

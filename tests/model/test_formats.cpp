@@ -58,6 +58,39 @@ TEST(PathFormat, RoundTrip) {
     EXPECT_EQ(path, again);
 }
 
+TEST(PathFormat, RationalSegmentsRoundTripWithTheirWeights) {
+    const std::string text = with_segments(
+        R"([{"bezier":[[1000,0],[1000,1000],[0,1000]],"weights":[4294967295,3037000500,1]},{"bezier":[[0,1000],[5,5]]}])");
+    const Path path = parse_path_json(text, "in.json");
+    EXPECT_EQ(path.segments[0].weights, (std::vector<std::int64_t>{4294967295, 3037000500, 1}));
+    EXPECT_FALSE(path.segments[1].rational());
+    const std::string written = path_to_json(path);
+    EXPECT_NE(written.find("\"weights\":[4294967295,3037000500,1]"), std::string::npos) << written;
+    EXPECT_EQ(written.find("weights", written.find("[0,1000],[5,5]")), std::string::npos) << written;
+    EXPECT_EQ(parse_path_json(written, "again.json"), path);
+}
+
+TEST(PathFormat, BadWeightsNameSegmentWeightAndProblem) {
+    struct Case { std::string weights, expected; };
+    const std::vector<Case> cases = {
+        {"3", "in.json: segment 0: weights: expected an array of integers 1 to 4294967295 (2^32 - 1), one per point"},
+        {"[1,1]", "in.json: segment 0: weights: 2 weights for 3 control points (one per point)"},
+        {"[1,1,1,1]", "in.json: segment 0: weights: 4 weights for 3 control points"},
+        {"[1,0,1]", "in.json: segment 0: weight 1: 0 is out of range (weights are 1 to 4294967295 (2^32 - 1))"},
+        {"[1,-2,1]", "in.json: segment 0: weight 1: -2 is out of range"},
+        {"[1,1,4294967296]", "in.json: segment 0: weight 2: 4294967296 is out of range"},
+        {"[1,1,18446744073709551615]", "in.json: segment 0: weight 2: 18446744073709551615 is out of range"},
+        {"[1,1.5,1]", "in.json: segment 0: weight 1: 1.5 is not an integer"},
+        {"[1,\"2\",1]", "in.json: segment 0: weight 1: \"2\" is not a number"},
+        {"[1,null,1]", "in.json: segment 0: weight 1: null is not a number"},
+    };
+    for (const Case& c : cases) {
+        const std::string message =
+            path_error(with_segments(R"([{"bezier":[[1000,0],[1000,1000],[0,1000]],"weights":)" + c.weights + "}]"));
+        EXPECT_NE(message.find(c.expected), std::string::npos) << c.weights << "\nmessage: " << message;
+    }
+}
+
 TEST(PathFormat, AllEqualPointsAreNoMotionNotAnError) {
     EXPECT_EQ(path_error(with_segments(R"([{"bezier":[[1,1],[1,1],[1,1]]}])")), "");
 }

@@ -240,7 +240,7 @@ public:
     PathWriter(const std::string& filename, const GcodeOptions& options, bool use_z)
         : file_(filename), builder_(use_z ? std::vector<std::string>{"X", "Y", "Z"} : std::vector<std::string>{"X", "Y"},
                                     filename, options.fraction_bits),
-          use_z_(use_z) {
+          use_z_(use_z), arcs_(options.arcs), max_m_(options.max_m) {
         const char letters[3] = {'X', 'Y', 'Z'};
         for (int a = 0; a < 3; ++a) {
             auto it = options.steps_per_mm.find(letters[a]);
@@ -341,6 +341,22 @@ private:
             const double du = dr * co - r * si, dv = dr * si + r * co;
             return P3{du * u[0] + dv * v[0] + dh * n[0], du * u[1] + dv * v[1] + dh * n[1], du * u[2] + dv * v[2] + dh * n[2]};
         };
+        const char* what = m.rotation < 0 ? "G2 arc" : "G3 arc";
+        if (arcs_ == ArcForm::Rational && std::fabs(h1 - h0) < 1e-9) {  // mm: offsets' round-off only
+            // The circle through the start, in its plane; the last piece ends at the programmed
+            // end. A helix (h moving) has no rational quadratic form: cubics below.
+            EllipticArc circle;
+            circle.centre = to_blu(P3{c[0] + h0 * n[0], c[1] + h0 * n[1], c[2] + h0 * n[2]});
+            circle.u = to_blu(P3{r0 * u[0], r0 * u[1], r0 * u[2]});
+            circle.v = to_blu(P3{r0 * v[0], r0 * v[1], r0 * v[2]});
+            circle.t0 = a0;
+            circle.sweep = sweep;
+            const auto feed = m.feed;
+            builder_.add_arc(circle, to_blu(end),
+                             [this, feed](const std::vector<DPoint>& blu) { return feed_for(blu, feed); }, where(m, what),
+                             max_m_);
+            return;
+        }
         SmoothCurve curve;
         curve.t0 = 0;
         curve.t1 = sweep;
@@ -348,7 +364,7 @@ private:
         curve.max_piece = kPi / 2;
         curve.at = [this, mm_at](double t) { return to_blu(mm_at(t)); };
         curve.derivative = [this, mm_d](double t) { return to_blu(mm_d(t)); };
-        smooth(curve, m, m.rotation < 0 ? "G2 arc" : "G3 arc");
+        smooth(curve, m, what);
     }
 
     void nurbs(const CanonicalMove& m) {
@@ -368,6 +384,12 @@ private:
                 builder_.add(piece.points, false, feed_for(piece.points, m.feed), where(m, what));
                 continue;
             }
+            if (arcs_ == ArcForm::Rational) {
+                const auto feed = m.feed;
+                builder_.add_rational_fitted(piece, [this, feed](const std::vector<DPoint>& blu) { return feed_for(blu, feed); },
+                                             where(m, "G5.2 NURBS rational"), max_m_);
+                continue;
+            }
             SmoothCurve curve;
             curve.max_pieces = kRationalPieceBudget / m.order;
             curve.at = [piece](double t) { return rational_point(piece, t); };
@@ -385,6 +407,8 @@ private:
     std::string file_;
     PathBuilder builder_;
     bool use_z_;
+    ArcForm arcs_;
+    int max_m_;
     std::array<double, 3> scale_{};
 };
 

@@ -93,6 +93,29 @@ std::int64_t read_coordinate(const json& value, const std::string& where, std::i
     throw InputError(where + "coordinate " + shown(value) + " is not a number");
 }
 
+// A rational segment's "weights": one integer 1 .. kMaxWeight per control point.
+std::vector<std::int64_t> read_weights(const json& value, std::size_t point_count, const std::string& where) {
+    const std::string range = "1 to " + std::to_string(kMaxWeight) + " (2^" + std::to_string(kMaxWeightBits) + " - 1)";
+    if (!value.is_array()) throw InputError(where + "weights: expected an array of integers " + range + ", one per point");
+    if (value.size() != point_count) {
+        throw InputError(where + "weights: " + std::to_string(value.size()) + " weights for " + std::to_string(point_count) +
+                         " control points (one per point)");
+    }
+    std::vector<std::int64_t> weights;
+    for (std::size_t k = 0; k < value.size(); ++k) {
+        const json& w = value[k];
+        const std::string at = where + "weight " + std::to_string(k) + ": ";
+        if (!w.is_number()) throw InputError(at + shown(w) + " is not a number");
+        if (!w.is_number_integer()) throw InputError(at + shown(w) + " is not an integer");
+        const bool in_range = w.is_number_unsigned() ? w.get<std::uint64_t>() <= static_cast<std::uint64_t>(kMaxWeight)
+                                                     : w.get<std::int64_t>() >= 1 && w.get<std::int64_t>() <= kMaxWeight;
+        if (!in_range || (w.is_number_unsigned() && w.get<std::uint64_t>() == 0))
+            throw InputError(at + shown(w) + " is out of range (weights are " + range + ")");
+        weights.push_back(w.get<std::int64_t>());
+    }
+    return weights;
+}
+
 }  // namespace
 
 void check_json_limits(const std::string& text, const std::string& source) {
@@ -163,7 +186,7 @@ Path parse_path_json(const std::string& text, const std::string& source) {
         const json& item = segments[i];
         const std::string where = segment_prefix(source, i);
         if (!item.is_object()) throw InputError(where + "a segment must be an object with a \"bezier\" key");
-        require_known_keys(item, {"bezier", "feed", "rapid"}, where);
+        require_known_keys(item, {"bezier", "feed", "rapid", "weights"}, where);
         if (!item.contains("bezier") || !item["bezier"].is_array()) {
             throw InputError(where + "bezier: expected an array of control points");
         }
@@ -177,6 +200,7 @@ Path parse_path_json(const std::string& text, const std::string& source) {
             for (const auto& c : points[k]) point.push_back(read_coordinate(c, at, kCoordLimit << fraction_bits));
             segment.points.push_back(std::move(point));
         }
+        if (item.contains("weights")) segment.weights = read_weights(item["weights"], segment.points.size(), where);
         if (item.contains("feed")) {
             if (!item["feed"].is_number()) throw InputError(where + "feed must be a positive number");
             segment.feed = item["feed"].get<double>();
@@ -203,6 +227,7 @@ std::string path_to_json(const Path& path) {
         const Segment& segment = path.segments[i];
         json item;
         item["bezier"] = segment.points;
+        if (segment.rational()) item["weights"] = segment.weights;
         if (segment.feed) item["feed"] = *segment.feed;
         if (segment.rapid) item["rapid"] = true;
         out << "  " << item.dump() << (i + 1 < path.segments.size() ? ",\n" : "\n");

@@ -15,6 +15,7 @@
 #include "decas/import/import.hpp"
 #include "decas/import/linuxcnc.hpp"
 #include "decas/kernel/errors.hpp"
+#include "decas/kernel/run.hpp"
 
 namespace decas::import {
 namespace {
@@ -139,6 +140,70 @@ TEST_F(LinuxcncReader, ArcsInEveryPlaneWithTurns) {
     ASSERT_EQ(imported.path.fraction_bits(), kImportFractionBits);
     const Point end = nearest_lattice_point(imported.path.segments.back().points.back(), kImportFractionBits);
     EXPECT_EQ(end, (Point{1000, 400, 0}));
+}
+
+namespace {
+
+// A rational segment's own curve (its integers) at u, BLU, by Bernstein sums in long double.
+std::vector<long double> rational_segment_at(const Segment& s, long double u) {
+    const int d = s.degree();
+    std::vector<long double> x(s.points.front().size(), 0);
+    long double w = 0;
+    for (int k = 0; k <= d; ++k) {
+        long double b = std::pow(u, (long double)k) * std::pow(1 - u, (long double)(d - k));
+        for (int j = 0; j < k; ++j) b = b * (d - j) / (j + 1);
+        for (std::size_t a = 0; a < x.size(); ++a) x[a] += b * s.weights[k] * std::ldexp((long double)s.points[k][a], -s.fraction_bits);
+        w += b * s.weights[k];
+    }
+    for (long double& c : x) c /= w;
+    return x;
+}
+
+}  // namespace
+
+// ARC_FEED in each plane becomes rational quadratics on the true circle (in its plane, 3D),
+// and the run lands on the programmed end.
+TEST_F(LinuxcncReader, ArcsInEveryPlaneAreRationalQuadraticsOnTheCircle) {
+    const std::string f = write("arcs.ngc",
+                                "G21 G90 F100\nG17 G2 X0 Y0 I5 J0 P3\nG18 G3 X10 Z0 I5 K0\nG19 G2 Y4 Z0 J2 K0 X10\nM2\n");
+    const Imported imported = import_gcode_linuxcnc(f, {}, {});
+    ASSERT_EQ(imported.path.segments.size(), 12u + 2u + 2u);
+    struct Circle {
+        std::array<long double, 3> centre;
+        long double radius;
+        int normal;
+    };
+    for (std::size_t i = 0; i < imported.path.segments.size(); ++i) {
+        SCOPED_TRACE(i);
+        const Segment& s = imported.path.segments[i];
+        ASSERT_TRUE(s.rational());
+        EXPECT_EQ(s.degree(), 2);
+        const Circle c = i < 12 ? Circle{{500, 0, 0}, 500, 2} : i < 14 ? Circle{{500, 0, 0}, 500, 1} : Circle{{1000, 200, 0}, 200, 0};
+        for (int j = 0; j <= 32; ++j) {
+            const std::vector<long double> p = rational_segment_at(s, j / 32.0L);
+            long double r2 = 0;
+            for (int a = 0; a < 3; ++a) r2 += (p[a] - c.centre[a]) * (p[a] - c.centre[a]);
+            EXPECT_NEAR((double)std::sqrt(r2), (double)c.radius, 5e-3);
+            EXPECT_NEAR((double)p[c.normal], (double)c.centre[c.normal], 5e-3);
+        }
+    }
+    const RunResult run = run_path(imported.path, RunOptions{});
+    Point position = imported.path.start();
+    for (const StepRecord& step : run.steps)
+        for (int a = 0; a < 3; ++a) position[a] += step.step[a];
+    EXPECT_EQ(position, (Point{1000, 400, 0}));
+}
+
+// G5.2 with unequal weights: rational Bezier spans from both readers alike.
+TEST_F(LinuxcncReader, RationalNurbsAreTheSameRationalSpansAsTheBuiltinReaders) {
+    const std::string program = "G21 G90 F100\nG0 X0 Y0\nG5.2 X0 Y0 P1 L3\nX1 Y3 P2.5\nX4 Y3 P0.5\nX5 Y0 P1\nX8 Y-1 P3\nG5.3\nM2\n";
+    const std::string f = write("nurbs.ngc", program);
+    const Imported linuxcnc = import_gcode_linuxcnc(f, {}, {});
+    const Imported builtin = import_gcode(program, f, GcodeOptions{});
+    EXPECT_EQ(linuxcnc.path, builtin.path);
+    std::size_t rational = 0;
+    for (const Segment& s : linuxcnc.path.segments) rational += s.rational() ? 1 : 0;
+    EXPECT_EQ(rational, 4u);
 }
 
 TEST_F(LinuxcncReader, MachineCommandsAreNotesOfTheSegmentTheyPrecede) {

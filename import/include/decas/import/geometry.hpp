@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "decas/geometry/bezier.hpp"
@@ -18,6 +19,29 @@ namespace decas::import {
 // geometry layer's, named here too so that importer code reads alike.
 using decas::DPoint;
 using decas::bezier_point;
+
+// A rational Bezier piece: homogeneous control points (w*x, w*y, ..., w).
+struct RationalBezier {
+    std::vector<DPoint> points;   // Cartesian control points
+    std::vector<double> weights;
+};
+
+// An arc of an ellipse in BLU, c(t) = centre + u cos t + v sin t for t from t0 to t0 + sweep
+// (radians): a circle when u and v are orthogonal and of equal length; every affine image of a
+// circle (axis scales, SVG transforms) is one.
+struct EllipticArc {
+    DPoint centre, u, v;
+    double t0 = 0, sweep = 0;
+    DPoint at(double t) const;
+};
+
+// The arc as n rational quadratics of equal angle 2h = sweep / n (|h| < 90 deg): P0 = c(a),
+// P1 = centre + (u cos m + v sin m) / cos h (m the middle angle: where the end tangents meet),
+// P2 = c(b), weights 1, cos h, 1 -- exactly the arc, for a circle and for its affine images.
+std::vector<RationalBezier> rational_arc_pieces(const EllipticArc& arc, int n);
+
+// The two halves of a rational Bezier at u = 1/2 (de Casteljau on the homogeneous points).
+std::pair<RationalBezier, RationalBezier> halve_rational(const RationalBezier& piece);
 
 // Collects segments in BLU (double), rounds control points to the nearest multiple of 2^-F BLU
 // (F = `fraction_bits`, the path's; 0: whole BLU), keeps the path continuous (each segment
@@ -36,6 +60,28 @@ public:
     void add(std::vector<DPoint> points, bool rapid, std::optional<double> feed,
              const std::string& where, std::optional<double> approximation_error = std::nullopt);
     void line_to(const DPoint& p, bool rapid, std::optional<double> feed, const std::string& where);
+
+    // Appends an exact rational segment (docs/algorithm.md 7); points[0] is replaced by the
+    // current position. Its weights are scaled so that the largest is 2^kImportWeightOneLog2 and
+    // rounded to integers (at least 1); its note's approximation_error is the measured rounding
+    // error: the largest distance, over 257 parameters u, between the rounded segment (integer
+    // weights, points on the 2^-F grid) and the unrounded one at the same u (long double).
+    void add_rational(const RationalBezier& piece, bool rapid, std::optional<double> feed, const std::string& where);
+    // The segment add_rational would append for `piece` (first point: the current position).
+    Segment rounded_rational(const RationalBezier& piece, const std::string& where) const;
+    // A circular or elliptical arc (t in radians: the true curve) as exact rational quadratics
+    // ending at `end`: ceil(|sweep| / 90 deg) equal pieces, doubled until every rounded piece
+    // runs with m <= max_m (each piece computed from the arc, not cut from another piece).
+    // `feed` gives a piece's feed from its control points. Throws InputError (naming `where`)
+    // beyond kMaxCurvePieces pieces.
+    void add_arc(const EllipticArc& arc, const DPoint& end,
+                 const std::function<std::optional<double>(const std::vector<DPoint>&)>& feed, const std::string& where,
+                 int max_m);
+    // A rational Bezier piece (a rational NURBS span), halved by homogeneous de Casteljau (the
+    // same curve) until every rounded half runs with m <= max_m.
+    void add_rational_fitted(const RationalBezier& piece,
+                             const std::function<std::optional<double>(const std::vector<DPoint>&)>& feed,
+                             const std::string& where, int max_m);
 
     std::size_t segment_count() const { return result_.path.segments.size(); }
     // Throws InputError (naming the file) when the input had no motion at all.
@@ -87,12 +133,6 @@ CubicApproximation approximate_by_cubics(const SmoothCurve& curve, double tolera
 // LinuxCNC's knot vector for n+1 control points and order k: k zeros, 1, 2, ..., n-k+1, then
 // n-k+2 repeated k times (uniform, clamped).
 std::vector<double> linuxcnc_knots(int control_points, int order);
-
-// A rational Bezier piece: homogeneous control points (w*x, w*y, ..., w).
-struct RationalBezier {
-    std::vector<DPoint> points;   // Cartesian control points
-    std::vector<double> weights;
-};
 
 // Decomposes a NURBS (Cartesian control points, weights, knots, degree) into Bezier pieces by
 // knot insertion (Boehm) until every interior knot has multiplicity `degree`: knots from left to

@@ -29,7 +29,18 @@ struct Imported {
     // Per segment of path: its control points in BLU before rounding, the first being the
     // previous segment's unrounded end (what the drawing says; for measurements against it).
     std::vector<std::vector<DPoint>> unrounded;
+    // Per segment of path: its weights before scaling and rounding (a rational segment; empty
+    // for a polynomial one). With `unrounded`, the true rational curve of the segment.
+    std::vector<std::vector<double>> unrounded_weights;
 };
+
+// How arcs, circles, ellipses and rational NURBS become segments (docs/import.md, "Arcs"):
+// exact rational segments (docs/algorithm.md 7), or cubic Beziers within kApproximationTolerance.
+enum class ArcForm { Rational, Cubic };
+
+// The largest m a rational piece may need (2^m iterations): the M_MAX of the default core.
+// A piece that needs more is cut into more pieces.
+constexpr int kImportMaxM = 20;
 
 // Largest distance (BLU, before rounding) between an approximating Bezier and the true curve.
 constexpr double kApproximationTolerance = 0.1;
@@ -85,6 +96,8 @@ struct GcodeOptions {
     std::map<char, double> steps_per_mm;
     double default_steps_per_mm = 100.0;
     int fraction_bits = kImportFractionBits;  // F of the path's control points (2^-F BLU)
+    ArcForm arcs = ArcForm::Rational;  // G2/G3 arcs (not helices: always cubics) and rational G5.2
+    int max_m = kImportMaxM;           // largest m of a rational piece
     Progress progress;
     // Called with every motion the reader reads, in order, before it becomes segments (tests).
     std::function<void(const CanonicalMove&)> on_move;
@@ -100,6 +113,8 @@ struct SvgOptions {
     double scale = 1.0;   // BLU per user unit
     bool flip_y = false;  // y -> H - y (H: viewBox height, else the height attribute, else 0)
     int fraction_bits = kImportFractionBits;  // F of the path's control points (2^-F BLU)
+    ArcForm arcs = ArcForm::Rational;  // A arcs, circles, ellipses, rounded rect corners
+    int max_m = kImportMaxM;           // largest m of a rational piece
     Progress progress;
 };
 

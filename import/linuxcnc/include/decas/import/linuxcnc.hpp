@@ -47,7 +47,8 @@ CanonicalProgram interpret_with_linuxcnc(const std::string& filename, const Linu
 constexpr long kMaxLinuxcncMoves = 5'000'000;
 
 // The motions as a decas path in BLU (GcodeOptions: steps per mm; the on_move observer sees
-// every motion), arcs and rational NURBS approximated by cubics within kApproximationTolerance,
+// every motion), arcs and rational NURBS as exact rational segments (GcodeOptions::arcs; helices
+// and, with ArcForm::Cubic, all of them approximated by cubics within kApproximationTolerance),
 // the machine events in the notes of the segments they precede. Throws InputError (no motion,
 // coordinates out of range, an approximation beyond the limits).
 Imported canonical_program_to_path(const CanonicalProgram& program, const std::string& filename,
