@@ -76,6 +76,39 @@ decas::Path without_first(const decas::Path& path) {
     return out;
 }
 
+// A full circle's rational pieces (n equal quarters or less, counter-clockwise from angle 0):
+// the largest per-axis error of the lattice point after every iteration against the true
+// circle's point of the same u, piece k's exact-weight rational quadratic in long double.
+double axis_error_at_same_u(const decas::Path& path, long double radius) {
+    using LD = long double;
+    const decas::RunResult run = decas::run_path(path, {});
+    decas::Point position = path.start();
+    const int n = static_cast<int>(path.segments.size());
+    const LD pi = 3.141592653589793238462643383279502884L, h = pi / n;
+    std::size_t next = 0;
+    LD worst = 0;
+    for (int k = 0; k < n; ++k) {
+        const decas::SegmentTiming& t = run.segments[k];
+        const LD a = 2 * h * k, m = a + h;
+        const LD px[3] = {radius * std::cos(a), radius * std::cos(m) / std::cos(h), radius * std::cos(a + 2 * h)};
+        const LD py[3] = {radius * std::sin(a), radius * std::sin(m) / std::cos(h), radius * std::sin(a + 2 * h)};
+        const LD w[3] = {1, std::cos(h), 1};
+        for (std::uint64_t j = 0; j < t.iterations; ++j) {
+            if (next < run.steps.size() && run.steps[next].tick == t.first_tick + j) {
+                for (int axis = 0; axis < 2; ++axis) position[axis] += run.steps[next].step[axis];
+                ++next;
+            }
+            const LD u = LD(j + 1) / LD(t.iterations);
+            const LD b[3] = {(1 - u) * (1 - u) * w[0], 2 * u * (1 - u) * w[1], u * u * w[2]};
+            const LD weight = b[0] + b[1] + b[2];
+            const LD x = (b[0] * px[0] + b[1] * px[1] + b[2] * px[2]) / weight;
+            const LD y = (b[0] * py[0] + b[1] * py[1] + b[2] * py[2]) / weight;
+            worst = std::max({worst, std::fabs(LD(position[0]) - x), std::fabs(LD(position[1]) - y)});
+        }
+    }
+    return static_cast<double>(worst);
+}
+
 void print(const std::string& name, const Row& rational, const Row& cubic) {
     std::printf("| %s | %.4f | %s | %zu | %llu | %.4f | %s | %zu | %llu |\n", name.c_str(), rational.max_error,
                 rational.lands ? "yes" : "no", rational.segments, static_cast<unsigned long long>(rational.link_bytes),
@@ -106,6 +139,7 @@ std::array<double, 2> de_boor(const std::vector<std::array<double, 2>>& p, const
 int main() {
     std::printf("| curve | rational: max distance (BLU) | lands | segments | link bytes | cubic: max distance (BLU) | lands | segments | link bytes |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    std::vector<std::string> same_u;
     for (const double radius : {10.0, 100.0, 1e3, 1e4, 1e5, 1e6}) {
         const std::string r = std::to_string(static_cast<long long>(radius));
         const std::string program = "G0 X" + r + "\nG3 X" + r + " Y0 I-" + r + "\n";
@@ -113,6 +147,7 @@ int main() {
         const Row rational = measure(without_first(import(program, ArcForm::Rational).path), circle_error);
         const Row cubic = measure(without_first(import(program, ArcForm::Cubic).path), circle_error);
         print("circle r = " + r + " BLU", rational, cubic);
+        same_u.push_back("r = " + r + ": " + std::to_string(axis_error_at_same_u(without_first(import(program, ArcForm::Rational).path), radius)));
     }
     struct Nurbs {
         std::string name, program;
@@ -159,5 +194,7 @@ int main() {
         const Row cubic = measure(import(n.program, ArcForm::Cubic).path, nurbs_error);
         print(n.name, rational, cubic);
     }
+    std::printf("\nrational circles, largest per-axis error at every iteration against the true circle's point of the same u (BLU):\n");
+    for (const std::string& line : same_u) std::printf("  %s\n", line.c_str());
     return 0;
 }
