@@ -151,7 +151,7 @@ int do_run_chords(const RunArgs& args);
 int do_run_feed(const RunArgs& args);
 
 // The import options of a run that takes no rational segments (`who`: the feed governor, paper
-// mode, the chord baseline): arcs as cubics unless --arcs says otherwise, and --arcs rational
+// mode): arcs as cubics unless --arcs says otherwise, and --arcs rational
 // refused. Throws InputError.
 decas::app::ImportOptions polynomial_import(const decas::app::ImportOptions& given, const std::string& who) {
     decas::app::ImportOptions import = given;
@@ -456,9 +456,7 @@ int do_run_chords(const RunArgs& args) {
     decas::OutputSet outputs({args.input});
     const RunOutputNames names = add_run_outputs(args, outputs);
 
-    const std::string baseline = "the chord baseline (--interpolator chords)";
-    const decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, polynomial_import(args.import, baseline));
-    refuse_rational(loaded.path, args.input, baseline);
+    const decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, args.import);
     std::vector<decas::ChordLine> lines = decas::path_chord_lines(loaded.path, tolerance);
     const std::uint64_t records = decas::chord_step_records(loaded.path, lines);
     if (records > args.max_steps) {

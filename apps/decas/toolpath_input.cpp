@@ -113,7 +113,7 @@ void add_import_options(CLI::App& command, ImportOptions& options) {
     command.add_option("--fraction-bits", options.fraction_bits, kFractionBitsHelp)->check(fraction_bits_range());
     command.add_option("--arcs", options.arcs,
                        "arcs, circles, ellipses, rational NURBS: rational (exact rational segments, the default; not with "
-                       "a feed run, paper mode or the chord baseline, which take cubic by default) or cubic (within 0.1 BLU)");
+                       "a feed run or paper mode, which take cubic by default) or cubic (within 0.1 BLU)");
     command.add_option("--m-max", options.m_max,
                        "cut every segment that needs m > M into the fewest exact dyadic pieces that fit (as for a core "
                        "with M_MAX = M, docs/algorithm.md 4.8); check takes the same M to measure the same pieces")
@@ -181,48 +181,10 @@ LoadedToolpath load_toolpath(const std::string& filename, const ImportOptions& o
     return loaded;
 }
 
-namespace {
-
-// decas::fit_to_m_max, with rational segments kept as they are: the kernel's dyadic cut is
-// polynomial (it would drop the weights), and the importers already cut rational pieces to
-// m <= M (their max_m). A rational segment that needs more is refused.
-FittedPath fit_keeping_rational(const Path& path, int m_max) {
-    if (!path.has_rational()) return decas::fit_to_m_max(path, m_max);
-    FittedPath fitted;
-    fitted.path.axes = path.axes;
-    for (std::size_t i = 0; i < path.segments.size(); ++i) {
-        const Segment& segment = path.segments[i];
-        if (segment.rational()) {
-            if (!smallest_valid_m(segment, Mode::Exact, m_max)) {
-                throw InputError("segment " + std::to_string(i) + ": rational, needs m > " + std::to_string(m_max) +
-                                 " (--m-max); rational segments are not cut here (the importers cut arcs to fit)");
-            }
-            fitted.path.segments.push_back(segment);
-            fitted.source.push_back(static_cast<int>(i));
-            fitted.pieces.push_back(1);
-            continue;
-        }
-        Path one;
-        one.axes = path.axes;
-        one.segments.push_back(segment);
-        const FittedPath piece = decas::fit_to_m_max(one, m_max);
-        for (const Segment& s : piece.path.segments) {
-            fitted.path.segments.push_back(s);
-            fitted.source.push_back(static_cast<int>(i));
-        }
-        fitted.pieces.push_back(piece.pieces.front());
-        fitted.split_segments += piece.split_segments;
-        fitted.rounding_bound = std::max(fitted.rounding_bound, piece.rounding_bound);
-    }
-    return fitted;
-}
-
-}  // namespace
-
 void fit_to_m_max(LoadedToolpath& loaded, int m_max, const std::string& filename) {
     FittedPath fitted;
     try {
-        fitted = fit_keeping_rational(loaded.path, m_max);
+        fitted = decas::fit_to_m_max(loaded.path, m_max);
     } catch (const InputError& error) {
         throw InputError(filename + ": " + error.what());
     }

@@ -50,8 +50,8 @@ TEST_F(CliChords, RunWritesTheSameFilesAndCheckMeasuresThemAlike) {
         EXPECT_NE(slurp(dir_ / "c.steps").find("\n# interpolator=chords chord_tolerance=0.25 chords="), std::string::npos);
         EXPECT_NE(slurp(dir_ / "c.svg").find("chords, tolerance 0.25 BLU"), std::string::npos);
 
-        // The chord run reads arcs as cubics (it takes no rational segments): check reads them alike.
-        const Result c = run("check " + input + " " + (dir_ / "c.steps").string() + " --arcs cubic --report " +
+        // The chord run reads arcs as rational segments, as check does by default.
+        const Result c = run("check " + input + " " + (dir_ / "c.steps").string() + " --report " +
                              (dir_ / "k.json").string());
         ASSERT_EQ(c.status, 0) << c.output;
         const auto checked = nlohmann::json::parse(slurp(dir_ / "k.json"));

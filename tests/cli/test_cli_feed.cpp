@@ -73,7 +73,6 @@ TEST_F(CliFeed, BadFeedOptionsAreStatusTwoWithAMessageAndWriteNothing) {
         // rational ones are refused, asked for or read.
         {kShapes + " --feed 5000 --accel 50000 --arcs rational", "--arcs rational: the feed governor (--feed) takes no rational segments yet"},
         {rational.string() + " --feed 5000 --accel 50000", "rational.json: segment 0: rational (\"weights\"): the feed governor (--feed)"},
-        {kShapes + " --interpolator chords --arcs rational", "--arcs rational: the chord baseline (--interpolator chords)"},
         {kShapes + " --mode paper --arcs rational", "--arcs rational: paper mode (--mode paper)"},
         {kShapes + " --arcs circles", "--arcs: unknown form 'circles' (rational or cubic)"},
         // flower.json: at most 63702 step records, 70658 iterations, whose clocks the measurement keeps.
