@@ -23,7 +23,10 @@ if(NOT DEFINED DECAS_MODE_EXACT OR NOT DEFINED DECAS_MODE_PAPER OR NOT DEFINED D
 endif()
 file(CONFIGURE OUTPUT ${DECAS_GENERATED_INCLUDE}/decas/kernel/defs_generated.hpp CONTENT "${decas_defs_text}")
 
-# MODE parameter values by name, for the loops that verilate a core per mode.
+# MODE parameter values by name, for the loops that verilate a core per mode. DECAS_MODE_NAMES:
+# the modes a core set without a mode is verilated in; a rational core only when named.
 set(DECAS_MODE_NAMES exact paper)
+set(DECAS_MODE_NAMES_ALL exact paper rational)
 set(DECAS_MODE_VALUE_exact ${DECAS_MODE_EXACT})
 set(DECAS_MODE_VALUE_paper ${DECAS_MODE_PAPER})
+set(DECAS_MODE_VALUE_rational ${DECAS_MODE_RATIONAL})

@@ -60,7 +60,7 @@ else()
   message(STATUS "rtl: yosys, yosys-smtbmc or z3 not found, formal tests (rtl_formal_*) skipped")
 endif()
 
-# Parameter sets DEGREE:AXES:M_MAX linted in both modes.
+# Parameter sets DEGREE:AXES:M_MAX linted in all three modes (exact, paper, rational).
 # 5:1:2, 8:2:3, 15:1:1: paper corrections 2r >= 2^M_MAX (a wider integrand register).
 # 3:4:20, 2:5:20: AXES 4 and 5; 9:2:20, 11:1:16: degrees above 7.
 set(DECAS_LINT_SETS 1:2:20 3:3:20 5:2:20 7:3:20 3:6:20 1:1:1 15:6:30 5:1:2 8:2:3 15:1:1 3:4:20 2:5:20 9:2:20 11:1:16)
@@ -73,11 +73,13 @@ if(DECAS_WITH_VERILATOR)
       list(GET p 0 degree)
       list(GET p 1 axes)
       list(GET p 2 m_max)
-      foreach(mode 0 1)
+      foreach(mode 0 1 2)
         if(mode EQUAL 0)
           set(mode_name exact)
-        else()
+        elseif(mode EQUAL 1)
           set(mode_name paper)
+        else()
+          set(mode_name rational)
         endif()
         add_test(NAME rtl_lint_core_d${degree}_a${axes}_m${m_max}_${mode_name}
           COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR}
@@ -96,6 +98,20 @@ if(DECAS_WITH_VERILATOR)
         COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR}
                 -GDEGREE=${degree} -GAXES=${axes} -GM_MAX=${m_max}
                 --top-module decas_governed_core ${DECAS_RTL_SOURCES}
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endforeach()
+    # Rational mode (docs/algorithm.md 7) with fraction bits and WEIGHT_BITS at both ends.
+    foreach(set 3:3:20:8:31 1:1:1:0:1 15:6:30:16:32 9:4:8:8:32)
+      string(REPLACE ":" ";" p "${set}")
+      list(GET p 0 degree)
+      list(GET p 1 axes)
+      list(GET p 2 m_max)
+      list(GET p 3 frac_bits)
+      list(GET p 4 weight_bits)
+      add_test(NAME rtl_lint_core_d${degree}_a${axes}_m${m_max}_rational_f${frac_bits}_w${weight_bits}
+        COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR}
+                -GDEGREE=${degree} -GAXES=${axes} -GM_MAX=${m_max} -GMODE=2 -GFRAC_BITS=${frac_bits}
+                -GWEIGHT_BITS=${weight_bits} --top-module decas_core ${DECAS_RTL_SOURCES}
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     endforeach()
     # FRAC_BITS (docs/algorithm.md 4.7): exact mode with fraction bits, core and governed core.
@@ -124,8 +140,10 @@ if(DECAS_WITH_VERILATOR)
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     endforeach()
     # Illegal parameters must not elaborate.
-    # FRAC_BITS=-1, FRAC_BITS=17; MODE=1;FRAC_BITS=8: paper mode with fraction bits.
-    foreach(bad DEGREE=0 DEGREE=16 AXES=0 AXES=7 M_MAX=0 M_MAX=31 MODE=2 FRAC_BITS=-1 FRAC_BITS=17 "MODE=1,FRAC_BITS=8")
+    # FRAC_BITS=-1, FRAC_BITS=17; MODE=1;FRAC_BITS=8: paper mode with fraction bits; MODE=3: no
+    # such mode; WEIGHT_BITS=0, 33: outside 1 .. DECAS_MAX_WEIGHT_BITS.
+    foreach(bad DEGREE=0 DEGREE=16 AXES=0 AXES=7 M_MAX=0 M_MAX=31 MODE=3 FRAC_BITS=-1 FRAC_BITS=17 "MODE=1,FRAC_BITS=8"
+                WEIGHT_BITS=0 "MODE=2,WEIGHT_BITS=33")
       string(REPLACE "=" "_" bad_name "${bad}")
       string(REPLACE "," "_" bad_name "${bad_name}")
       string(REPLACE "-" "m" bad_name "${bad_name}")
@@ -136,7 +154,8 @@ if(DECAS_WITH_VERILATOR)
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(rtl_reject_verilator_${bad_name} PROPERTIES WILL_FAIL TRUE)
     endforeach()
-    foreach(bad DEGREE=0 AXES=7 M_MAX=31 FRAC_BITS=17)
+    # MODE=2: the governor does not take rational cores (decas_governed_core stops it).
+    foreach(bad DEGREE=0 AXES=7 M_MAX=31 FRAC_BITS=17 MODE=2)
       string(REPLACE "=" "_" bad_name "${bad}")
       add_test(NAME rtl_reject_verilator_governed_${bad_name}
         COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}
@@ -161,7 +180,7 @@ if(DECAS_WITH_SYNTH)
     # The sources joined with spaces: inside the quoted Yosys script a CMake list would be
     # joined with ';' and read as one (missing) file name.
     list(JOIN DECAS_RTL_SOURCES " " decas_rtl_sources_spaced)
-    foreach(bad DEGREE=16 AXES=7 M_MAX=31 MODE=2 FRAC_BITS=17)
+    foreach(bad DEGREE=16 AXES=7 M_MAX=31 MODE=3 FRAC_BITS=17 WEIGHT_BITS=33)
       string(REPLACE "=" "_" bad_name "${bad}")
       string(REPLACE "=" ";" bad_kv "${bad}")
       list(GET bad_kv 0 bad_param)

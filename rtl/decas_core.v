@@ -1,7 +1,9 @@
 // decas_core -- cascaded-DDA Bezier interpolator core (docs/algorithm.md, docs/rtl.md).
 //
-// AXES axes, each an exact-mode forward-differencing cascade (MODE = DECAS_MODE_EXACT) or a
-// paper-mode cascade of DDA integrators (MODE = DECAS_MODE_PAPER), fed by segment images
+// AXES axes, each an exact-mode forward-differencing cascade (MODE = DECAS_MODE_EXACT), a
+// paper-mode cascade of DDA integrators (MODE = DECAS_MODE_PAPER) or a rational remainder
+// cascade with one shared weight cascade (MODE = DECAS_MODE_RATIONAL, docs/algorithm.md 7: every
+// segment, polynomial ones with equal weights), fed by segment images
 // (docs/algorithm.md section 6) through a double buffer: the host loads the next image into the
 // shadow buffer while the current segment iterates, and the image becomes active on the edge of
 // the current segment's last iteration (no idle iteration between segments). One iteration of
@@ -12,7 +14,10 @@
 //           included) run on the same core. Also the exact mode's scale degree N.
 //   AXES    1 .. DECAS_MAX_AXES (6).
 //   M_MAX   1 .. DECAS_CORE_MAX_M (30), default 20. Largest m of a segment (2^m iterations).
-//   MODE    DECAS_MODE_EXACT (0, default) or DECAS_MODE_PAPER (1).
+//   MODE    DECAS_MODE_EXACT (0, default), DECAS_MODE_PAPER (1) or DECAS_MODE_RATIONAL (2).
+//   WEIGHT_BITS 1 .. DECAS_MAX_WEIGHT_BITS (32), default DECAS_DEFAULT_WEIGHT_BITS (31): rational
+//           mode takes weights below 2^WEIGHT_BITS (docs/algorithm.md 7.4); ignored in the other
+//           modes (but checked, so that a core file cannot carry a meaningless value).
 //   FRAC_BITS 0 .. DECAS_MAX_FRACTION_BITS (16), default 0: fraction bits F of the control
 //           points (docs/algorithm.md 4.7): the points are integers in units of 2^-F BLU, the
 //           binary point of a segment is s = DEGREE*m + F and the velocity rule reads
@@ -24,7 +29,10 @@
 //   integrand M_MAX+2 bits in the image (its register: PAPER_INTEGRAND_REG_WIDTH, wider when
 //   2*DEGREE >= 2^M_MAX), WORDS_PER_SEGMENT = 1 + AXES*(words of X, D_1 .. D_N) (exact; X and
 //   D_t take ceil(W/WB) words, X those of D_1)
-//   or 1 + AXES*DEGREE*(DEGREE+1)/2*ceil((M_MAX+2)/WB) (paper), WB = DECAS_LOAD_WORD_BITS (32).
+//   or 1 + AXES*DEGREE*(DEGREE+1)/2*ceil((M_MAX+2)/WB) (paper), WB = DECAS_LOAD_WORD_BITS (32),
+//   or 1 + (AXES+1)*(DEGREE+1)*ceil(WR/WB) (rational: V_0 .. V_N, then T_0 .. T_N per axis,
+//   docs/algorithm.md 7.5), with every rational register WR = RATIONAL_WIDTH = S + WEIGHT_BITS + 3.
+// Rational mode has no D_1: o_d1 is 0 there (the feed governor does not take rational cores).
 `default_nettype none
 `include "decas_defs.vh"
 
@@ -32,8 +40,9 @@ module decas_core #(
     parameter integer DEGREE = 3,   // highest segment degree, exact-mode scale degree N (1..15)
     parameter integer AXES   = 3,   // number of axes (1..6)
     parameter integer M_MAX  = 20,  // largest m of a segment (1..30)
-    parameter integer MODE   = 0,   // `DECAS_MODE_EXACT (0) or `DECAS_MODE_PAPER (1)
-    parameter integer FRAC_BITS = 0 // fraction bits F of the control points (0..16; 0 in paper mode)
+    parameter integer MODE   = 0,   // `DECAS_MODE_EXACT (0), `DECAS_MODE_PAPER (1) or `DECAS_MODE_RATIONAL (2)
+    parameter integer FRAC_BITS = 0, // fraction bits F of the control points (0..16; 0 in paper mode)
+    parameter integer WEIGHT_BITS = `DECAS_DEFAULT_WEIGHT_BITS // rational mode: weights below 2^WEIGHT_BITS (1..32)
 ) (
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: clears everything
@@ -54,7 +63,7 @@ module decas_core #(
     output reg  [`DECAS_LD_ERROR_COUNT_BITS-1:0] o_ld_errors, // rejected load frames (saturating); cleared only by i_reset
     // For the feed governor (docs/governor.md), combinational from registers except o_activate:
     output wire              o_activate,   // a pending image becomes active at this edge (depends on i_ce)
-    output wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] o_d1,  // exact mode: D_1 of axis a at [a*DIFF_WIDTH +: DIFF_WIDTH]; 0 in paper mode
+    output wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] o_d1,  // exact mode: D_1 of axis a at [a*DIFF_WIDTH +: DIFF_WIDTH]; 0 in paper and rational mode
     output wire [M_MAX:0]    o_m_onehot    // bit m of the active (or last) segment set; 0 after reset
 );
     // ---------------------------------------------------------------- derived sizes
@@ -158,9 +167,14 @@ module decas_core #(
     localparam integer EXACT_WORDS_PER_AXIS = exact_reg_word_offset(DEGREE + 1);
     localparam integer EXACT_INIT_WIDTH = exact_init_lsb(DEGREE + 1);
     localparam integer WORDS_PER_INTEGRAND = (PAPER_INTEGRAND_WIDTH + WB - 1) / WB;
+    // Rational mode (docs/algorithm.md 7.4, 7.5): every T_t and V_t register RATIONAL_WIDTH bits.
+    localparam integer RATIONAL_WIDTH /*verilator public*/ = S + WEIGHT_BITS + 3;
+    localparam integer RATIONAL_REG_WORDS = (RATIONAL_WIDTH + WB - 1) / WB;
+    localparam integer RATIONAL_REGS = (AXES + 1) * (DEGREE + 1);   // V_0 .. V_N, T_0 .. T_N per axis
     localparam integer WORDS_PER_SEGMENT /*verilator public*/ =
-        (MODE == `DECAS_MODE_PAPER) ? 1 + AXES * INTEGRATORS_PER_AXIS * WORDS_PER_INTEGRAND
-                                    : 1 + AXES * EXACT_WORDS_PER_AXIS;
+        (MODE == `DECAS_MODE_PAPER)    ? 1 + AXES * INTEGRATORS_PER_AXIS * WORDS_PER_INTEGRAND :
+        (MODE == `DECAS_MODE_RATIONAL) ? 1 + RATIONAL_REGS * RATIONAL_REG_WORDS
+                                       : 1 + AXES * EXACT_WORDS_PER_AXIS;
 
     // ---------------------------------------------------------------- parameter checks
     generate
@@ -176,9 +190,13 @@ module decas_core #(
             $error("decas_core: M_MAX must be DECAS_MIN_M .. DECAS_CORE_MAX_M");
             decas_illegal_parameter_M_MAX u_illegal ();
         end
-        if (MODE != `DECAS_MODE_EXACT && MODE != `DECAS_MODE_PAPER) begin : g_bad_mode
-            $error("decas_core: MODE must be DECAS_MODE_EXACT or DECAS_MODE_PAPER");
+        if (MODE != `DECAS_MODE_EXACT && MODE != `DECAS_MODE_PAPER && MODE != `DECAS_MODE_RATIONAL) begin : g_bad_mode
+            $error("decas_core: MODE must be DECAS_MODE_EXACT, DECAS_MODE_PAPER or DECAS_MODE_RATIONAL");
             decas_illegal_parameter_MODE u_illegal ();
+        end
+        if (WEIGHT_BITS < 1 || WEIGHT_BITS > `DECAS_MAX_WEIGHT_BITS) begin : g_bad_weight_bits
+            $error("decas_core: WEIGHT_BITS must be 1 .. DECAS_MAX_WEIGHT_BITS");
+            decas_illegal_parameter_WEIGHT_BITS u_illegal ();
         end
         if (FRAC_BITS < 0 || FRAC_BITS > `DECAS_MAX_FRACTION_BITS) begin : g_bad_frac_bits
             $error("decas_core: FRAC_BITS must be 0 .. DECAS_MAX_FRACTION_BITS");
@@ -273,7 +291,12 @@ module decas_core #(
     // paper overflow check is registered in the axes, so `over` already stops the next one).
     wire [AXES-1:0] over;
     wire            vel_bad;    // exact mode: an axis's D_1 breaks the velocity rule
-    wire halted  = o_fault | (|over) | vel_bad;
+    wire            rat_bad;    // rational mode: an axis fails the fault test of docs/algorithm.md 7.4
+    wire [AXES-1:0] rat_axis_fault;  // rational mode: the axes' fault tests (0 in the other modes)
+    // Checked while a segment is active, before each iteration (as the velocity check): the
+    // iteration that would need a second step is not performed.
+    assign rat_bad = r_active & (|rat_axis_fault);
+    wire halted  = o_fault | (|over) | vel_bad | rat_bad;
     wire last    = r_cnt[M_MAX];
     wire iterate = r_active & i_ce & ~halted;
     assign activate = pending & (~r_active | (iterate & last)) & ~halted;
@@ -286,11 +309,13 @@ module decas_core #(
     localparam [31:0] FAULT_M_32     = `DECAS_FAULT_BAD_M;
     localparam [31:0] FAULT_DEG_32   = `DECAS_FAULT_BAD_DEGREE;
     localparam [31:0] FAULT_VEL_32   = `DECAS_FAULT_VELOCITY;
+    localparam [31:0] FAULT_RAT_32   = `DECAS_FAULT_RATIONAL;
     localparam [FB-1:0] FAULT_NONE  = FAULT_NONE_32[FB-1:0];
     localparam [FB-1:0] FAULT_PAPER = FAULT_PAPER_32[FB-1:0];
     localparam [FB-1:0] FAULT_M     = FAULT_M_32[FB-1:0];
     localparam [FB-1:0] FAULT_DEG   = FAULT_DEG_32[FB-1:0];
     localparam [FB-1:0] FAULT_VEL   = FAULT_VEL_32[FB-1:0];
+    localparam [FB-1:0] FAULT_RAT   = FAULT_RAT_32[FB-1:0];
     // Header rules checked at activation: a bad image is taken but not run.
     wire bad_m   = (hdr_m32 < `DECAS_MIN_M) || (hdr_m32 > M_MAX);
     wire bad_deg = (hdr_deg32 < 1) || (hdr_deg32 > DEGREE);
@@ -320,6 +345,12 @@ module decas_core #(
     end
 
     // ---------------------------------------------------------------- axes
+    // Rational mode: V_0 .. V_N, then T_0 .. T_N of every axis, RATIONAL_WIDTH bits each, as
+    // held (read by the lockstep, tests/lockstep; 1 bit, 0, in the other modes).
+    localparam integer RATIONAL_STATE_WIDTH = (MODE == `DECAS_MODE_RATIONAL) ? RATIONAL_REGS * RATIONAL_WIDTH : 1;
+    /* verilator lint_off UNUSEDSIGNAL */ // observed by the testbench only
+    wire [RATIONAL_STATE_WIDTH-1:0] rational_state /*verilator public_flat_rd*/;
+    /* verilator lint_on UNUSEDSIGNAL */
     wire [AXES-1:0] step;
     wire [AXES-1:0] dir;
     genvar a, t;
@@ -349,7 +380,57 @@ module decas_core #(
                 );
             end
             assign vel_bad = 1'b0;  // paper mode has its own check (the integrand overflow)
+            assign rat_axis_fault = {AXES{1'b0}};
             assign o_d1 = {(AXES*DIFF_WIDTH){1'b0}};  // no D_1 registers in paper mode
+            assign rational_state = 1'b0;
+        end else if (MODE == `DECAS_MODE_RATIONAL) begin : g_rational
+            // docs/algorithm.md 7: the shared V cascade and one remainder cascade per axis.
+            // Register k of the image (k = 0 .. N: V_k; then T_t of axis a at k = (a+1)(N+1) + t)
+            // starts at word 1 + k*RATIONAL_REG_WORDS; the core keeps its low RATIONAL_WIDTH bits.
+            localparam integer WR = RATIONAL_WIDTH;
+            localparam integer NR = DEGREE + 1;     // registers per cascade
+            wire [NR*WR-1:0] v_init;
+            wire [NR*WR-1:0] v_held;
+            wire [NR*WR-1:0] v_next;
+            for (t = 0; t < NR; t = t + 1) begin : g_v_init
+                assign v_init[t*WR +: WR] = image[WB * (1 + t * RATIONAL_REG_WORDS) +: WR];
+            end
+            decas_rational_weight #(.N(DEGREE), .WR(WR)) u_weight (
+                .i_clk   (i_clk),
+                .i_reset (i_reset),
+                .i_load  (activate),
+                .i_iter  (iterate),
+                .i_init  (v_init),
+                .o_v     (v_held),
+                .o_v_next(v_next)
+            );
+            assign rational_state[0 +: NR*WR] = v_held;
+            for (a = 0; a < AXES; a = a + 1) begin : g_axis
+                wire [NR*WR-1:0] t_init;
+                wire [NR*WR-1:0] t_held;
+                for (t = 0; t < NR; t = t + 1) begin : g_t_init
+                    assign t_init[t*WR +: WR] = image[WB * (1 + ((a + 1) * NR + t) * RATIONAL_REG_WORDS) +: WR];
+                end
+                decas_rational_axis #(.N(DEGREE), .WR(WR)) u_axis (
+                    .i_clk   (i_clk),
+                    .i_reset (i_reset),
+                    .i_load  (activate),
+                    .i_iter  (iterate),
+                    .i_init  (t_init),
+                    .i_v_next(v_next),
+                    .o_step  (step[a]),
+                    .o_dir   (dir[a]),
+                    .o_fault (rat_axis_fault[a]),
+                    .o_t     (t_held)
+                );
+                assign rational_state[(a + 1) * NR * WR +: NR * WR] = t_held;
+                assign over[a] = 1'b0;
+            end
+            assign vel_bad = 1'b0;
+            assign o_d1 = {(AXES*DIFF_WIDTH){1'b0}};  // no D_1 registers in rational mode
+            /* verilator lint_off UNUSEDSIGNAL */ // the decodes of the other modes
+            wire unused_other = &{1'b0, r_mask, new_half, r_deg_onehot, r_deg_therm};
+            /* verilator lint_on UNUSEDSIGNAL */
         end else begin : g_exact
             // Per-segment constants of the velocity check (s = DEGREE*m + FRAC_BITS), decoded
             // from the header like the one-hot m: bit i of the mask is set for i >= s, the unit
@@ -409,6 +490,8 @@ module decas_core #(
                 );
                 assign over[a] = 1'b0;
             end
+            assign rat_axis_fault = {AXES{1'b0}};
+            assign rational_state = 1'b0;
             // The paper mode's per-segment decodes are not used in exact mode.
             /* verilator lint_off UNUSEDSIGNAL */ // mask, accumulator start and degree decodes: paper mode only
             wire unused_paper = &{1'b0, r_mask, new_half, r_deg_onehot, r_deg_therm};
@@ -449,6 +532,9 @@ module decas_core #(
                 end else if (vel_bad) begin
                     o_fault      <= 1'b1;
                     o_fault_code <= FAULT_VEL;
+                end else if (rat_bad) begin
+                    o_fault      <= 1'b1;
+                    o_fault_code <= FAULT_RAT;
                 end
             end
         end
@@ -490,8 +576,9 @@ module decas_core #(
         // the fault code says why exactly when there is a fault; exact mode knows one reason
         // besides the header rules (the velocity check), paper mode one more (the overflow)
         assert(o_fault == (o_fault_code != FAULT_NONE));
-        if (MODE == `DECAS_MODE_EXACT) assert(o_fault_code != FAULT_PAPER);
-        if (MODE == `DECAS_MODE_PAPER) assert(o_fault_code != FAULT_VEL);
+        if (MODE == `DECAS_MODE_EXACT) assert(o_fault_code != FAULT_PAPER && o_fault_code != FAULT_RAT);
+        if (MODE == `DECAS_MODE_PAPER) assert(o_fault_code != FAULT_VEL && o_fault_code != FAULT_RAT);
+        if (MODE == `DECAS_MODE_RATIONAL) assert(o_fault_code != FAULT_PAPER && o_fault_code != FAULT_VEL);
         assert(o_busy == r_active);
         assert(!activate || pending);
         if (activate && r_active) assert(iterate && last);  // activation while busy: last edge only
@@ -675,6 +762,13 @@ module decas_core #(
             // An iteration is never performed while an axis breaks the velocity rule.
             always @(*) if (f_past_valid) assert(!(iterate && (|g_exact.axis_vel_bad)));
         end
+        if (MODE == `DECAS_MODE_RATIONAL) begin : g_formal_rational
+            // An iteration is never performed while an axis fails the fault test of 7.4 (the
+            // axes prove that their o_step is low then), and the fault is raised at once.
+            always @(*) if (f_past_valid) assert(!(iterate && (|rat_axis_fault)));
+            always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && $past(r_active && (|rat_axis_fault)))
+                assert(o_fault);
+        end
     endgenerate
 
     // ---- covers
@@ -682,6 +776,7 @@ module decas_core #(
         cover(o_seg_last);                                  // a segment ends
         cover(activate && r_active);                        // next image activated on a last edge
         if (MODE == `DECAS_MODE_PAPER) cover(o_fault);      // a paper-mode fault
+        if (MODE == `DECAS_MODE_RATIONAL) cover(o_fault_code == FAULT_RAT);  // a rational fault
         cover(o_ld_errors != 0);                            // a rejected load frame
     end
 `ifndef DECAS_FORMAL_CORE_LANDING

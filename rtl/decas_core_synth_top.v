@@ -20,8 +20,8 @@
 //   * i_uart_rx / o_uart_tx: the host link pins of a motion card, reserved (not used yet;
 //     o_uart_tx idles high).
 //
-// Parameters: DEGREE, AXES, M_MAX, MODE, FRAC_BITS as decas_core (passed through; FRAC_BITS
-// default 0, the synthesised core); CE_DIV >= 1.
+// Parameters: DEGREE, AXES, M_MAX, MODE, FRAC_BITS, WEIGHT_BITS as decas_core (passed through;
+// FRAC_BITS default 0, the synthesised core; WEIGHT_BITS matters in rational mode only); CE_DIV >= 1.
 `default_nettype none
 `include "decas_defs.vh"
 
@@ -31,6 +31,7 @@ module decas_core_synth_top #(
     parameter integer M_MAX  = 20,  // see decas_core
     parameter integer MODE   = 0,   // see decas_core
     parameter integer FRAC_BITS = 0, // see decas_core
+    parameter integer WEIGHT_BITS = `DECAS_DEFAULT_WEIGHT_BITS, // see decas_core
     parameter integer CE_DIV = 1    // iterations at most every CE_DIV clocks (1 .. 2^16)
 ) (
     input  wire            i_clk,
@@ -148,7 +149,8 @@ module decas_core_synth_top #(
     wire        unused_uart_rx = i_uart_rx;
     /* verilator lint_on UNUSEDSIGNAL */
 
-    decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(MODE), .FRAC_BITS(FRAC_BITS)) u_core (
+    decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(MODE), .FRAC_BITS(FRAC_BITS),
+                 .WEIGHT_BITS(WEIGHT_BITS)) u_core (
         .i_clk     (i_clk),
         .i_reset   (reset),
         .i_ld_valid(r_word_valid),

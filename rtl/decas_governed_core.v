@@ -15,8 +15,10 @@
 // whatever o_ce, and the governor then warms up for P = 1 + (AXES-1)*DECAS_GOV_CORDIC_STAGES
 // clocks before its first fire.
 //
-// Parameters: DEGREE, AXES, M_MAX, FRAC_BITS as decas_core (MODE is fixed: exact); the
-// governor's norm normalizes D_1 at the binary point s = DEGREE*m + FRAC_BITS.
+// Parameters: DEGREE, AXES, M_MAX, FRAC_BITS as decas_core; the governor's norm normalizes D_1
+// at the binary point s = DEGREE*m + FRAC_BITS. MODE must be DECAS_MODE_EXACT (the default, the
+// only mode with D_1 registers): the governor takes neither paper nor rational segments, and a
+// MODE of another value stops elaboration.
 `default_nettype none
 `include "decas_defs.vh"
 
@@ -24,7 +26,8 @@ module decas_governed_core #(
     parameter integer DEGREE = 3,   // see decas_core
     parameter integer AXES   = 3,   // see decas_core
     parameter integer M_MAX  = 20,  // see decas_core
-    parameter integer FRAC_BITS = 0 // see decas_core
+    parameter integer FRAC_BITS = 0, // see decas_core
+    parameter integer MODE   = `DECAS_MODE_EXACT  // must be DECAS_MODE_EXACT (see above)
 ) (
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: core and governor
@@ -62,6 +65,13 @@ module decas_governed_core #(
                  + $clog2(1 + (AXES-1)*`DECAS_GOV_CORDIC_STAGES + 2):0] o_budget,        // B (signed)
     output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+1:0] o_norm     // c
 );
+    generate
+        if (MODE != `DECAS_MODE_EXACT) begin : g_bad_mode
+            $error("decas_governed_core: MODE must be DECAS_MODE_EXACT (the feed governor takes neither paper nor rational cores)");
+            decas_illegal_parameter_governed_MODE u_illegal ();
+        end
+    endgenerate
+
     wire                            activate;
     wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] d1;
     wire [M_MAX:0]                  m_onehot;

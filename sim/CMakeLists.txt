@@ -17,11 +17,14 @@ if(NOT verilator_FOUND)  # found by the top-level CMakeLists.txt
 endif()
 
 # An entry is DEGREE,AXES[,M_MAX[,MODE[,FRAC_BITS]]]: M_MAX defaults to DECAS_VCORE_M_MAX, MODE
-# (exact or paper) to both, FRAC_BITS to 0 (a core with FRAC_BITS > 0 is exact only; its name
-# gets the suffix _f<FRAC_BITS>). 5,1,2,paper: a small M_MAX whose integrand corrections 2r
+# (exact, paper or rational) to exact and paper, FRAC_BITS to 0 (a core with FRAC_BITS > 0 is
+# exact or rational; its name gets the suffix _f<FRAC_BITS>). A rational core has the RTL's
+# default WEIGHT_BITS (DECAS_DEFAULT_WEIGHT_BITS). 5,1,2,paper: a small M_MAX whose integrand corrections 2r
 # exceed 2^M_MAX; 9,4,8,exact,8: a degree above 7 on 4 axes, 3 words per register, 8 fraction bits and a small M_MAX (the planner cuts segments for it, docs/algorithm.md 4.8); 2,5,6: 5 axes,
-# a small M_MAX; 3,3,20,exact,8: control points with 8 fraction bits (docs/algorithm.md 4.7).
-set(DECAS_VCORE_SETS_DEFAULT "1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact,8;2,5,6;3,3,20,exact,8")
+# a small M_MAX (exact only: its paper core gave way to the rational one, for CI time);
+# 3,3,20,exact,8: control points with 8 fraction bits (docs/algorithm.md 4.7); 3,3,20,rational,8:
+# the rational core (docs/algorithm.md 7) that imported arcs (rational quadratics, F = 8) run on.
+set(DECAS_VCORE_SETS_DEFAULT "1,2;3,3;5,2;7,3;3,6;5,1,2,paper;9,4,8,exact,8;2,5,6,exact;3,3,20,exact,8;3,3,20,rational,8")
 set(DECAS_VCORE_SETS "${DECAS_VCORE_SETS_DEFAULT}" CACHE STRING
     "DEGREE,AXES[,M_MAX[,MODE[,FRAC_BITS]]] sets verilated for the verilator backend and the tests")
 # The tests that need every default core (tests/lockstep/test_cli_backend.cpp) ask whether these are they.
@@ -75,8 +78,8 @@ foreach(pair IN LISTS DECAS_VCORE_SETS)
   endif()
   if(pair_length GREATER 3)
     list(GET pair_list 3 set_modes)
-    if(NOT set_modes IN_LIST DECAS_MODE_NAMES)
-      message(FATAL_ERROR "decas: DECAS_VCORE_SETS entry ${pair}: mode must be one of ${DECAS_MODE_NAMES}")
+    if(NOT set_modes IN_LIST DECAS_MODE_NAMES_ALL)
+      message(FATAL_ERROR "decas: DECAS_VCORE_SETS entry ${pair}: mode must be one of ${DECAS_MODE_NAMES_ALL}")
     endif()
   endif()
   set(frac_bits 0)
@@ -84,8 +87,8 @@ foreach(pair IN LISTS DECAS_VCORE_SETS)
   if(pair_length GREATER 4)
     list(GET pair_list 4 frac_bits)
     if(NOT frac_bits EQUAL 0)
-      if(NOT set_modes STREQUAL "exact")
-        message(FATAL_ERROR "decas: DECAS_VCORE_SETS entry ${pair}: FRAC_BITS > 0 needs MODE exact")
+      if(NOT set_modes STREQUAL "exact" AND NOT set_modes STREQUAL "rational")
+        message(FATAL_ERROR "decas: DECAS_VCORE_SETS entry ${pair}: FRAC_BITS > 0 needs MODE exact or rational")
       endif()
       set(f_suffix _f${frac_bits})
     endif()

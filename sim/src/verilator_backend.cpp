@@ -20,10 +20,28 @@ namespace decas::verilator_backend {
 
 namespace {
 
-// Exact mode: a core takes the path's points when its FRAC_BITS is at least the path's F
-// (make_load_image shifts them up, exactly). Paper mode runs the rounded points on any core.
+// Exact and rational mode: a core takes the path's points when its FRAC_BITS is at least the
+// path's F (make_load_image shifts them up, exactly). Paper mode runs the rounded points on any core.
 bool takes_fraction_bits(const sim::CoreParams& core, Mode mode, int path_fraction_bits) {
     return mode == Mode::Paper || core.frac_bits >= path_fraction_bits;
+}
+
+// The mode of the core that runs the path: a path with weighted segments, or --mode rational,
+// needs a rational core (docs/algorithm.md 7.5: it runs every segment, polynomial ones with
+// equal weights, which gives exact mode's steps); paper mode takes no weights.
+Mode core_mode(const Path& path, Mode mode) {
+    if (!path.has_rational()) return mode;
+    if (mode == Mode::Paper) {
+        throw InputError("--backend verilator: paper mode takes polynomial segments only (the path has weights)");
+    }
+    return Mode::Rational;
+}
+
+// The core takes every segment's weights (below 2^WEIGHT_BITS; polynomial segments always).
+bool takes_all_weights(const sim::CoreInfo& core, const Path& path) {
+    const CoreConfig config = core.config();
+    return std::all_of(path.segments.begin(), path.segments.end(),
+                       [&](const Segment& segment) { return config.takes_weights(segment); });
 }
 
 // "the path's control points have 9 fraction bits (F), more than the FRAC_BITS of every
@@ -39,13 +57,15 @@ std::string fraction_bits_refusal(int path_fraction_bits, const std::set<int>& f
     return text + ")";
 }
 
-const sim::CoreInfo& choose(const Path& path, Mode mode, const std::vector<int>& ms) {
+const sim::CoreInfo& choose(const Path& path, Mode path_mode, const std::vector<int>& ms) {
+    const Mode mode = core_mode(path, path_mode);
     const int degree = path.max_degree();
     const int axes = path.axis_count();
     const int fraction_bits = path.fraction_bits();
     const int m = ms.empty() ? 1 : *std::max_element(ms.begin(), ms.end());
     const sim::CoreInfo* best = nullptr;
     std::set<int> too_few_fraction_bits;  // FRAC_BITS of the cores that fit but for F
+    bool weights_too_large = false;       // a rational core fits but for WEIGHT_BITS
     for (const sim::CoreInfo& core : sim::verilated_cores()) {
         const sim::CoreParams& p = core.params;
         if (p.mode != mode || p.degree < degree || p.axes < axes || p.m_max < m) continue;
@@ -53,11 +73,19 @@ const sim::CoreInfo& choose(const Path& path, Mode mode, const std::vector<int>&
             too_few_fraction_bits.insert(p.frac_bits);
             continue;
         }
+        if (!takes_all_weights(core, path)) {
+            weights_too_large = true;
+            continue;
+        }
         // The smallest core; among equal ones the fewest fraction bits (the narrowest registers).
         if (best == nullptr || std::tuple(p.degree, p.axes, p.frac_bits) <
                                    std::tuple(best->params.degree, best->params.axes, best->params.frac_bits)) {
             best = &core;
         }
+    }
+    if (best == nullptr && weights_too_large) {
+        throw InputError("--backend verilator: the path has weights of 2^WEIGHT_BITS or more for every rational "
+                         "core that holds it; available: " + available_cores());
     }
     if (best == nullptr && !too_few_fraction_bits.empty()) {
         throw InputError("--backend verilator: " + fraction_bits_refusal(fraction_bits, too_few_fraction_bits) +
@@ -107,7 +135,8 @@ int m_max_to_fit(const Path& path, const RunOptions& options) {
         choose(path, options.mode, ms);
         return 0;
     } catch (const InputError&) {
-        if (options.mode != Mode::Exact || options.m > 0) throw;  // a forced m is not cut
+        // A forced m is not cut, and neither is a rational path (fit_to_m_max splits polynomials).
+        if (options.mode != Mode::Exact || options.m > 0 || path.has_rational()) throw;
         int largest = 0;  // M_MAX of the cores that hold the path but for its m
         for (const sim::CoreInfo& core : sim::verilated_cores()) {
             const sim::CoreParams& p = core.params;

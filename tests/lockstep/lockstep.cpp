@@ -10,6 +10,7 @@
 
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/plan.hpp"
+#include "decas/kernel/setup.hpp"
 #include "decas/test/random_segments.hpp"
 
 namespace decas::tb {
@@ -27,10 +28,47 @@ std::string describe_segment(const SegmentSpec& spec) {
         out << "]";
     }
     out << "]";
+    if (spec.segment.rational()) {
+        out << ", weights [";
+        for (std::size_t k = 0; k < spec.segment.weights.size(); ++k) out << (k ? ", " : "") << spec.segment.weights[k];
+        out << "]";
+    }
+    if (spec.edit_image) out << ", image altered";
     return out.str();
 }
 
 // ---------------------------------------------------------------- InterfaceModel
+
+namespace {
+
+// A rational core's model cascade started from the registers of an image (docs/algorithm.md
+// 7.5: V_0 .. V_N, then T_0 .. T_N per axis, each ceil(WR/32) words, sign-extended from WR bits).
+std::unique_ptr<Cascade> rational_cascade_from_image(const std::vector<std::uint32_t>& image, const CoreConfig& core) {
+    const int width = core.rational_register_width();
+    const int words = CoreConfig::words_for(width);
+    RationalSetup setup;
+    setup.degree = core.degree;
+    setup.scale_degree = core.degree;
+    setup.m = static_cast<int>((image[0] >> DECAS_HDR_M_LSB) & ((1U << DECAS_HDR_M_BITS) - 1));
+    setup.fraction_bits = core.frac_bits;
+    setup.weight_bits = core.weight_bits;
+    std::size_t next = 1;
+    const auto read = [&] {
+        std::vector<std::uint64_t> limbs(static_cast<std::size_t>((words + 1) / 2), 0);
+        for (int w = 0; w < words; ++w, ++next) {
+            limbs[static_cast<std::size_t>(w / 2)] |= static_cast<std::uint64_t>(image.at(next)) << (32 * (w % 2));
+        }
+        return WideInt::from_words(limbs.data(), static_cast<int>(limbs.size())).wrapped(width);
+    };
+    for (int t = 0; t <= core.degree; ++t) setup.v.push_back(read());
+    for (int a = 0; a < core.axes; ++a) {
+        setup.remainder.emplace_back();
+        for (int t = 0; t <= core.degree; ++t) setup.remainder.back().push_back(read());
+    }
+    return make_rational_cascade(setup);
+}
+
+}  // namespace
 
 InterfaceModel::InterfaceModel(const CoreParams& params, int fault_latency)
     : params_(params), config_(to_config(params)), words_per_segment_(config_.words_per_segment()),
@@ -42,10 +80,15 @@ std::unique_ptr<InterfaceModel::Active> InterfaceModel::make_active(std::shared_
     auto active = std::make_unique<Active>();
     // Exact mode: the core's binary point is DEGREE * m + FRAC_BITS, so the model runs with
     // scale degree N and the points shifted up to the core's fraction bits (as the image is).
-    const bool exact = params_.mode == Mode::Exact;
+    // Rational mode likewise (the image is built so); an altered image is run from its registers.
+    const bool exact = params_.mode == Mode::Exact || params_.mode == Mode::Rational;
     const Segment& segment = job->spec.segment;
-    active->cascade = make_cascade(exact ? with_fraction_bits(segment, params_.frac_bits) : segment, params_.mode,
-                                   job->spec.m, exact ? params_.degree : 0);
+    if (params_.mode == Mode::Rational && job->spec.edit_image) {
+        active->cascade = rational_cascade_from_image(job->image, config_);
+    } else {
+        active->cascade = make_cascade(exact ? with_fraction_bits(segment, params_.frac_bits) : segment, params_.mode,
+                                       job->spec.m, exact ? params_.degree : 0);
+    }
     active->job = std::move(job);
     return active;
 }
@@ -57,6 +100,20 @@ bool InterfaceModel::velocity_rule_broken() const {
         if (!config_.exact_d1_within_velocity_rule(active_->cascade->exact_register(a, 1), active_->cascade->m())) {
             return true;
         }
+    }
+    return false;
+}
+
+// docs/algorithm.md 7.4, before the iteration, on the model's exact registers: V'_0 > 0 and
+// -V'_0 <= T'_0 < 2 V'_0 on every axis (the core's axes beyond the segment's hold T = 0).
+bool InterfaceModel::rational_test_fails() const {
+    if (params_.mode != Mode::Rational || !active_) return false;
+    const Cascade& cascade = *active_->cascade;
+    const WideInt v0 = cascade.rational_weight(0) + cascade.rational_weight(1);
+    if (v0.negative() || v0 == WideInt(0)) return true;
+    for (int a = 0; a < params_.axes; ++a) {
+        const WideInt t0 = cascade.rational_remainder(a, 0) + cascade.rational_remainder(a, 1);
+        if ((t0 + v0).negative() || !(t0 - v0 - v0).negative()) return true;
     }
     return false;
 }
@@ -112,7 +169,9 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
     // A fault halts the core from the clock it is known: no iteration, no activation. The
     // velocity check looks at the registers before the iteration, which is then not performed.
     const bool velocity_fault = !out_.fault && !fault_pending_ && velocity_rule_broken();
-    const bool halted = out_.fault || fault_pending_ || velocity_fault;
+    // The rational fault test likewise (docs/algorithm.md 7.4): checked before the iteration.
+    const bool rational_fault = !out_.fault && !fault_pending_ && !velocity_fault && rational_test_fails();
+    const bool halted = out_.fault || fault_pending_ || velocity_fault || rational_fault;
     const bool iterate = active_ != nullptr && in.ce && !halted;
     const bool last = active_ != nullptr && active_->iteration + 1 == active_->cascade->iterations();
     const bool activate = pending_ && (active_ == nullptr || (iterate && last)) && !halted;
@@ -130,6 +189,10 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
     } else if (velocity_fault) {
         next.fault = true;
         next.fault_code = DECAS_FAULT_VELOCITY;
+    } else if (rational_fault) {
+        next.fault = true;
+        next.fault_code = DECAS_FAULT_RATIONAL;
+        ++overflows_;
     }
     fault_pending_ = false;
     if (iterate) {
@@ -291,6 +354,61 @@ bool Lockstep::compare_after_edge(const Expected& exp) {
         stats_.steps += static_cast<std::uint64_t>(steps);
         if (exp.seg_last) ++stats_.segments;
     }
+    return compare_rational_registers();
+}
+
+// Rational core: every register as held (modulo 2^WR) equals the model cascade's, after every
+// edge at which a segment is active (at activation: the image's; after a fault: unchanged).
+bool Lockstep::compare_rational_registers() {
+    if (dut_.params().mode != Mode::Rational) return true;
+    const Cascade* cascade = model_.active_cascade();
+    if (cascade == nullptr) return true;
+    const std::vector<std::uint32_t> state = dut_.rational_state();
+    const CoreParams& core = dut_.params();
+    const int width = to_config(core).rational_register_width();
+    const int registers = (core.axes + 1) * (core.degree + 1);
+    if (state.size() * 32 < static_cast<std::size_t>(registers * width)) {
+        return fail("the rational core does not expose its registers (rational_state, " + std::to_string(state.size()) +
+                    " words)");
+    }
+    // 64 bits of the state from bit `at` on (zeros beyond its end).
+    const auto bits64 = [&state](std::size_t at) {
+        std::uint64_t value = 0;
+        for (std::size_t w = at / 32, shift = 0; w < state.size() && shift < 64 + at % 32; ++w, shift += 32) {
+            const std::uint64_t word = state[w];
+            const std::size_t place = shift;  // bit of `word` within the window starting at (at / 32) * 32
+            if (place >= at % 32) {
+                value |= word << (place - at % 32);
+            } else {
+                value |= word >> (at % 32 - place);
+            }
+        }
+        return value;
+    };
+    const int limbs = (width + 63) / 64;
+    const std::uint64_t top_mask = width % 64 == 0 ? ~std::uint64_t{0} : (std::uint64_t{1} << (width % 64)) - 1;
+    for (int k = 0; k < registers; ++k) {
+        const int t = k % (core.degree + 1);
+        const int axis = k / (core.degree + 1) - 1;  // -1: the shared V
+        const WideInt expected = axis < 0 ? cascade->rational_weight(t) : cascade->rational_remainder(axis, t);
+        bool equal = true;
+        std::vector<std::uint64_t> actual_limbs(WideInt::kLimbs, 0);
+        for (int i = 0; i < limbs; ++i) {
+            const std::uint64_t mask = i + 1 == limbs ? top_mask : ~std::uint64_t{0};
+            actual_limbs[static_cast<std::size_t>(i)] =
+                bits64(static_cast<std::size_t>(k) * static_cast<std::size_t>(width) + 64 * static_cast<std::size_t>(i)) & mask;
+            if (actual_limbs[static_cast<std::size_t>(i)] != (expected.limbs()[static_cast<std::size_t>(i)] & mask)) equal = false;
+        }
+        if (!equal) {
+            const WideInt actual = WideInt::from_words(actual_limbs.data(), WideInt::kLimbs).wrapped(width);
+            const std::string name = axis < 0 ? "V_" + std::to_string(t)
+                                              : "T_" + std::to_string(t) + " of axis " + std::to_string(axis);
+            return fail("register " + name + " (mod 2^" + std::to_string(width) + "): expected " +
+                        expected.wrapped(width).to_string() + ", actual " + actual.to_string() + " after " +
+                        describe_current() + ", model at local iteration " + std::to_string(cascade->iteration()));
+        }
+    }
+    ++stats_.register_checks;
     return true;
 }
 
@@ -339,6 +457,7 @@ bool Lockstep::run(const SegmentSource& source, std::uint64_t max_iterations) {
                 current->index = next_index_++;
                 current->tag = static_cast<std::uint32_t>(current->index & kTagMask);
                 current->image = make_load_image(current->spec.segment, current->spec.m, current->tag, config);
+                if (current->spec.edit_image) current->spec.edit_image(current->image);
                 current->rtl_header = current->image[0];
                 position = 0;
                 std::shared_ptr<Job> altered;
@@ -484,9 +603,10 @@ SegmentSpec random_segment(std::mt19937_64& rng, const CoreParams& core, const S
     const int max_axes = options.max_axes > 0 ? std::min(options.max_axes, core.axes) : core.axes;
     const int min_axes = std::clamp(options.min_axes, 1, max_axes);
     const int cap = std::clamp(options.m_cap, 1, core.m_max);
-    // Exact mode: points with the core's fraction bits (the velocity rule's legs are then up
-    // to 2^(m+F) / degree units of 2^-F BLU); paper mode works on whole BLU.
-    const int fraction_bits = core.mode == Mode::Exact ? core.frac_bits : 0;
+    // Exact and rational mode: points with the core's fraction bits (the velocity rule's legs
+    // are then up to 2^(m+F) / degree units of 2^-F BLU); paper mode works on whole BLU.
+    const int fraction_bits = core.mode == Mode::Paper ? 0 : core.frac_bits;
+    std::bernoulli_distribution weighted(core.mode == Mode::Rational ? options.rational_share : 0.0);
     for (int attempt = 0;; ++attempt) {
         const int degree = static_cast<int>(uniform(rng, 1, core.degree));
         const int axes = static_cast<int>(uniform(rng, min_axes, max_axes));
@@ -498,16 +618,36 @@ SegmentSpec random_segment(std::mt19937_64& rng, const CoreParams& core, const S
         default: m_target = static_cast<int>(uniform(rng, 1, cap)); break;
         }
         // Paper mode needs more m than the velocity rule; shrink the legs on later attempts.
-        const int shrink = core.mode == Mode::Paper && kind != SegmentKind::LongLegs ? std::min(attempt / 4, m_target) : 0;
+        int shrink = core.mode == Mode::Paper && kind != SegmentKind::LongLegs ? std::min(attempt / 4, m_target) : 0;
+        // Rational core: weights spread 1:2^spread within the segment (the end weights exactly
+        // at both ends of the spread), their scale anywhere up to 2^WEIGHT_BITS - 1; the legs
+        // shrink with the spread, which speeds the curve up (docs/algorithm.md 7.3).
+        const bool rational = kind != SegmentKind::LongLegs && weighted(rng);
+        const int spread = rational ? static_cast<int>(uniform(rng, 0, 6)) : 0;
+        if (rational) shrink = std::min(spread, m_target);
         const std::int64_t leg = (std::int64_t{1} << (m_target - shrink + fraction_bits)) / degree;
         Segment seg = make_points(rng, degree, axes, leg, kind, fraction_bits);
+        if (rational) {
+            const std::int64_t w_limit = (std::int64_t{1} << core.weight_bits) - 1;
+            const int top = static_cast<int>(uniform(rng, spread, core.weight_bits));
+            const std::int64_t hi = std::min(w_limit, std::int64_t{1} << top);
+            const std::int64_t lo = std::max<std::int64_t>(1, hi >> spread);
+            for (int k = 0; k <= degree; ++k) seg.weights.push_back(uniform(rng, lo, hi));
+            const int k_lo = static_cast<int>(uniform(rng, 0, degree));
+            const int k_hi = (k_lo + 1 + static_cast<int>(uniform(rng, 0, degree - 1))) % (degree + 1);
+            seg.weights[static_cast<std::size_t>(k_lo)] = lo;
+            seg.weights[static_cast<std::size_t>(k_hi)] = hi;
+        }
         const int m_min = minimum_m(seg, core.mode, core.m_max);
         if (m_min < 0 || m_min > core.m_max) continue;
+        if (rational && m_min > cap + 2) continue;  // keep the runs short
         int m = m_min;
         if (kind != SegmentKind::LongLegs) {
             const int upper = std::max(m_min, kind == SegmentKind::Degenerate ? std::min(cap, 4) : cap);
             if (rng() % 2 == 0) m = static_cast<int>(uniform(rng, m_min, upper));
             if (core.mode == Mode::Paper && m != m_min && !m_is_valid(seg, Mode::Paper, m)) m = m_min;
+            // the dry run's smallest m runs clean; a larger one is checked (7.3)
+            if (rational && m != m_min && !m_is_valid(seg, Mode::Rational, m)) m = m_min;
         } else if (kind == SegmentKind::LongLegs && core.mode == Mode::Exact && m != core.m_max) {
             continue;  // exact long legs run at exactly M_MAX
         }

@@ -8,7 +8,8 @@
 // (i_ce gaps, i_ld_valid gaps, resets) and compares every output at every edge: o_tick, the
 // signed step of every axis (o_step/o_dir -> -1/0/+1; axes beyond the segment's must not
 // step), o_tag (held between ticks), o_seg_last, o_fault, o_fault_code, and before every edge o_ld_ready, o_busy
-// and o_pending.
+// and o_pending. On a rational core (docs/algorithm.md 7) also every register after every edge:
+// V_0 .. V_N and T_0 .. T_N of every axis, modulo 2^WR, against the model cascade's.
 #pragma once
 
 #include <cstdint>
@@ -34,6 +35,9 @@ using namespace decas::sim;  // NOLINT(google-build-using-namespace): test code 
 struct SegmentSpec {
     Segment segment;
     int m = 1;
+    // Rational core only: alters the segment's image for the RTL and the model alike (the
+    // model cascade then starts from the altered registers: a corrupt image, docs/algorithm.md 7.4).
+    std::function<void(std::vector<std::uint32_t>&)> edit_image = {};
 };
 
 // A segment as the testbench loads it: the image words and, once loaded, the model cascade.
@@ -120,6 +124,7 @@ private:
     };
     std::unique_ptr<Active> make_active(std::shared_ptr<const Job> job) const;
     bool velocity_rule_broken() const;  // exact mode: an axis's D_1 outside [-2^s, 2^s]
+    bool rational_test_fails() const;   // rational mode: the fault test of docs/algorithm.md 7.4
     void accept_word(bool last_mark);
 
     CoreParams params_;
@@ -171,6 +176,7 @@ struct LockstepStats {
     std::uint64_t segments = 0;    // segments whose last iteration matched
     std::uint64_t cycles = 0;
     std::uint64_t resets = 0;
+    std::uint64_t register_checks = 0;  // rational core: clocks whose registers were compared
     std::uint64_t faults = 0;      // expected (and matched) paper-mode overflows
     int fault_code = 0;            // o_fault_code of the last fault (matched), 0 if none
     std::uint64_t clocks_after_fault = 0;  // compared clocks with o_fault high and no o_tick
@@ -202,6 +208,7 @@ private:
     bool fail(const std::string& what);
     bool compare_before_edge(const DutInputs& in);
     bool compare_after_edge(const Expected& exp);
+    bool compare_rational_registers();
     std::string describe_current() const;
 
     Dut& dut_;
@@ -227,14 +234,18 @@ enum class SegmentKind {
 
 struct SegmentOptions {
     SegmentKind kind = SegmentKind::Random;
+    // Rational core: the share of segments given weights (the others run with equal weights).
+    double rational_share = 0.75;
     int m_cap = 10;           // largest m drawn for Random/NearLimits/Degenerate (<= M_MAX)
     int min_axes = 1;         // axes of a segment: min_axes .. max_axes (0: the core's AXES)
     int max_axes = 0;
 };
 
 // A random segment that runs on the core: degree <= DEGREE, axes <= AXES, m <= M_MAX, and in
-// paper mode free of integrand overflow at its m. In exact mode its points have the core's
-// FRAC_BITS fraction bits (random fractional control points, docs/algorithm.md 4.7).
+// paper mode free of integrand overflow at its m. In exact and rational mode its points have the
+// core's FRAC_BITS fraction bits (random fractional control points, docs/algorithm.md 4.7). On a
+// rational core a share of the segments (not LongLegs) get weights below 2^WEIGHT_BITS, spread
+// up to 1:64 within a segment and over the whole range between segments, m from the dry run.
 SegmentSpec random_segment(std::mt19937_64& rng, const CoreParams& core, const SegmentOptions& options);
 
 // A paper-mode segment whose integrands overflow at its m (velocity-rule m): the core must

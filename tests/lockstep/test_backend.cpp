@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "decas/formats/steps.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/plan.hpp"
 #include "decas/kernel/run.hpp"
@@ -117,6 +118,68 @@ TEST(VerilatorBackend, FractionalRandomPathsEqualTheModel) {
     std::printf("backend: %d paths with 8 fraction bits, %llu iterations equal to the model\n", paths,
                 static_cast<unsigned long long>(iterations));
     EXPECT_GT(iterations, 0U);
+}
+
+// A random path of `segments` segments (degrees 1 .. max_degree, F = 8) of which about 3 in 4
+// get weights (spread up to 1:64, scaled up to 2^30) whose m plan fits M_MAX 20 in exact mode.
+Path random_rational_path(std::mt19937_64& rng, int max_degree, int axes, int segments) {
+    for (;;) {
+        Path path = test::random_path(rng, max_degree, axes, segments, Mode::Exact, 6, 20, 0, 8);
+        for (Segment& segment : path.segments) {
+            if (rng() % 4 == 0) continue;
+            const int spread = static_cast<int>(rng() % 7);
+            const std::int64_t hi = std::int64_t{1} << (spread + static_cast<int>(rng() % static_cast<unsigned>(31 - spread)));
+            const std::int64_t lo = std::max<std::int64_t>(1, hi >> spread);
+            for (std::size_t k = 0; k < segment.points.size(); ++k) segment.weights.push_back(uniform_int(rng, lo, hi));
+            segment.weights[rng() % segment.weights.size()] = lo;
+        }
+        try {
+            const std::vector<int> ms = plan_path(path, Mode::Exact, 0);
+            if (*std::max_element(ms.begin(), ms.end()) <= 20 && path.has_rational()) return path;
+        } catch (const InputError&) {
+        }
+    }
+}
+
+TEST(VerilatorBackend, RationalPathsEqualTheModelByteForByte) {
+    // docs/algorithm.md 7: a path with weights runs on the rational core (its polynomial
+    // segments too, with equal weights), in exact mode and with --mode rational; the step files
+    // (decas::format_step_file) are identical to the model backend's, byte for byte.
+    if (find_core("d3_a3_rational_f8") == nullptr) GTEST_SKIP() << "needs the core d3_a3_rational_f8";
+    std::mt19937_64 rng(20261216);
+    std::uint64_t iterations = 0;
+    std::size_t bytes = 0;
+    int rational_segments = 0;
+    for (const Mode mode : {Mode::Exact, Mode::Rational}) {
+        for (int degree = 1; degree <= 3; ++degree) {
+            const Path path = random_rational_path(rng, degree, 1 + degree % 3, 5);
+            for (const Segment& s : path.segments) rational_segments += s.rational() ? 1 : 0;
+            RunOptions options;
+            options.mode = mode;
+            const std::string what = std::string(mode_name(mode)) + " rational path, degrees <= " + std::to_string(degree);
+            ASSERT_EQ(verilator_backend::select_core(path, options), "d3_a3_rational_f8") << what;
+            expect_same(path, options, what);
+            const RunResult model = decas::run_path(path, options);
+            const RunResult rtl = verilator_backend::run_path(path, options);
+            const std::string model_file = format_step_file(make_step_file(path, model));
+            EXPECT_EQ(format_step_file(make_step_file(path, rtl)), model_file) << what << ": step files differ";
+            iterations += model.total_iterations;
+            bytes += model_file.size();
+        }
+    }
+    // A polynomial path with --mode rational also goes to the rational core.
+    const Path polynomial = test::random_path(rng, 3, 3, 4, Mode::Exact, 7, 20, 0, 8);
+    RunOptions rational;
+    rational.mode = Mode::Rational;
+    EXPECT_EQ(verilator_backend::select_core(polynomial, rational), "d3_a3_rational_f8");
+    expect_same(polynomial, rational, "polynomial path, --mode rational");
+    std::printf("backend: %d rational segments, %llu iterations, %zu bytes of step files equal to the model\n",
+                rational_segments, static_cast<unsigned long long>(iterations), bytes);
+    EXPECT_GT(rational_segments, 10);
+    // Paper mode takes no weights: a clear refusal, not a wrong run.
+    RunOptions paper;
+    paper.mode = Mode::Paper;
+    EXPECT_THROW(verilator_backend::select_core(random_rational_path(rng, 2, 2, 2), paper), InputError);
 }
 
 TEST(VerilatorBackend, ACoreWithEnoughFractionBitsIsChosen) {

@@ -166,6 +166,27 @@ TEST(CliBackend, RandomPathsDegrees1To7) {
     }
 }
 
+TEST(CliBackend, ModeRationalRunsOnTheRationalCore) {
+    // `--mode rational` (docs/algorithm.md 7): every segment through the rational cascade, on
+    // the verilated rational core (3,3,20, F = 8): the same step files as the model backend.
+    // (Paths with weights are compared in process, lockstep.VerilatorBackend.RationalPaths*,
+    // until decas-path/1 files carry weights.)
+    constexpr bool must_fit = DECAS_VCORE_SETS_ARE_DEFAULT != 0;
+    std::mt19937_64 rng(777);
+    int compared = 0;
+    for (int degree = 1; degree <= 3; ++degree) {
+        const decas::Path path = decas::tb::test::random_path(rng, degree, 3, 4, decas::Mode::Exact, 8, 20, 0, 8);
+        const std::string tag = "rational_mode_d" + std::to_string(degree);
+        const fs::path file = g_workdir / (tag + ".json");
+        std::ofstream(file) << decas::path_to_json(path);
+        compared += compare_backends(file, "rational", tag, must_fit) ? 1 : 0;
+    }
+    std::printf("--mode rational: %d paths compared byte for byte\n", compared);
+    if (must_fit) {
+        EXPECT_EQ(compared, 3);
+    }
+}
+
 TEST(CliBackend, SegmentsBeyondEveryMMaxAreCutAsMMaxCutsThem) {
     // docs/algorithm.md 4.8: 4 axes, degree 5, 8 fraction bits, m up to 12: only the (9, 4) core
     // with M_MAX 8 holds it, so the verilator backend cuts it for M_MAX 8, which is what the

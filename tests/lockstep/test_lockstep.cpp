@@ -3,9 +3,11 @@
 // Each test prints "matched N iterations, M steps" and fails on a mismatch or when nothing
 // was compared. DECAS_SEED=<n> in the environment changes the seed of every case;
 // DECAS_TRACE=<file> (with "{name}" for the test's name) writes a waveform.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -14,6 +16,7 @@
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/path.hpp"
 #include "decas/kernel/run.hpp"
+#include "decas/kernel/setup.hpp"
 #include "decas/sim/cores.hpp"
 #include "lockstep.hpp"
 #include "test_util.hpp"
@@ -104,12 +107,16 @@ TEST_P(Lock, RegisterWidthsMatchModel) {
     EXPECT_EQ(dut_->rtl_x_width(), config.x_width());
     EXPECT_EQ(dut_->rtl_diff_width(), config.diff_width(1));
     EXPECT_EQ(config.binary_point_max(), core().degree * core().m_max + core().frac_bits);
+    // Rational mode's WR = S + WEIGHT_BITS + 3 (docs/algorithm.md 7.4), every mode's RTL has it.
+    if (dut_->rtl_rational_width() >= 0) {
+        EXPECT_EQ(dut_->rtl_rational_width(), config.rational_register_width());
+    }
 }
 
 TEST_P(Lock, RandomSegmentsCarryTheCoresFractionBits) {
     // Exact mode: the random segments are in units of 2^-FRAC_BITS BLU and use those bits (so
     // that a core with FRAC_BITS > 0 is run with fractional control points, not whole BLU).
-    const int f = core().mode == Mode::Exact ? core().frac_bits : 0;
+    const int f = core().mode == Mode::Paper ? 0 : core().frac_bits;
     std::mt19937_64 rng(seed_for(name_) + 8);
     int fractional = 0;
     for (int i = 0; i < 50; ++i) {
@@ -384,6 +391,142 @@ TEST_P(Lock, VelocityRuleBrokenMidSegmentFaults) {
     EXPECT_GE(stats.clocks_after_fault, 2000U);
 }
 
+// ---------------------------------------------------------------- rational core (docs/algorithm.md 7)
+
+TEST_P(Lock, RationalSegmentsOfEveryDegreeRegistersEveryClock) {
+    // Random rational segments (degrees 1 .. DEGREE, weights spread up to 1:64, scales up to
+    // 2^WEIGHT_BITS - 1), then polynomial ones on the same core: steps, dir and every T_t and V_t
+    // (mod 2^WR) compared at every clock.
+    if (core().mode != Mode::Rational) GTEST_SKIP() << "a rational core's test";
+    std::mt19937_64 rng(seed_for(name_) + 11);
+    for (const double share : {1.0, 0.0}) {
+        SegmentOptions seg;
+        seg.kind = SegmentKind::Mixed;
+        seg.rational_share = share;
+        seg.m_cap = 9;
+        std::vector<SegmentSpec> specs;
+        std::vector<int> degrees(static_cast<std::size_t>(core().degree) + 1, 0);
+        double widest_spread = 1.0;
+        std::int64_t largest_weight = 0;
+        for (int i = 0; i < 60; ++i) {
+            specs.push_back(random_segment(rng, core(), seg));
+            const Segment& s = specs.back().segment;
+            ++degrees[static_cast<std::size_t>(s.degree())];
+            ASSERT_EQ(s.rational(), share == 1.0);
+            if (s.rational()) {
+                const auto [lo, hi] = std::minmax_element(s.weights.begin(), s.weights.end());
+                widest_spread = std::max(widest_spread, static_cast<double>(*hi) / static_cast<double>(*lo));
+                largest_weight = std::max(largest_weight, *hi);
+            }
+        }
+        for (int d = 1; d <= core().degree; ++d) EXPECT_GT(degrees[static_cast<std::size_t>(d)], 0) << "degree " << d;
+        if (share == 1.0) {
+            EXPECT_GE(widest_spread, 16.0) << "weights spread less than 1:16";
+            EXPECT_GE(largest_weight, std::int64_t{1} << (core().weight_bits - 4)) << "no large weights";
+        }
+        StimulusOptions stim;
+        stim.ce_probability = 0.8;
+        stim.valid_probability = 0.8;
+        const LockstepStats stats = run(list_source(std::move(specs)), stim);
+        std::printf("[%s] %s segments: matched %llu clocks, %llu steps (registers compared at %llu clocks; "
+                    "widest weight spread 1:%.0f, largest weight %lld)\n",
+                    info_->name.c_str(), share == 1.0 ? "rational" : "polynomial",
+                    static_cast<unsigned long long>(stats.cycles), static_cast<unsigned long long>(stats.steps),
+                    static_cast<unsigned long long>(stats.register_checks), widest_spread,
+                    static_cast<long long>(largest_weight));
+        EXPECT_GT(stats.steps, 0U);
+        EXPECT_GT(stats.register_checks, stats.iterations) << "registers not compared at every clock";
+        EXPECT_EQ(stats.segments, 60U);
+    }
+}
+
+// The model's own verdict on a segment at m: the iteration at which its rational cascade needs
+// two steps (CascadeOverflowAt::rational), or nullopt.
+std::optional<std::uint64_t> model_rational_fault(const Segment& segment, int m, const CoreParams& core) {
+    auto cascade = make_cascade(with_fraction_bits(segment, core.frac_bits), Mode::Rational, m, core.degree);
+    while (!cascade->done() && !cascade->overflowed()) cascade->step();
+    if (!cascade->overflowed() || !cascade->overflow()->rational) return std::nullopt;
+    return cascade->overflow()->iteration;
+}
+
+TEST_P(Lock, RationalTwoStepsByALineFaults) {
+    // A line 0 -> 10 at m = 2 moves 2.5 BLU per iteration: the first iteration needs two steps.
+    if (core().mode != Mode::Rational) GTEST_SKIP() << "a rational core's test";
+    if (core().m_max < 2) GTEST_SKIP() << "needs M_MAX >= 2";
+    Segment line = axis0_segment({0, 10});
+    line.weights = {1, 3};  // faster still at the start: B(h) = 5
+    ASSERT_FALSE(m_is_valid(line, Mode::Rational, 2));
+    ASSERT_EQ(model_rational_fault(line, 2, core()), std::optional<std::uint64_t>(0));
+    StimulusOptions stim;
+    stim.clocks_after_fault = 2000;
+    const LockstepStats stats = run(list_source({SegmentSpec{line, 2}}), stim, /*expect_iterations=*/false);
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_RATIONAL);
+    EXPECT_EQ(stats.iterations, 0U);
+    EXPECT_EQ(stats.steps, 0U);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
+}
+
+TEST_P(Lock, RationalTwoStepsMidSegmentFaults) {
+    // B(u) = L u^2 (weights 1, 1, 1) with L = 2^(m+1): the speed passes two steps per iteration
+    // late in the segment. The core runs up to that iteration (compared step by step) and
+    // faults at the iteration where the model's cascade needs two steps.
+    if (core().mode != Mode::Rational) GTEST_SKIP() << "a rational core's test";
+    if (core().degree < 2 || core().m_max < 3) GTEST_SKIP() << "needs DEGREE >= 2 and M_MAX >= 3";
+    const int m = std::min(core().m_max, 8);
+    Segment curve = axis0_segment({0, 0, std::int64_t{1} << (m + 1)});
+    curve.weights = {1, 2, 1};
+    const std::optional<std::uint64_t> at = model_rational_fault(curve, m, core());
+    ASSERT_TRUE(at.has_value()) << "the model must fault on this segment";
+    ASSERT_GT(*at, 0U);
+    StimulusOptions stim;
+    stim.ce_probability = 0.7;
+    stim.clocks_after_fault = 2000;
+    const LockstepStats stats = run(list_source({SegmentSpec{curve, m}}), stim);
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_RATIONAL);
+    EXPECT_EQ(stats.iterations, *at) << "iterations before the one that needs two steps";
+    EXPECT_GT(stats.steps, 0U);
+    EXPECT_GE(stats.clocks_after_fault, 2000U);
+}
+
+TEST_P(Lock, RationalCorruptImageFaults) {
+    // A good segment, then one whose image has T_0 of axis 0 = 3 V_0 (beyond 2 V, 7.4), then a
+    // good one: the core runs the first, takes the corrupt image and faults before its first
+    // iteration, no step, as the model started from the same registers.
+    if (core().mode != Mode::Rational) GTEST_SKIP() << "a rational core's test";
+    std::mt19937_64 rng(seed_for(name_) + 12);
+    SegmentOptions seg;
+    seg.m_cap = 6;
+    seg.rational_share = 1.0;
+    SegmentSpec first = random_segment(rng, core(), seg);
+    SegmentSpec corrupt = random_segment(rng, core(), seg);
+    const SegmentSpec last = random_segment(rng, core(), seg);
+    const CoreConfig config = to_config(core());
+    const int words = CoreConfig::words_for(config.rational_register_width());
+    corrupt.edit_image = [words, &config](std::vector<std::uint32_t>& image) {
+        // T_0 of axis 0 (register N+1) := 3 V_0 (register 0), word by word with carries
+        std::uint64_t carry = 0;
+        for (int w = 0; w < words; ++w) {
+            const std::uint64_t sum = 3 * static_cast<std::uint64_t>(image[static_cast<std::size_t>(1 + w)]) + carry;
+            image[static_cast<std::size_t>(1 + (config.degree + 1) * words + w)] = static_cast<std::uint32_t>(sum);
+            carry = sum >> 32;
+        }
+    };
+    // The model's verdict from its own set-up with the same corruption: a rational fault at 0.
+    RationalSetup setup = make_rational_setup(with_fraction_bits(corrupt.segment, core().frac_bits), corrupt.m, core().degree);
+    setup.weight_bits = core().weight_bits;
+    setup.remainder[0][0] = setup.v[0] * 3;
+    auto model = make_rational_cascade(setup);
+    model->step();
+    ASSERT_TRUE(model->overflowed() && model->overflow()->rational && model->overflow()->iteration == 0U);
+    StimulusOptions stim;
+    stim.clocks_after_fault = 500;
+    const LockstepStats stats = run(list_source({first, corrupt, last}), stim);
+    EXPECT_EQ(stats.fault_code, DECAS_FAULT_RATIONAL);
+    EXPECT_EQ(stats.iterations, std::uint64_t{1} << first.m) << "only the first segment's iterations";
+    EXPECT_EQ(stats.segments, 1U);
+    EXPECT_GE(stats.clocks_after_fault, 500U);
+}
+
 LockstepStats Lock::run_misframed(const std::function<void(Job&)>& misframe) {
     std::mt19937_64 rng(seed_for(name_) + 7);
     SegmentOptions seg;
@@ -441,6 +584,10 @@ TEST_P(Lock, CheckerCatchesACorruptedImage) {
             const int words = config.words_of_register(0);  // X comes first
             const int bit = core().degree * m + core().frac_bits - 1;  // D_1 of axis 0, bit s-1
             image[static_cast<std::size_t>(1 + words + bit / 32)] ^= std::uint32_t{1} << (bit % 32);
+        } else if (core().mode == Mode::Rational) {
+            // T_1 of axis 0 (register N+2), bit 2 of its first word: the registers differ
+            const int words = CoreConfig::words_for(config.rational_register_width());
+            image[static_cast<std::size_t>(1 + (core().degree + 2) * words)] ^= 4U;
         } else {
             image[1] ^= 16U;  // Y_0^1 of axis 0: 100 -> 116
         }
@@ -448,7 +595,9 @@ TEST_P(Lock, CheckerCatchesACorruptedImage) {
     Lockstep lock(*dut_, stim, 1);
     EXPECT_FALSE(lock.run(list_source({SegmentSpec{line, m}})));
     std::printf("expected failure: %s\n", lock.failure().c_str());
-    EXPECT_NE(lock.failure().find("axis 0: expected step"), std::string::npos) << lock.failure();
+    // A rational core's registers are compared every clock: the image differs at activation.
+    const char* expected = core().mode == Mode::Rational ? "register T_1 of axis 0" : "axis 0: expected step";
+    EXPECT_NE(lock.failure().find(expected), std::string::npos) << lock.failure();
 }
 
 TEST_P(Lock, BundledExamples) {

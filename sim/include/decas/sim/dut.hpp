@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "decas/kernel/core_config.hpp"
 #include "decas/kernel/defs.hpp"
@@ -19,7 +20,8 @@ struct CoreParams {
     int axes = 3;
     int m_max = 20;
     Mode mode = Mode::Exact;
-    int frac_bits = 0;  // FRAC_BITS: fraction bits of the control points (exact mode only)
+    int frac_bits = 0;  // FRAC_BITS: fraction bits of the control points (exact and rational mode)
+    int weight_bits = kDefaultWeightBits;  // WEIGHT_BITS (rational mode; the RTL's default)
 };
 
 // The model's view of the same core (widths, words per segment, load image).
@@ -30,6 +32,7 @@ inline CoreConfig to_config(const CoreParams& params) {
     c.m_max = params.m_max;
     c.mode = params.mode;
     c.frac_bits = params.frac_bits;
+    c.weight_bits = params.weight_bits;
     return c;
 }
 
@@ -70,6 +73,13 @@ public:
     // DIFF_WIDTH = S+2, S = DEGREE*M_MAX + FRAC_BITS), or -1 when the RTL does not expose them.
     virtual int rtl_x_width() const = 0;
     virtual int rtl_diff_width() const = 0;
+    // Rational mode (docs/algorithm.md 7.4): the register width WR as the RTL has it (public
+    // localparam RATIONAL_WIDTH = S + WEIGHT_BITS + 3), or -1 when not exposed.
+    virtual int rtl_rational_width() const = 0;
+    // Rational mode: the registers as held, V_0 .. V_N then T_0 .. T_N of every axis, WR bits
+    // each, packed (register k at bits [k*WR, (k+1)*WR)), in 32-bit words, least significant
+    // first (decas_core's rational_state, /*verilator public_flat_rd*/). Empty when not exposed.
+    virtual std::vector<std::uint32_t> rational_state() const = 0;
 
     virtual void set_inputs(const DutInputs& inputs) = 0;
     virtual void eval() = 0;               // settle combinational outputs (clock low)

@@ -6,20 +6,41 @@
 #pragma once
 
 #include <string>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "decas/sim/dut.hpp"
 #include "decas/sim/verilated_top.hpp"
 
 namespace decas::sim {
 
+// decas_core's rational_state as 32-bit words (empty when the Verilated class does not expose
+// it: the per-core header V_decas_core.h is then not included).
+template <class V>
+std::vector<std::uint32_t> rational_state_words(const V& top) {
+    std::vector<std::uint32_t> words;
+    if constexpr (requires { top.decas_core->rational_state; }) {
+        const auto& state = top.decas_core->rational_state;
+        using State = std::decay_t<decltype(state)>;
+        if constexpr (std::is_integral_v<State>) {
+            const auto value = static_cast<std::uint64_t>(state);
+            words.push_back(static_cast<std::uint32_t>(value));
+            if constexpr (sizeof(State) > 4) words.push_back(static_cast<std::uint32_t>(value >> 32));
+        } else {
+            for (std::size_t i = 0; i < sizeof(State) / sizeof(std::uint32_t); ++i) words.push_back(state[i]);
+        }
+    }
+    return words;
+}
+
 template <class V>
 class Harness final : public Dut {
 public:
     Harness(CoreParams params, std::string name, int rtl_words_per_segment, int rtl_x_width = -1,
-            int rtl_diff_width = -1)
+            int rtl_diff_width = -1, int rtl_rational_width = -1)
         : params_(params), name_(std::move(name)), rtl_words_(rtl_words_per_segment), rtl_x_width_(rtl_x_width),
-          rtl_diff_width_(rtl_diff_width), v_("decas_core") {
+          rtl_diff_width_(rtl_diff_width), rtl_rational_width_(rtl_rational_width), v_("decas_core") {
         set_inputs(DutInputs{});
         v_.top().i_reset = 1;
         v_.eval();
@@ -30,6 +51,8 @@ public:
     int rtl_words_per_segment() const override { return rtl_words_; }
     int rtl_x_width() const override { return rtl_x_width_; }
     int rtl_diff_width() const override { return rtl_diff_width_; }
+    int rtl_rational_width() const override { return rtl_rational_width_; }
+    std::vector<std::uint32_t> rational_state() const override { return rational_state_words(v_.top()); }
 
     void set_inputs(const DutInputs& in) override {
         V& t = v_.top();
@@ -80,6 +103,7 @@ private:
     int rtl_words_;
     int rtl_x_width_;
     int rtl_diff_width_;
+    int rtl_rational_width_;
     VerilatedTop<V> v_;
 };
 

@@ -14,7 +14,11 @@ namespace decas::verilator_backend {
 // Runs `path` on the smallest verilated parameter set (by DEGREE, then AXES, then FRAC_BITS) of
 // the mode that holds the path's degree and axes with M_MAX >= every segment's m (the m plan is
 // decas::plan_path's) and, in exact mode, FRAC_BITS >= the path's fraction bits F (the points
-// are shifted up to the core's F, exactly; paper mode runs the rounded points on any core). i_ce is high every clock and the images are loaded back to back.
+// are shifted up to the core's F, exactly; paper mode runs the rounded points on any core). A
+// path with weighted segments (Path::has_rational()) or options.mode == Mode::Rational runs on a
+// rational core (MODE = DECAS_MODE_RATIONAL) that takes its weights (CoreConfig::takes_weights),
+// every segment through the rational cascade (polynomial ones with equal weights: exact mode's
+// steps, docs/algorithm.md 7.2). i_ce is high every clock and the images are loaded back to back.
 // The result (segments, steps, ticks = iterations = o_tick pulses) equals decas::run_path's
 // for the same options. Throws InputError when no verilated core fits (the message lists the
 // available ones; a path whose F exceeds the FRAC_BITS of every core that holds it otherwise
