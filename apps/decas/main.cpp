@@ -547,7 +547,7 @@ int main(int argc, char** argv) {
     RunArgs run_args;
     CLI::App* run = app.add_subcommand("run", "run a toolpath through the cascade and write steps, report and plot");
     run->add_option("path", run_args.input, "toolpath: decas-path/1 JSON, G-code, SVG")->required();
-    run->add_option("--mode", run_args.mode, "exact (default) or paper")->check(CLI::IsMember({"exact", "paper"}));
+    run->add_option("--mode", run_args.mode, "exact (default), paper or rational")->check(CLI::IsMember({"exact", "paper", "rational"}));
     run->add_option("--m", run_args.m, "iterations per segment = 2^M (default: smallest valid per segment)")
         ->check(CLI::Range(1, 64));
     run->add_option("--backend", run_args.backend, "model (default) or verilator");
