@@ -135,13 +135,15 @@ int m_max_to_fit(const Path& path, const RunOptions& options) {
         choose(path, options.mode, ms);
         return 0;
     } catch (const InputError&) {
-        // A forced m is not cut, and neither is a rational path (fit_to_m_max splits polynomials).
-        if (options.mode != Mode::Exact || options.m > 0 || path.has_rational()) throw;
+        // A forced m is not cut, nor a paper-mode path; a rational one is (fit_to_m_max cuts it
+        // in homogeneous coordinates, docs/algorithm.md 7.6).
+        if (options.mode == Mode::Paper || options.m > 0) throw;
+        const Mode mode = core_mode(path, options.mode);
         int largest = 0;  // M_MAX of the cores that hold the path but for its m
         for (const sim::CoreInfo& core : sim::verilated_cores()) {
             const sim::CoreParams& p = core.params;
-            if (p.mode == Mode::Exact && p.degree >= path.max_degree() && p.axes >= path.axis_count() &&
-                takes_fraction_bits(p, Mode::Exact, path.fraction_bits()) && p.m_max < m) {
+            if (p.mode == mode && p.degree >= path.max_degree() && p.axes >= path.axis_count() &&
+                takes_fraction_bits(p, mode, path.fraction_bits()) && p.m_max < m) {
                 largest = std::max(largest, p.m_max);
             }
         }

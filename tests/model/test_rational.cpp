@@ -235,6 +235,12 @@ TEST(Rational, ACorruptRemainderFaultsWithoutAStep) {
     EXPECT_EQ(cascade->overflow()->axis, 1);
     EXPECT_EQ(step[0], 0);
     EXPECT_EQ(step[1], 0);
+    // The iteration was not performed: every register as loaded (the RTL keeps them too).
+    EXPECT_EQ(cascade->iteration(), 0U);
+    for (int t = 0; t <= 2; ++t) {
+        EXPECT_EQ(cascade->rational_weight(t), setup.v[t]) << "V_" << t;
+        for (int a = 0; a < 2; ++a) EXPECT_EQ(cascade->rational_remainder(a, t), setup.remainder[a][t]) << "T_" << t;
+    }
 }
 
 TEST(Rational, ValidatePathChecksTheWeights) {

@@ -1,5 +1,5 @@
 // test_examples.cpp -- the planner on every bundled example (imported as the command imports
-// them): finite plans, feeds within their caps, continuity, and the kinks at joins, printed.
+// them for a feed run, arcs as cubics): finite plans, feeds within their caps, continuity, and the kinks at joins, printed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,7 +19,11 @@ class PlanExample : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PlanExample, PlansFinitelyWithinCaps) {
     const std::string file = std::string(DECAS_EXAMPLES_DIR) + "/" + GetParam();
-    const decas::Path path = decas::import::import_file(file, decas::import::ImportOptions{}).path;
+    // Arcs as cubics, as the command imports them for a feed run (the planner takes no weights).
+    decas::import::ImportOptions import;
+    import.gcode.arcs = decas::import::ArcForm::Cubic;
+    import.svg.arcs = decas::import::ArcForm::Cubic;
+    const decas::Path path = decas::import::import_file(file, import).path;
     PlanOptions options;
     options.feed = 5000;    // 50 mm/s at 100 BLU/mm
     options.accel = 50000;  // 500 mm/s^2

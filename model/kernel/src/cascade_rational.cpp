@@ -77,21 +77,26 @@ public:
 
     StepVector step() override {
         StepVector out{};
-        // 1. advance at fixed p (parallel update from old values: increasing t reads t+1 first)
-        for (int t = 0; t < degree_; ++t) v_[t] = v_[t] + v_[t + 1];
-        const Word<L>& v0 = v_[0];
+        // The fault test of 7.4 first, on T'_0 = T_0 + T_1 and V'_0 = V_0 + V_1: a faulting
+        // iteration is not performed, every register keeps its value (as in the RTL).
+        const Word<L> v0 = degree_ > 0 ? v_[0] + v_[1] : v_[0];
         const Word<L> twice_v0 = v0 + v0;
         const bool v_positive = !negative(v0) && !is_zero(v0);
         for (int a = 0; a < axes_; ++a) {
-            Word<L>* reg = t_[a];
-            for (int t = 0; t < degree_; ++t) reg[t] = reg[t] + reg[t + 1];
-            // 2. the step: +1 when T'_0 >= V'_0, -1 when T'_0 < 0; a second step is a fault (7.4)
-            const bool below = negative(reg[0]);
-            const bool above = !negative(reg[0] - v0);
-            if (!v_positive || negative(reg[0] + v0) || !negative(reg[0] - twice_v0)) {
+            const Word<L> t0 = degree_ > 0 ? t_[a][0] + t_[a][1] : t_[a][0];
+            if (!v_positive || negative(t0 + v0) || !negative(t0 - twice_v0)) {
                 overflow_ = CascadeOverflowAt{iteration_, a, 0, 0, true};
                 return StepVector{};
             }
+        }
+        // 1. advance at fixed p (parallel update from old values: increasing t reads t+1 first)
+        for (int t = 0; t < degree_; ++t) v_[t] = v_[t] + v_[t + 1];
+        for (int a = 0; a < axes_; ++a) {
+            Word<L>* reg = t_[a];
+            for (int t = 0; t < degree_; ++t) reg[t] = reg[t] + reg[t + 1];
+            // 2. the step: +1 when T'_0 >= V'_0, -1 when T'_0 < 0 (at most one: tested above)
+            const bool below = negative(reg[0]);
+            const bool above = !negative(reg[0] - v_[0]);
             // 3. move p by the step: every T_t minus e V'_t
             if (above) {
                 for (int t = 0; t <= degree_; ++t) reg[t] = reg[t] - v_[t];
