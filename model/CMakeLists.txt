@@ -6,6 +6,7 @@
 #   planner   the feed governor's path planner: arc length, junction speeds, trapezoid profiles
 #   governor  the feed governor clock by clock (bit-exact with the RTL), its registers, governed runs
 #   baseline  the chord baseline decas is measured against (chords + Bresenham lines)
+#   card      the motion card clock by clock (bit-exact with its RTL): the step/dir output stage
 function(decas_library name)
   cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(decas_${name} STATIC ${arg_SOURCES})
@@ -26,3 +27,4 @@ add_subdirectory(analysis)
 add_subdirectory(planner)
 add_subdirectory(governor)
 add_subdirectory(baseline)
+add_subdirectory(card)

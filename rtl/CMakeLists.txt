@@ -144,6 +144,23 @@ if(DECAS_WITH_VERILATOR)
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(rtl_reject_verilator_governed_${bad_name} PROPERTIES WILL_FAIL TRUE)
     endforeach()
+    # The card's step/dir output stage (docs/card.md): lint at its extremes, reject illegal values.
+    foreach(params "AXES=1,TIMING_BITS=2" "AXES=6,TIMING_BITS=16")
+      string(REPLACE "," ";-G" lint_args "-G${params}")
+      string(REGEX REPLACE "[=,]" "_" lint_name "${params}")
+      add_test(NAME rtl_lint_step_stage_${lint_name}
+        COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} ${lint_args}
+                --top-module decas_step_stage ${DECAS_RTL_DIR}/decas_step_stage.v
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endforeach()
+    foreach(bad AXES=0 AXES=7 TIMING_BITS=1 TIMING_BITS=17)
+      string(REPLACE "=" "_" bad_name "${bad}")
+      add_test(NAME rtl_reject_verilator_step_stage_${bad_name}
+        COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}
+                --top-module decas_step_stage ${DECAS_RTL_DIR}/decas_step_stage.v
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties(rtl_reject_verilator_step_stage_${bad_name} PROPERTIES WILL_FAIL TRUE)
+    endforeach()
   else()
     message(STATUS "rtl: verilator not found, RTL lint tests skipped")
   endif()

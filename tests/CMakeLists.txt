@@ -6,6 +6,7 @@
 #   import/    the importers, and the command on the import examples
 #   cli/       the decas command end to end, and the layering checks
 #   lockstep/  the Verilator and SystemC lockstep benches, the soak, the verilator backend
+#   card/      the motion card: the step/dir stage's timing checker, and its lockstep (Verilator)
 #   fuzz/      libFuzzer targets of the parsers and the kernel, CTest smoke runs (DECAS_FUZZ=ON)
 # RTL lint, formal and synthesis tests are declared in rtl/CMakeLists.txt beside the RTL.
 include(GoogleTest)
@@ -23,6 +24,7 @@ add_subdirectory(cli)
 if(TARGET decas_sim)
   add_subdirectory(lockstep)
 endif()
+add_subdirectory(card)
 if(DECAS_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,25 @@
+# The motion card (docs/card.md): model-only tests of decas_card, and, with Verilator, the
+# output stage rtl/decas_step_stage.v in lockstep with decas::card::StepStage every clock.
+add_executable(decas_card_tests test_pin_timing.cpp)
+target_link_libraries(decas_card_tests PRIVATE decas_card GTest::gtest_main)
+target_compile_options(decas_card_tests PRIVATE -Wall -Wextra -Wpedantic)
+gtest_discover_tests(decas_card_tests TEST_PREFIX "card." DISCOVERY_MODE PRE_TEST PROPERTIES LABELS card)
+
+if(TARGET decas_sim)
+  set(DECAS_STEP_STAGE_AXES 3)
+  set(DECAS_STEP_STAGE_TIMING_BITS 8)
+  add_executable(decas_step_stage_tests test_step_stage.cpp)
+  verilate(decas_step_stage_tests ${decas_trace_option} TRACE
+    PREFIX Vdecas_step_stage
+    SOURCES ${PROJECT_SOURCE_DIR}/rtl/decas_step_stage.v
+    VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${PROJECT_SOURCE_DIR}/rtl --top-module decas_step_stage
+                   -GAXES=${DECAS_STEP_STAGE_AXES} -GTIMING_BITS=${DECAS_STEP_STAGE_TIMING_BITS}
+    OPT_SLOW -O1)
+  target_link_libraries(decas_step_stage_tests PRIVATE decas_card GTest::gtest GTest::gtest_main)
+  target_compile_definitions(decas_step_stage_tests PRIVATE DECAS_STEP_STAGE_AXES=${DECAS_STEP_STAGE_AXES}
+                             DECAS_STEP_STAGE_TIMING_BITS=${DECAS_STEP_STAGE_TIMING_BITS})
+  # -Wall only: with -Wextra the Verilator runtime headers warn (unused parameters)
+  set_source_files_properties(test_step_stage.cpp PROPERTIES COMPILE_OPTIONS "-Wall")
+  gtest_discover_tests(decas_step_stage_tests TEST_PREFIX "card.lockstep." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300 LABELS "card;verilator")
+endif()
