@@ -383,7 +383,10 @@ module decas_core #(
             assign rat_axis_fault = {AXES{1'b0}};
             assign o_d1 = {(AXES*DIFF_WIDTH){1'b0}};  // no D_1 registers in paper mode
             assign rational_state = 1'b0;
-        end else if (MODE == `DECAS_MODE_RATIONAL) begin : g_rational
+        end
+        // Separate ifs, not an else-if chain: Yosys names a block of an else-if chain one level
+        // deeper, and the formal properties below name g_exact.* by its path.
+        if (MODE == `DECAS_MODE_RATIONAL) begin : g_rational
             // docs/algorithm.md 7: the shared V cascade and one remainder cascade per axis.
             // Register k of the image (k = 0 .. N: V_k; then T_t of axis a at k = (a+1)(N+1) + t)
             // starts at word 1 + k*RATIONAL_REG_WORDS; the core keeps its low RATIONAL_WIDTH bits.
@@ -431,7 +434,8 @@ module decas_core #(
             /* verilator lint_off UNUSEDSIGNAL */ // the decodes of the other modes
             wire unused_other = &{1'b0, r_mask, new_half, r_deg_onehot, r_deg_therm};
             /* verilator lint_on UNUSEDSIGNAL */
-        end else begin : g_exact
+        end
+        if (MODE == `DECAS_MODE_EXACT) begin : g_exact
             // Per-segment constants of the velocity check (s = DEGREE*m + FRAC_BITS), decoded
             // from the header like the one-hot m: bit i of the mask is set for i >= s, the unit
             // is 2^s.

@@ -622,7 +622,9 @@ SegmentSpec random_segment(std::mt19937_64& rng, const CoreParams& core, const S
         // Rational core: weights spread 1:2^spread within the segment (the end weights exactly
         // at both ends of the spread), their scale anywhere up to 2^WEIGHT_BITS - 1; the legs
         // shrink with the spread, which speeds the curve up (docs/algorithm.md 7.3).
-        const bool rational = kind != SegmentKind::LongLegs && weighted(rng);
+        // Drawn only for a rational core, so that the other cores see the random sequence they
+        // always saw (a draw with probability 0 still consumes the generator).
+        const bool rational = core.mode == Mode::Rational && kind != SegmentKind::LongLegs && weighted(rng);
         const int spread = rational ? static_cast<int>(uniform(rng, 0, 6)) : 0;
         if (rational) shrink = std::min(spread, m_target);
         const std::int64_t leg = (std::int64_t{1} << (m_target - shrink + fraction_bits)) / degree;

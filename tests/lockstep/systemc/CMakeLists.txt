@@ -1,4 +1,5 @@
-# SystemC lockstep bench: decas_core (3, 3) verilated with --sc, once per mode, in one sc_main
+# SystemC lockstep bench: decas_core (3, 3) verilated with --sc, once per mode (exact, paper,
+# rational with its default WEIGHT_BITS), in one sc_main
 # beside the model wrapped as sc_modules (loader, i_ce driver, model core, checker).
 # SYSTEMC_INCLUDE and SYSTEMC_LIBDIR are set by the top-level CMakeLists.txt when unset.
 find_path(DECAS_SYSTEMC_H systemc.h HINTS $ENV{SYSTEMC_INCLUDE})
@@ -11,7 +12,7 @@ endif()
 set(DECAS_SYSTEMC_CPLUSPLUS 201703L CACHE STRING "C++ standard libsystemc was built with (its sc_api_version symbol)")
 
 add_executable(decas_sc_lockstep sc_lockstep.cpp)
-foreach(mode_name IN ITEMS exact paper)
+foreach(mode_name IN ITEMS exact paper rational)
   set(mode_value ${DECAS_MODE_VALUE_${mode_name}})
   verilate(decas_sc_lockstep SYSTEMC
     PREFIX Vsc_decas_core_d3_a3_${mode_name}

@@ -1,5 +1,6 @@
 // sc_lockstep.cpp -- SystemC lockstep bench: decas_core (DEGREE 3, AXES 3) verilated with --sc,
-// in exact and in paper mode, each beside the C++ model wrapped as SystemC modules:
+// in exact, paper and rational mode (the rational core gets rational segments with weights
+// spread up to 1:64, and polynomial ones), each beside the C++ model wrapped as SystemC modules:
 //   Loader     SC_CTHREAD: streams segment images with random i_ld_valid gaps, random resets
 //   CeDriver   SC_CTHREAD: i_ce with random gaps (runs of high and low clocks)
 //   ModelCore  SC_METHOD on the rising edge: decas::tb::InterfaceModel (decas::Cascade inside)
@@ -17,6 +18,7 @@
 
 #include "Vsc_decas_core_d3_a3_exact.h"
 #include "Vsc_decas_core_d3_a3_paper.h"
+#include "Vsc_decas_core_d3_a3_rational.h"
 #include "lockstep.hpp"
 #include "sc_core_outputs.hpp"
 
@@ -297,23 +299,29 @@ int sc_main(int argc, char* argv[]) {
     CoreParams paper{3, 3, DECAS_SC_M_MAX, decas::Mode::Paper};
     auto bench_exact = std::make_unique<Bench<Vsc_decas_core_d3_a3_exact>>("d3_a3_exact", clk, exact, seed, segments);
     auto bench_paper = std::make_unique<Bench<Vsc_decas_core_d3_a3_paper>>("d3_a3_paper", clk, paper, seed + 100, segments);
+    CoreParams rational{3, 3, DECAS_SC_M_MAX, decas::Mode::Rational};
+    auto bench_rational =
+        std::make_unique<Bench<Vsc_decas_core_d3_a3_rational>>("d3_a3_rational", clk, rational, seed + 200, segments);
     sc_start();
 
     std::uint64_t iterations = 0, steps = 0;
-    for (const Checker* checker : {&bench_exact->checker, &bench_paper->checker}) {
+    for (const Checker* checker : {&bench_exact->checker, &bench_paper->checker, &bench_rational->checker}) {
         std::printf("[%s] matched %llu iterations, %llu steps%s\n", checker->name_.c_str(),
                     static_cast<unsigned long long>(checker->iterations), static_cast<unsigned long long>(checker->steps),
                     checker->finished ? "" : " (not finished)");
         iterations += checker->iterations;
         steps += checker->steps;
     }
-    std::printf("SystemC lockstep seed %llu, %llu segments per bench, %llu + %llu resets: matched %llu iterations, %llu steps\n",
+    std::printf("SystemC lockstep seed %llu, %llu segments per bench, %llu + %llu + %llu resets: matched %llu iterations, %llu steps\n",
                 static_cast<unsigned long long>(seed), static_cast<unsigned long long>(segments),
                 static_cast<unsigned long long>(bench_exact->loader.resets),
                 static_cast<unsigned long long>(bench_paper->loader.resets),
+                static_cast<unsigned long long>(bench_rational->loader.resets),
                 static_cast<unsigned long long>(iterations), static_cast<unsigned long long>(steps));
-    const bool ok = !g_failed && iterations > 0 && bench_exact->checker.finished && bench_paper->checker.finished;
+    const bool ok = !g_failed && iterations > 0 && bench_exact->checker.finished && bench_paper->checker.finished &&
+                    bench_rational->checker.finished && bench_rational->checker.iterations > 0;
     bench_exact->dut.final();
     bench_paper->dut.final();
+    bench_rational->dut.final();
     return ok ? 0 : 1;
 }
