@@ -61,8 +61,10 @@ TEST_F(CliFraction, RationalArcsRunAndCheckLandingExactly) {
     EXPECT_NE(slurp(rational).find("\"weights\":[1073741824,"), std::string::npos);
     EXPECT_EQ(slurp(cubic).find("weights"), std::string::npos);
     ASSERT_EQ(run("run " + kDrawing + outputs("rational")).status, 0);
-    EXPECT_EQ(this->report("rational")["closure_error"], 0.0);
-    for (const auto& segment : this->report("rational")["per_segment"]) EXPECT_EQ(segment["closure"], 0.0);
+    // Bound to a name: a range-for over a member of the temporary report would read freed memory.
+    const nlohmann::json report = this->report("rational");
+    EXPECT_EQ(report["closure_error"], 0.0);
+    for (const auto& segment : report["per_segment"]) EXPECT_EQ(segment["closure"], 0.0);
     const auto check = run("check " + rational.string() + " " + (dir_ / "rational.steps").string());
     EXPECT_EQ(check.status, 0) << check.output;
 }
