@@ -124,12 +124,37 @@ module decas_core #(
                         exact_diff_width = exact_bound_log2(k) + FRAC_BITS + 2;
         end
     endfunction
+    // W_t at [16*(t-1) +: 16], t = 1 .. n (n = DEGREE), for decas_exact_axis
+    function [16*DEGREE-1:0] exact_diff_widths;
+        input integer n;
+        integer k;
+        /* verilator lint_off UNUSEDSIGNAL */ // a width is at most S+2 <= 468: 16 bits suffice
+        integer w;
+        /* verilator lint_on UNUSEDSIGNAL */
+        begin
+            exact_diff_widths = {(16*DEGREE){1'b0}};
+            for (k = 1; k <= n; k = k + 1) begin
+                w = exact_diff_width(k);
+                exact_diff_widths[16*(k-1) +: 16] = w[15:0];
+            end
+        end
+    endfunction
+    // The widths, computed once: the layout functions below read this table, because
+    // re-evaluating the bounds at every generate site took Verilator and Yosys minutes at
+    // DEGREE 15.
+    localparam [16*DEGREE-1:0] EXACT_DIFF_WIDTHS = exact_diff_widths(DEGREE);
+    function integer exact_width;  // t = reg_index, 1 .. DEGREE
+        input integer reg_index;
+        begin
+            exact_width = {16'd0, EXACT_DIFF_WIDTHS[16*(reg_index-1) +: 16]};
+        end
+    endfunction
     // Image words of exact register t (t = 0 is X, which takes the words of D_1), and where the
     // register starts within an axis's part of the image.
     function integer exact_reg_words;  // t = reg_index
         input integer reg_index;
         begin
-            exact_reg_words = (exact_diff_width(reg_index == 0 ? 1 : reg_index) + WB - 1) / WB;
+            exact_reg_words = (exact_width(reg_index == 0 ? 1 : reg_index) + WB - 1) / WB;
         end
     endfunction
     function integer exact_reg_word_offset;  // t = reg_index
@@ -146,22 +171,7 @@ module decas_core #(
         integer k;
         begin
             exact_init_lsb = X_WIDTH;
-            for (k = 1; k < reg_index; k = k + 1) exact_init_lsb = exact_init_lsb + exact_diff_width(k);
-        end
-    endfunction
-    // W_t at [16*(t-1) +: 16], t = 1 .. n (n = DEGREE), for decas_exact_axis
-    function [16*DEGREE-1:0] exact_diff_widths;
-        input integer n;
-        integer k;
-        /* verilator lint_off UNUSEDSIGNAL */ // a width is at most S+2 <= 468: 16 bits suffice
-        integer w;
-        /* verilator lint_on UNUSEDSIGNAL */
-        begin
-            exact_diff_widths = {(16*DEGREE){1'b0}};
-            for (k = 1; k <= n; k = k + 1) begin
-                w = exact_diff_width(k);
-                exact_diff_widths[16*(k-1) +: 16] = w[15:0];
-            end
+            for (k = 1; k < reg_index; k = k + 1) exact_init_lsb = exact_init_lsb + exact_width(k);
         end
     endfunction
     localparam integer EXACT_WORDS_PER_AXIS = exact_reg_word_offset(DEGREE + 1);
@@ -474,11 +484,11 @@ module decas_core #(
                 wire [EXACT_INIT_WIDTH-1:0] init;
                 assign init[X_WIDTH-1:0] = image[WB * (1 + a * EXACT_WORDS_PER_AXIS) +: X_WIDTH];
                 for (t = 1; t <= DEGREE; t = t + 1) begin : g_reg
-                    assign init[exact_init_lsb(t) +: exact_diff_width(t)] =
-                        image[WB * (1 + a * EXACT_WORDS_PER_AXIS + exact_reg_word_offset(t)) +: exact_diff_width(t)];
+                    assign init[exact_init_lsb(t) +: exact_width(t)] =
+                        image[WB * (1 + a * EXACT_WORDS_PER_AXIS + exact_reg_word_offset(t)) +: exact_width(t)];
                 end
                 decas_exact_axis #(.N(DEGREE), .M_MAX(M_MAX), .F(FRAC_BITS), .XW(X_WIDTH), .DW(DIFF_WIDTH),
-                                   .DWS(exact_diff_widths(DEGREE)), .IW(EXACT_INIT_WIDTH)) u_axis (
+                                   .DWS(EXACT_DIFF_WIDTHS), .IW(EXACT_INIT_WIDTH)) u_axis (
                     .i_clk     (i_clk),
                     .i_reset   (i_reset),
                     .i_load    (activate),

@@ -217,6 +217,20 @@ const std::vector<GovernedCoreInfo>& governed_cores() {
 set_source_files_properties(${DECAS_VERILATOR_RUNTIME_SOURCES} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                             PROPERTIES HEADER_FILE_ONLY ON)
 
+# decas_use_shared_verilator_runtime(TARGET): a --cc test bench verilated in another directory
+# links the runtime of runtime/ instead of compiling its own copy (some 20 s of CPU per bench).
+# Call it after verilate(); the bench is verilated with TRACE, which the shared runtime has only
+# when the cores trace to VCD, so otherwise the bench keeps its own copy.
+set(DECAS_VERILATOR_RUNTIME_SOURCES ${DECAS_VERILATOR_RUNTIME_SOURCES} PARENT_SCOPE)
+function(decas_use_shared_verilator_runtime target)
+  if(NOT DECAS_VERILATOR_TRACE STREQUAL "VCD")
+    return()
+  endif()
+  set_source_files_properties(${DECAS_VERILATOR_RUNTIME_SOURCES} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                              PROPERTIES HEADER_FILE_ONLY ON)
+  target_link_libraries(${target} PRIVATE decas_verilated_runtime)
+endfunction()
+
 if(NOT decas_vcore_names)
   message(WARNING "decas: no decas_core parameter set verilates; the verilator backend is not built")
   return()

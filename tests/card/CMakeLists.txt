@@ -15,6 +15,7 @@ if(TARGET decas_sim)
     VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${PROJECT_SOURCE_DIR}/rtl --top-module decas_step_stage
                    -GAXES=${DECAS_STEP_STAGE_AXES} -GTIMING_BITS=${DECAS_STEP_STAGE_TIMING_BITS}
     OPT_SLOW -O1)
+  decas_use_shared_verilator_runtime(decas_step_stage_tests)
   target_link_libraries(decas_step_stage_tests PRIVATE decas_card GTest::gtest GTest::gtest_main)
   target_compile_definitions(decas_step_stage_tests PRIVATE DECAS_STEP_STAGE_AXES=${DECAS_STEP_STAGE_AXES}
                              DECAS_STEP_STAGE_TIMING_BITS=${DECAS_STEP_STAGE_TIMING_BITS})

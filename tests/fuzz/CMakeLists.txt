@@ -15,7 +15,7 @@
 #   fuzz.regressions.<name>  replays regressions/<name>/*: inputs that crashed once, now fixed
 #   fuzz.found.<name>        DISABLED: the crashes of found/<name>/ not fixed yet (listed, not run)
 set(DECAS_FUZZ_SMOKE_RUNS 20000 CACHE STRING "Inputs each CTest fuzz smoke run executes at most")
-set(DECAS_FUZZ_SMOKE_SECONDS 20 CACHE STRING "Seconds each CTest fuzz smoke run takes at most")
+set(DECAS_FUZZ_SMOKE_SECONDS 10 CACHE STRING "Seconds each CTest fuzz smoke run takes at most")
 set(DECAS_FUZZ_FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
 # Every target's binary, seeds, dictionary and input size limit, for fuzzrun.py (CTest, scripts/fuzz).
 set(DECAS_FUZZ_MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/targets.json)

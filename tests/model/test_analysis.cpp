@@ -14,18 +14,27 @@
 namespace decas {
 namespace {
 
-// Brute force distance by dense sampling plus local refinement.
-double brute_distance(const Segment& segment, const std::vector<double>& p) {
+// Brute force distance by dense sampling plus local refinement. The dense samples of a segment
+// are taken once (`dense_samples`) and serve every query on it.
+constexpr int kSamples = 20000;
+
+std::vector<std::vector<double>> dense_samples(const Segment& segment) {
+    std::vector<std::vector<double>> points;
+    points.reserve(kSamples + 1);
+    for (int i = 0; i <= kSamples; ++i) points.push_back(bezier_point(segment, static_cast<double>(i) / kSamples));
+    return points;
+}
+
+double brute_distance(const Segment& segment, const std::vector<std::vector<double>>& samples,
+                      const std::vector<double>& p) {
     double best = 1e300, best_u = 0;
-    const int samples = 20000;
-    for (int i = 0; i <= samples; ++i) {
-        const double u = static_cast<double>(i) / samples;
-        const auto c = bezier_point(segment, u);
+    for (int i = 0; i <= kSamples; ++i) {
+        const auto& c = samples[static_cast<std::size_t>(i)];
         double d2 = 0;
         for (std::size_t a = 0; a < p.size(); ++a) d2 += (c[a] - p[a]) * (c[a] - p[a]);
-        if (d2 < best) best = d2, best_u = u;
+        if (d2 < best) best = d2, best_u = static_cast<double>(i) / kSamples;
     }
-    for (double h = 1.0 / samples; h > 1e-12; h *= 0.5) {
+    for (double h = 1.0 / kSamples; h > 1e-12; h *= 0.5) {
         for (double u : {best_u - h, best_u + h}) {
             if (u < 0 || u > 1) continue;
             const auto c = bezier_point(segment, u);
@@ -42,12 +51,13 @@ TEST(CurveDistance, AgreesWithBruteForceToAHundredth) {
     for (int trial = 0; trial < 30; ++trial) {
         const Segment segment = random_segment(rng, 1 + trial % 7, 2 + trial % 2, 3000, 100000);
         const CurveDistance curve(segment);
+        const auto samples = dense_samples(segment);
         for (int q = 0; q < 20; ++q) {
             const double u = static_cast<double>(rng() % 1001) / 1000.0;
             auto p = bezier_point(segment, u);
             for (auto& c : p) c += static_cast<double>(static_cast<int>(rng() % 200) - 100) / 50.0;
             // A deliberately bad hint: the tree must still find the nearest piece.
-            EXPECT_NEAR(curve.distance(p, 1.0 - u), brute_distance(segment, p), 0.01) << "trial " << trial;
+            EXPECT_NEAR(curve.distance(p, 1.0 - u), brute_distance(segment, samples, p), 0.01) << "trial " << trial;
         }
     }
 }
