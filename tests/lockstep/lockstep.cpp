@@ -160,6 +160,7 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
         pending_ = false;
         pending_segment_.reset();
         active_.reset();
+        finished_.reset();
         out_ = Expected{};
         last_ = Where{};
         fault_pending_ = false;
@@ -233,9 +234,10 @@ const Expected& InterfaceModel::edge(const DutInputs& in) {
         } else {
             active_ = std::move(pending_segment_);
         }
+        finished_.reset();
         pending_ = false;
     } else if (iterate && last) {
-        active_.reset();
+        finished_ = std::move(active_);
     }
     events_.last_iteration = iterate && last;
     events_.activated = activate;

@@ -112,6 +112,15 @@ public:
     // The cascade of the active segment (its registers are the core's before the coming
     // edge), or nullptr while no segment is active.
     const Cascade* active_cascade() const { return active_ ? active_->cascade.get() : nullptr; }
+    // The cascade whose D_1 registers the core's o_d1 shows with o_m_onehot's m, which the
+    // governor's norm pipeline samples every clock: the active segment's; after a segment ended,
+    // until the next activation or a reset, the last one's (the registers keep their final
+    // values and o_m_onehot its m: "active (or last)", rtl/decas_core.v); nullptr after a reset
+    // (o_m_onehot is 0, the pipeline samples 0).
+    const Cascade* d1_cascade() const {
+        if (active_) return active_->cascade.get();
+        return finished_ ? finished_->cascade.get() : nullptr;
+    }
     std::uint64_t overflows() const { return overflows_; }
     bool faulted() const { return out_.fault; }
 
@@ -139,6 +148,7 @@ private:
     bool pending_ = false;
     std::unique_ptr<Active> pending_segment_;
     std::unique_ptr<Active> active_;
+    std::unique_ptr<Active> finished_;  // the segment that ended last, while none is active
     Expected out_;
     Where last_;
     std::uint64_t overflows_ = 0;

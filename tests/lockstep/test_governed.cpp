@@ -189,7 +189,7 @@ private:
         // The model governor's view of the core before the edge.
         const bool busy = model_.busy();
         std::vector<std::int64_t> x(static_cast<std::size_t>(kAxes), 0);
-        if (const Cascade* c = model_.active_cascade()) {
+        if (const Cascade* c = model_.d1_cascade()) {
             for (int a = 0; a < kAxes && a < c->axes(); ++a) {
                 // binary point s = DEGREE m + FRAC_BITS (the model cascade runs at the core's F)
                 x[static_cast<std::size_t>(a)] = governor::normalize_d1(

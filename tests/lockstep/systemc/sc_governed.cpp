@@ -76,7 +76,7 @@ SC_MODULE(ModelCore) {
         in.ld_last = i_ld_last.read();
         const bool busy = model.busy();
         std::vector<std::int64_t> x(kAxes, 0);
-        if (const decas::Cascade* c = model.active_cascade()) {
+        if (const decas::Cascade* c = model.d1_cascade()) {
             for (int a = 0; a < kAxes && a < c->axes(); ++a) {
                 // binary point s = DEGREE m + FRAC_BITS
                 x[static_cast<std::size_t>(a)] =
