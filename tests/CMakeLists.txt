@@ -28,3 +28,23 @@ add_subdirectory(card)
 if(DECAS_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Test executables compile at -O1: their own code drives the libraries under test, which keep the
+# build type's flags (so what is tested is what ships, and the lockstep harness decas_lockstep,
+# a library, stays at -O3). -O1 about halves the compile time of the heavy test sources
+# (GoogleTest, nlohmann/json), the larger part of a CI build. The verilated sources of a bench
+# keep their own level (verilate()'s OPT_FAST, set per source, comes later on the command line).
+function(decas_compile_test_executables_at_o1 directory)
+  get_property(targets DIRECTORY ${directory} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS targets)
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+    endif()
+  endforeach()
+  get_property(subdirectories DIRECTORY ${directory} PROPERTY SUBDIRECTORIES)
+  foreach(subdirectory IN LISTS subdirectories)
+    decas_compile_test_executables_at_o1(${subdirectory})
+  endforeach()
+endfunction()
+decas_compile_test_executables_at_o1(${CMAKE_CURRENT_SOURCE_DIR})
