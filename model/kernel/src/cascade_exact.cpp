@@ -5,28 +5,17 @@
 
 #include "decas/kernel/cascade.hpp"
 #include "decas/kernel/uint128.hpp"
+#include "limbs.hpp"
 
 namespace decas {
 
 namespace {
 
 // Register words: native 64- and 128-bit integers, or an array of limbs for wider segments.
-template <int L>
-struct Limbs {
-    std::uint64_t w[L];
-};
+using limbs::Limbs;
 
 template <int L>
-inline Limbs<L> add(const Limbs<L>& a, const Limbs<L>& b) {
-    Limbs<L> r;
-    unsigned char carry = 0;
-    for (int i = 0; i < L; ++i) {
-        const uint128 sum = static_cast<uint128>(a.w[i]) + b.w[i] + carry;
-        r.w[i] = static_cast<std::uint64_t>(sum);
-        carry = static_cast<unsigned char>(sum >> 64);
-    }
-    return r;
-}
+inline Limbs<L> add(const Limbs<L>& a, const Limbs<L>& b) { return limbs::operator+(a, b); }
 inline std::uint64_t add(std::uint64_t a, std::uint64_t b) { return a + b; }
 inline uint128 add(uint128 a, uint128 b) { return a + b; }
 
@@ -39,8 +28,7 @@ inline bool toggled(uint128 a, uint128 b, int limb, int shift) {
     return static_cast<bool>(((a ^ b) >> (64 * limb + shift)) & 1U);
 }
 
-template <int L>
-inline bool negative(const Limbs<L>& a) { return (a.w[L - 1] >> 63) != 0; }
+using limbs::negative;
 inline bool negative(std::uint64_t a) { return (a >> 63) != 0; }
 inline bool negative(uint128 a) { return static_cast<bool>(a >> 127); }
 

@@ -8,59 +8,17 @@
 #include <stdexcept>
 
 #include "decas/kernel/cascade.hpp"
-#include "decas/kernel/uint128.hpp"
+#include "limbs.hpp"
 
 namespace decas {
 
 namespace {
 
-template <int L>
-struct Word {
-    std::uint64_t w[L];
-};
-
-template <int L>
-Word<L> operator+(const Word<L>& a, const Word<L>& b) {
-    Word<L> r;
-    unsigned char carry = 0;
-    for (int i = 0; i < L; ++i) {
-        const uint128 sum = static_cast<uint128>(a.w[i]) + b.w[i] + carry;
-        r.w[i] = static_cast<std::uint64_t>(sum);
-        carry = static_cast<unsigned char>(sum >> 64);
-    }
-    return r;
-}
-
-template <int L>
-Word<L> operator-(const Word<L>& a, const Word<L>& b) {
-    Word<L> r;
-    unsigned char borrow = 0;
-    for (int i = 0; i < L; ++i) {
-        const uint128 diff = static_cast<uint128>(a.w[i]) - b.w[i] - borrow;
-        r.w[i] = static_cast<std::uint64_t>(diff);
-        borrow = static_cast<unsigned char>((diff >> 64) != 0);
-    }
-    return r;
-}
-
-template <int L>
-bool negative(const Word<L>& a) { return (a.w[L - 1] >> 63) != 0; }
-
-template <int L>
-bool is_zero(const Word<L>& a) {
-    for (int i = 0; i < L; ++i) if (a.w[i] != 0) return false;
-    return true;
-}
-
-template <int L>
-Word<L> from_wide(const WideInt& value) {
-    Word<L> result;
-    std::memcpy(result.w, value.limbs().data(), sizeof(result.w));
-    return result;
-}
-
-template <int L>
-WideInt to_wide(const Word<L>& value) { return WideInt::from_words(value.w, L); }
+using limbs::Limbs;
+using limbs::negative;
+using limbs::is_zero;
+using limbs::from_wide;
+using limbs::to_wide;
 
 template <int L>
 class RationalKernel final : public Cascade {
@@ -79,11 +37,11 @@ public:
         StepVector out{};
         // The fault test of 7.4 first, on T'_0 = T_0 + T_1 and V'_0 = V_0 + V_1: a faulting
         // iteration is not performed, every register keeps its value (as in the RTL).
-        const Word<L> v0 = degree_ > 0 ? v_[0] + v_[1] : v_[0];
-        const Word<L> twice_v0 = v0 + v0;
+        const Limbs<L> v0 = degree_ > 0 ? v_[0] + v_[1] : v_[0];
+        const Limbs<L> twice_v0 = v0 + v0;
         const bool v_positive = !negative(v0) && !is_zero(v0);
         for (int a = 0; a < axes_; ++a) {
-            const Word<L> t0 = degree_ > 0 ? t_[a][0] + t_[a][1] : t_[a][0];
+            const Limbs<L> t0 = degree_ > 0 ? t_[a][0] + t_[a][1] : t_[a][0];
             if (!v_positive || negative(t0 + v0) || !negative(t0 - twice_v0)) {
                 overflow_ = CascadeOverflowAt{iteration_, a, 0, 0, true};
                 return StepVector{};
@@ -92,7 +50,7 @@ public:
         // 1. advance at fixed p (parallel update from old values: increasing t reads t+1 first)
         for (int t = 0; t < degree_; ++t) v_[t] = v_[t] + v_[t + 1];
         for (int a = 0; a < axes_; ++a) {
-            Word<L>* reg = t_[a];
+            Limbs<L>* reg = t_[a];
             for (int t = 0; t < degree_; ++t) reg[t] = reg[t] + reg[t + 1];
             // 2. the step: +1 when T'_0 >= V'_0, -1 when T'_0 < 0 (at most one: tested above)
             const bool below = negative(reg[0]);
@@ -121,8 +79,8 @@ public:
 
 private:
     int degree_;
-    Word<L> v_[kMaxDegree + 1];
-    Word<L> t_[kMaxAxes][kMaxDegree + 1];
+    Limbs<L> v_[kMaxDegree + 1];
+    Limbs<L> t_[kMaxAxes][kMaxDegree + 1];
 };
 
 }  // namespace
