@@ -226,3 +226,26 @@ if(DECAS_WITH_SYNTH)
     message(STATUS "rtl: yosys not found, synthesis tests skipped")
   endif()
 endif()
+
+# The card's host link (docs/card.md, "Host link"): rtl/decas_spi_link.v and its CRC unit
+# rtl/decas_crc16.v linted at MAX_PAYLOAD's extremes; illegal values must not elaborate.
+if(DECAS_WITH_VERILATOR AND DECAS_VERILATOR)
+  set(decas_spi_link_sources ${DECAS_RTL_DIR}/decas_spi_link.v ${DECAS_RTL_DIR}/decas_crc16.v)
+  foreach(max_payload 1 255 65535)
+    add_test(NAME rtl_lint_spi_link_max_payload_${max_payload}
+      COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} -GMAX_PAYLOAD=${max_payload}
+              --top-module decas_spi_link ${decas_spi_link_sources}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endforeach()
+  add_test(NAME rtl_lint_crc16
+    COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} --top-module decas_crc16 ${DECAS_RTL_DIR}/decas_crc16.v
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  foreach(bad 0 65536 -1)
+    string(REPLACE "-" "m" bad_name "${bad}")
+    add_test(NAME rtl_reject_verilator_spi_link_MAX_PAYLOAD_${bad_name}
+      COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -GMAX_PAYLOAD=${bad}
+              --top-module decas_spi_link ${decas_spi_link_sources}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(rtl_reject_verilator_spi_link_MAX_PAYLOAD_${bad_name} PROPERTIES WILL_FAIL TRUE)
+  endforeach()
+endif()

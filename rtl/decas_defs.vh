@@ -78,4 +78,25 @@
 `define DECAS_GOV_FAULT_NONE 0  // governor o_fault_code: no fault
 `define DECAS_GOV_FAULT_NO_PROFILE 1  // governor o_fault_code: a segment was activated with no profile pending
 
+// The motion card's host link (docs/card.md, "Host link"): reply status codes (RSTATUS) ...
+`define DECAS_CARD_STATUS_OK 0  // the command was done
+`define DECAS_CARD_STATUS_CRC_ERROR 1  // the request's CRC did not match (the link replies by itself)
+`define DECAS_CARD_STATUS_BAD_COMMAND 2  // unknown command, or a payload length wrong for it
+`define DECAS_CARD_STATUS_QUEUE_FULL 3  // the segment queue has no room for the pushed data
+`define DECAS_CARD_STATUS_NOT_NOW 4  // the command is not allowed in the card's present state
+// ... and the command codes (CMD; their meaning is the command unit's, docs/card.md)
+`define DECAS_CARD_CMD_NOP 0
+`define DECAS_CARD_CMD_READ_STATUS 1
+`define DECAS_CARD_CMD_WRITE_CONFIG 2
+`define DECAS_CARD_CMD_PUSH 3
+`define DECAS_CARD_CMD_START 4
+`define DECAS_CARD_CMD_HOLD 5
+`define DECAS_CARD_CMD_RESUME 6
+`define DECAS_CARD_CMD_OVERRIDE 7
+`define DECAS_CARD_CMD_ABORT 8
+`define DECAS_CARD_CMD_REARM 9
+// The frame CRC: CRC-16/CCITT-FALSE, polynomial 0x1021, initial value 0xFFFF (decimal here)
+`define DECAS_CARD_CRC_POLY 4129
+`define DECAS_CARD_CRC_INIT 65535
+
 `endif

@@ -4,4 +4,7 @@
 decas_library(card SOURCES
   src/step_stage.cpp
   src/pin_timing.cpp
+  # the host link: frames and CRC (frame.hpp), the SPI link layer (rtl/decas_spi_link.v)
+  src/frame.cpp
+  src/spi_link.cpp
   PUBLIC decas_kernel)

@@ -4,6 +4,8 @@ add_executable(decas_card_tests test_pin_timing.cpp)
 target_link_libraries(decas_card_tests PRIVATE decas_card GTest::gtest_main)
 target_compile_options(decas_card_tests PRIVATE -Wall -Wextra -Wpedantic)
 gtest_discover_tests(decas_card_tests TEST_PREFIX "card." DISCOVERY_MODE PRE_TEST PROPERTIES LABELS card)
+# The host link (docs/card.md, "Host link"): frames, CRC, the link driven at its pins.
+target_sources(decas_card_tests PRIVATE test_spi_link_model.cpp)
 
 if(TARGET decas_sim)
   set(DECAS_STEP_STAGE_AXES 3)
@@ -21,5 +23,24 @@ if(TARGET decas_sim)
   # -Wall only: with -Wextra the Verilator runtime headers warn (unused parameters)
   set_source_files_properties(test_step_stage.cpp PROPERTIES COMPILE_OPTIONS "-Wall")
   gtest_discover_tests(decas_step_stage_tests TEST_PREFIX "card.lockstep." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300 LABELS "card;verilator")
+endif()
+
+# The host link (docs/card.md, "Host link"): rtl/decas_spi_link.v in lockstep with
+# decas::card::SpiLink every clock.
+if(TARGET decas_sim)
+  set(DECAS_SPI_LINK_MAX_PAYLOAD 16)
+  add_executable(decas_spi_link_tests test_spi_link.cpp)
+  verilate(decas_spi_link_tests ${decas_trace_option} TRACE
+    PREFIX Vdecas_spi_link
+    SOURCES ${PROJECT_SOURCE_DIR}/rtl/decas_spi_link.v ${PROJECT_SOURCE_DIR}/rtl/decas_crc16.v
+    VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${PROJECT_SOURCE_DIR}/rtl --top-module decas_spi_link
+                   -GMAX_PAYLOAD=${DECAS_SPI_LINK_MAX_PAYLOAD}
+    OPT_SLOW -O1)
+  target_link_libraries(decas_spi_link_tests PRIVATE decas_card GTest::gtest GTest::gtest_main)
+  target_compile_definitions(decas_spi_link_tests PRIVATE DECAS_SPI_LINK_MAX_PAYLOAD=${DECAS_SPI_LINK_MAX_PAYLOAD})
+  # -Wall only: with -Wextra the Verilator runtime headers warn (unused parameters)
+  set_source_files_properties(test_spi_link.cpp PROPERTIES COMPILE_OPTIONS "-Wall")
+  gtest_discover_tests(decas_spi_link_tests TEST_PREFIX "card.lockstep." DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 300 LABELS "card;verilator")
 endif()
