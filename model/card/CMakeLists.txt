@@ -1,6 +1,7 @@
 # decas_card: the motion card in the model (docs/card.md), clock by clock and bit-exact with its
 # RTL: the step/dir output stage (rtl/decas_step_stage.v), and an independent checker of the
 # step/dir pin timing. Above the kernel (its constants only).
+# Also the host link: its frame codec (the host's side) and the SPI link layer (rtl/decas_spi_link.v).
 decas_library(card SOURCES
   src/step_stage.cpp
   src/pin_timing.cpp

@@ -277,6 +277,33 @@ TEST(CardSpiLinkModel, ATooLongLengthIsCountedAndNotAnswered) {
     EXPECT_EQ(decode_reply(ok.miso, largest.size()).status, DECAS_CARD_STATUS_OK);
 }
 
+TEST(CardSpiLinkModel, ErrorCountersSaturateAndTheGoodCountWraps) {
+    SpiLink link(4);
+    FakeCommandUnit unit;
+    unit.set_reply(DECAS_CARD_STATUS_OK, {}, 0);
+    const std::vector<std::uint8_t> good = encode_request(Command::Nop, 0, std::vector<std::uint8_t>{});
+    std::vector<std::uint8_t> bad = good;
+    bad.back() ^= 1;
+    // CS rising in the turnaround byte ends the transaction without an error
+    for (int i = 0; i < 65536; ++i) {
+        SpiMaster cut(good, 0, 4, 1, 1);  // CS low without a clock: a frame error
+        run(link, unit, cut);
+        SpiMaster corrupt(bad, 4, bad.size(), 1);
+        run(link, unit, corrupt);
+        SpiMaster ok(good, 4, good.size(), 1);
+        run(link, unit, ok);
+        if (i == 65533) {
+            EXPECT_EQ(link.outputs().frame_errors, 65534);
+            EXPECT_EQ(link.outputs().crc_errors, 65534);
+            EXPECT_EQ(link.outputs().frames_good, 65534);
+        }
+    }
+    EXPECT_EQ(link.outputs().frame_errors, 65535);
+    EXPECT_EQ(link.outputs().crc_errors, 65535);
+    EXPECT_EQ(link.outputs().frames_good, 0);  // 65536 good frames
+    EXPECT_EQ(unit.goods(), 65536);
+}
+
 TEST(CardSpiLinkModel, RejectsAnIllegalMaxPayload) {
     EXPECT_THROW(SpiLink(0), std::invalid_argument);
     EXPECT_THROW(SpiLink(65536), std::invalid_argument);
