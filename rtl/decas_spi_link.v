@@ -405,6 +405,19 @@ module decas_spi_link #(
         if (o_rx_abort && f_frame_errors_before != COUNT_MAX) assert(o_frame_errors == f_frame_errors_before + 16'd1);
         assert(o_frames_good == f_good_before + {15'd0, o_rx_good});
     end
+    // ... and an outcome comes exactly when the frame ends: good or crc_error in the clock after
+    // the shadow saw the request's last bit, abort in the clock after CS rose on an unfinished
+    // request (so every frame past its header gets exactly one)
+    reg f_complete_before = 1'b0;
+    reg f_cut_before      = 1'b0;
+    always @(posedge i_clk) begin
+        f_complete_before <= f_complete && !i_reset && !start;
+        f_cut_before      <= stop && !f_complete && !f_oversize && !i_reset;
+    end
+    always @(*) if (f_live && !i_reset) begin
+        assert((o_rx_good || o_rx_crc_error) == (f_complete && !f_complete_before));
+        assert(o_rx_abort == f_cut_before);
+    end
     always @(*) if (f_past_valid && !i_reset) begin
         cover(o_rx_abort && r_bit == 3'd3);        // a transaction cut inside a byte
         cover(byte_done && r_phase == PH_HDR);    // a first whole byte
