@@ -38,6 +38,7 @@ if(TARGET decas_sim)
     VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${PROJECT_SOURCE_DIR}/rtl --top-module decas_spi_link
                    -GMAX_PAYLOAD=${DECAS_SPI_LINK_MAX_PAYLOAD}
     OPT_SLOW -O1)
+  decas_use_shared_verilator_runtime(decas_spi_link_tests)
   target_link_libraries(decas_spi_link_tests PRIVATE decas_card GTest::gtest GTest::gtest_main)
   target_compile_definitions(decas_spi_link_tests PRIVATE DECAS_SPI_LINK_MAX_PAYLOAD=${DECAS_SPI_LINK_MAX_PAYLOAD})
   # -Wall only: with -Wextra the Verilator runtime headers warn (unused parameters)
