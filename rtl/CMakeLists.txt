@@ -226,3 +226,41 @@ if(DECAS_WITH_SYNTH)
     message(STATUS "rtl: yosys not found, synthesis tests skipped")
   endif()
 endif()
+
+# The card's segment queue and position counters (docs/card.md): lint at the parameter
+# extremes, reject illegal values (needs verilator).
+if(DECAS_WITH_VERILATOR)
+  find_program(DECAS_VERILATOR verilator)
+  if(DECAS_VERILATOR)
+    foreach(depth 2 4 9 14)
+      add_test(NAME rtl_lint_segment_queue_DEPTH_LOG2_${depth}
+        COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} -GDEPTH_LOG2=${depth}
+                --top-module decas_segment_queue ${DECAS_RTL_DIR}/decas_segment_queue.v
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endforeach()
+    foreach(bad DEPTH_LOG2=1 DEPTH_LOG2=15)
+      string(REPLACE "=" "_" bad_name "${bad}")
+      add_test(NAME rtl_reject_verilator_segment_queue_${bad_name}
+        COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}
+                --top-module decas_segment_queue ${DECAS_RTL_DIR}/decas_segment_queue.v
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties(rtl_reject_verilator_segment_queue_${bad_name} PROPERTIES WILL_FAIL TRUE)
+    endforeach()
+    foreach(params "AXES=1,POSITION_BITS=8" "AXES=6,POSITION_BITS=32" "AXES=3,POSITION_BITS=17")
+      string(REPLACE "," ";-G" lint_args "-G${params}")
+      string(REGEX REPLACE "[=,]" "_" lint_name "${params}")
+      add_test(NAME rtl_lint_position_counters_${lint_name}
+        COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} ${lint_args}
+                --top-module decas_position_counters ${DECAS_RTL_DIR}/decas_position_counters.v
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endforeach()
+    foreach(bad AXES=0 AXES=7 POSITION_BITS=7 POSITION_BITS=33)
+      string(REPLACE "=" "_" bad_name "${bad}")
+      add_test(NAME rtl_reject_verilator_position_counters_${bad_name}
+        COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}
+                --top-module decas_position_counters ${DECAS_RTL_DIR}/decas_position_counters.v
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties(rtl_reject_verilator_position_counters_${bad_name} PROPERTIES WILL_FAIL TRUE)
+    endforeach()
+  endif()
+endif()

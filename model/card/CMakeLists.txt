@@ -5,3 +5,9 @@ decas_library(card SOURCES
   src/step_stage.cpp
   src/pin_timing.cpp
   PUBLIC decas_kernel)
+
+# The segment queue (rtl/decas_segment_queue.v) and the position counters
+# (rtl/decas_position_counters.v), clock by clock.
+target_sources(decas_card PRIVATE
+  src/segment_queue.cpp
+  src/position_counters.cpp)

@@ -23,3 +23,35 @@ if(TARGET decas_sim)
   gtest_discover_tests(decas_step_stage_tests TEST_PREFIX "card.lockstep." DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 300 LABELS "card;verilator")
 endif()
+
+# The segment queue and the position counters (docs/card.md): model-only tests in
+# decas_card_tests, and, with Verilator, rtl/decas_segment_queue.v and
+# rtl/decas_position_counters.v in lockstep with decas::card::SegmentQueue and
+# decas::card::PositionCounters every clock (one executable, two verilated models).
+target_sources(decas_card_tests PRIVATE test_segment_queue.cpp)
+if(TARGET decas_sim)
+  set(DECAS_QUEUE_DEPTH_LOG2 4)
+  set(DECAS_COUNTERS_AXES 3)
+  set(DECAS_COUNTERS_POSITION_BITS 8)
+  add_executable(decas_queue_lockstep_tests test_queue_lockstep.cpp)
+  verilate(decas_queue_lockstep_tests ${decas_trace_option} TRACE
+    PREFIX Vdecas_segment_queue
+    SOURCES ${PROJECT_SOURCE_DIR}/rtl/decas_segment_queue.v
+    VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${PROJECT_SOURCE_DIR}/rtl --top-module decas_segment_queue
+                   -GDEPTH_LOG2=${DECAS_QUEUE_DEPTH_LOG2}
+    OPT_SLOW -O1)
+  verilate(decas_queue_lockstep_tests ${decas_trace_option} TRACE
+    PREFIX Vdecas_position_counters
+    SOURCES ${PROJECT_SOURCE_DIR}/rtl/decas_position_counters.v
+    VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${PROJECT_SOURCE_DIR}/rtl --top-module decas_position_counters
+                   -GAXES=${DECAS_COUNTERS_AXES} -GPOSITION_BITS=${DECAS_COUNTERS_POSITION_BITS}
+    OPT_SLOW -O1)
+  target_link_libraries(decas_queue_lockstep_tests PRIVATE decas_card GTest::gtest GTest::gtest_main)
+  target_compile_definitions(decas_queue_lockstep_tests PRIVATE DECAS_QUEUE_DEPTH_LOG2=${DECAS_QUEUE_DEPTH_LOG2}
+                             DECAS_COUNTERS_AXES=${DECAS_COUNTERS_AXES}
+                             DECAS_COUNTERS_POSITION_BITS=${DECAS_COUNTERS_POSITION_BITS})
+  # -Wall only: with -Wextra the Verilator runtime headers warn (unused parameters)
+  set_source_files_properties(test_queue_lockstep.cpp PROPERTIES COMPILE_OPTIONS "-Wall")
+  gtest_discover_tests(decas_queue_lockstep_tests TEST_PREFIX "card.lockstep." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300 LABELS "card;verilator")
+endif()
