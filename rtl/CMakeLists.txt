@@ -248,6 +248,8 @@ if(DECAS_WITH_VERILATOR AND DECAS_VERILATOR)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(rtl_reject_verilator_spi_link_MAX_PAYLOAD_${bad_name} PROPERTIES WILL_FAIL TRUE)
   endforeach()
+endif()
+
 # The card's segment queue and position counters (docs/card.md): lint at the parameter
 # extremes, reject illegal values (needs verilator).
 if(DECAS_WITH_VERILATOR)

@@ -44,6 +44,9 @@ if(TARGET decas_sim)
   # -Wall only: with -Wextra the Verilator runtime headers warn (unused parameters)
   set_source_files_properties(test_spi_link.cpp PROPERTIES COMPILE_OPTIONS "-Wall")
   gtest_discover_tests(decas_spi_link_tests TEST_PREFIX "card.lockstep." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300 LABELS "card;verilator")
+endif()
+
 # The segment queue and the position counters (docs/card.md): model-only tests in
 # decas_card_tests, and, with Verilator, rtl/decas_segment_queue.v and
 # rtl/decas_position_counters.v in lockstep with decas::card::SegmentQueue and
