@@ -15,13 +15,12 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <verilated.h>
-#include <verilated_vcd_c.h>
 
 #include "Vdecas_position_counters.h"
 #include "Vdecas_segment_queue.h"
 #include "decas/card/position_counters.hpp"
 #include "decas/card/segment_queue.hpp"
+#include "verilated_harness.hpp"
 
 namespace decas::card {
 namespace {
@@ -30,50 +29,7 @@ constexpr int kDepthLog2 = DECAS_QUEUE_DEPTH_LOG2;
 constexpr int kAxes = DECAS_COUNTERS_AXES;
 constexpr int kPositionBits = DECAS_COUNTERS_POSITION_BITS;
 
-// Clock edges and the VCD trace of one verilated model; the trace is removed unless it failed.
-template <class Rtl>
-class Harness {
-public:
-    explicit Harness(const std::string& trace_path)
-        : context_(std::make_unique<VerilatedContext>()), trace_path_(trace_path) {
-        context_->randReset(0);
-        context_->traceEverOn(true);
-        rtl_ = std::make_unique<Rtl>(context_.get(), "dut");
-        trace_ = std::make_unique<VerilatedVcdC>();
-        rtl_->trace(trace_.get(), 99);
-        trace_->open(trace_path_.c_str());
-    }
-    ~Harness() {
-        trace_->close();
-        rtl_->final();
-        if (!failed_) std::filesystem::remove(trace_path_);
-    }
-    Rtl& rtl() { return *rtl_; }
-    void edge() {
-        rtl_->i_clk = 1;
-        rtl_->eval();
-        trace_->dump(++trace_time_);
-        rtl_->i_clk = 0;
-        rtl_->eval();
-        trace_->dump(++trace_time_);
-    }
-    // Compares one signal; on a mismatch reports it and keeps the trace.
-    bool compare(std::uint64_t clock, const char* what, std::uint64_t want, std::uint64_t got) {
-        if (want == got) return true;
-        ADD_FAILURE() << "clock " << clock << ", " << what << ": expected " << want << ", got " << got
-                      << " (trace kept: " << trace_path_ << ")";
-        failed_ = true;
-        return false;
-    }
-
-private:
-    std::unique_ptr<VerilatedContext> context_;
-    std::unique_ptr<Rtl> rtl_;
-    std::unique_ptr<VerilatedVcdC> trace_;
-    std::string trace_path_;
-    std::uint64_t trace_time_ = 0;
-    bool failed_ = false;
-};
+using test::VerilatedHarness;
 
 class QueueBench {
 public:
@@ -102,7 +58,7 @@ public:
         r.i_gv_ready = in.gv_ready;
         r.eval();
         const QueueOutputs want = model_.outputs();
-        const std::uint64_t c = clocks_;
+        const std::string c = "clock " + std::to_string(clocks_);
         const bool ok = harness_.compare(c, "o_ld_valid", want.ld_valid, r.o_ld_valid) &&
                         harness_.compare(c, "o_ld_data", want.ld_data, r.o_ld_data) &&
                         harness_.compare(c, "o_ld_last", want.ld_last, r.o_ld_last) &&
@@ -127,7 +83,7 @@ public:
     std::uint64_t words() const { return words_; }
 
 private:
-    Harness<Vdecas_segment_queue> harness_;
+    VerilatedHarness<Vdecas_segment_queue> harness_;
     SegmentQueue model_;
     std::uint64_t clocks_ = 0, words_ = 0;
 };
@@ -303,7 +259,7 @@ public:
         for (int a = 0; a < kAxes && ok; ++a) {
             const std::uint64_t got = (static_cast<std::uint64_t>(r.o_position) >> (a * kPositionBits)) & ((1U << kPositionBits) - 1);
             const std::string what = "o_position axis " + std::to_string(a);
-            ok = harness_.compare(clocks_, what.c_str(), model_.outputs()[a], got);
+            ok = harness_.compare("clock " + std::to_string(clocks_), what.c_str(), model_.outputs()[a], got);
         }
         for (int a = 0; a < kAxes; ++a) steps_ += (in.step_event >> a) & 1U;
         model_.clock(in);
@@ -316,7 +272,7 @@ public:
     const PositionCounters& model() const { return model_; }
 
 private:
-    Harness<Vdecas_position_counters> harness_;
+    VerilatedHarness<Vdecas_position_counters> harness_;
     PositionCounters model_;
     std::uint64_t clocks_ = 0, steps_ = 0;
 };

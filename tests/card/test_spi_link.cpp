@@ -7,19 +7,17 @@
 // mismatch: the clock, the frame, the signal, expected and actual, and the VCD trace is kept.
 // Prints "matched N clocks, M frames" and fails on zero.
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <random>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <verilated.h>
-#include <verilated_vcd_c.h>
 
 #include "Vdecas_spi_link.h"
 #include "decas/card/frame.hpp"
 #include "decas/card/spi_link.hpp"
 #include "spi_master.hpp"
+#include "verilated_harness.hpp"
 
 namespace decas::card {
 namespace {
@@ -28,86 +26,55 @@ constexpr int kMaxPayload = DECAS_SPI_LINK_MAX_PAYLOAD;
 
 class LinkBench {
 public:
-    explicit LinkBench(const std::string& trace_name)
-        : context_(std::make_unique<VerilatedContext>()), model_(kMaxPayload), trace_path_(trace_name) {
-        context_->randReset(0);
-        context_->traceEverOn(true);
-        rtl_ = std::make_unique<Vdecas_spi_link>(context_.get(), "link");
-        trace_ = std::make_unique<VerilatedVcdC>();
-        rtl_->trace(trace_.get(), 99);
-        trace_->open(trace_path_.c_str());
-        rtl_->i_reset = 1;
-        rtl_->i_cs_n = 1;
-        rtl_->i_sclk = rtl_->i_mosi = 0;
-        rtl_->i_tx_status = 0;
-        rtl_->i_tx_len = 0;
-        rtl_->i_tx_byte = 0;
-        rtl_->i_clk = 0;
-        rtl_->eval();
-        edge();
-        rtl_->i_reset = 0;
-    }
-    ~LinkBench() {
-        trace_->close();
-        rtl_->final();
-        if (!failed_) std::filesystem::remove(trace_path_);
+    explicit LinkBench(const std::string& trace_name) : harness_(trace_name, "link"), model_(kMaxPayload) {
+        Vdecas_spi_link& r = harness_.rtl();
+        r.i_reset = 1;
+        r.i_cs_n = 1;
+        r.i_sclk = r.i_mosi = 0;
+        r.i_tx_status = 0;
+        r.i_tx_len = 0;
+        r.i_tx_byte = 0;
+        r.i_clk = 0;
+        r.eval();
+        harness_.edge();
+        r.i_reset = 0;
     }
 
     // One clock with these inputs: compare every output, then the clock edge. Returns the
     // model's outputs before the edge (equal to the RTL's when it returns true in `ok`).
     LinkOutputs cycle(const LinkInput& in, int frame, bool& ok) {
-        rtl_->i_sclk = in.sclk;
-        rtl_->i_cs_n = in.cs_n;
-        rtl_->i_mosi = in.mosi;
-        rtl_->i_tx_status = in.tx_status;
-        rtl_->i_tx_len = in.tx_len;
-        rtl_->i_tx_byte = in.tx_byte;
-        rtl_->eval();
+        Vdecas_spi_link& r = harness_.rtl();
+        r.i_sclk = in.sclk;
+        r.i_cs_n = in.cs_n;
+        r.i_mosi = in.mosi;
+        r.i_tx_status = in.tx_status;
+        r.i_tx_len = in.tx_len;
+        r.i_tx_byte = in.tx_byte;
+        r.eval();
         const LinkOutputs want = model_.outputs();
-        frame_ = frame;
-        ok = compare("o_miso", want.miso, rtl_->o_miso) && compare("o_rx_header", want.rx_header, rtl_->o_rx_header) &&
-             compare("o_rx_cmd", want.rx_cmd, rtl_->o_rx_cmd) && compare("o_rx_seq", want.rx_seq, rtl_->o_rx_seq) &&
-             compare("o_rx_len", want.rx_len, rtl_->o_rx_len) &&
-             compare("o_rx_byte_valid", want.rx_byte_valid, rtl_->o_rx_byte_valid) &&
-             compare("o_rx_byte", want.rx_byte, rtl_->o_rx_byte) && compare("o_rx_index", want.rx_index, rtl_->o_rx_index) &&
-             compare("o_rx_good", want.rx_good, rtl_->o_rx_good) &&
-             compare("o_rx_crc_error", want.rx_crc_error, rtl_->o_rx_crc_error) &&
-             compare("o_rx_abort", want.rx_abort, rtl_->o_rx_abort) && compare("o_tx_index", want.tx_index, rtl_->o_tx_index) &&
-             compare("o_crc_errors", want.crc_errors, rtl_->o_crc_errors) &&
-             compare("o_frame_errors", want.frame_errors, rtl_->o_frame_errors) &&
-             compare("o_frames_good", want.frames_good, rtl_->o_frames_good) && compare("o_busy", want.busy, rtl_->o_busy);
+        const std::string c = "clock " + std::to_string(clocks_) + ", frame " + std::to_string(frame);
+        ok = harness_.compare(c, "o_miso", want.miso, r.o_miso) && harness_.compare(c, "o_rx_header", want.rx_header, r.o_rx_header) &&
+             harness_.compare(c, "o_rx_cmd", want.rx_cmd, r.o_rx_cmd) && harness_.compare(c, "o_rx_seq", want.rx_seq, r.o_rx_seq) &&
+             harness_.compare(c, "o_rx_len", want.rx_len, r.o_rx_len) &&
+             harness_.compare(c, "o_rx_byte_valid", want.rx_byte_valid, r.o_rx_byte_valid) &&
+             harness_.compare(c, "o_rx_byte", want.rx_byte, r.o_rx_byte) && harness_.compare(c, "o_rx_index", want.rx_index, r.o_rx_index) &&
+             harness_.compare(c, "o_rx_good", want.rx_good, r.o_rx_good) &&
+             harness_.compare(c, "o_rx_crc_error", want.rx_crc_error, r.o_rx_crc_error) &&
+             harness_.compare(c, "o_rx_abort", want.rx_abort, r.o_rx_abort) && harness_.compare(c, "o_tx_index", want.tx_index, r.o_tx_index) &&
+             harness_.compare(c, "o_crc_errors", want.crc_errors, r.o_crc_errors) &&
+             harness_.compare(c, "o_frame_errors", want.frame_errors, r.o_frame_errors) &&
+             harness_.compare(c, "o_frames_good", want.frames_good, r.o_frames_good) && harness_.compare(c, "o_busy", want.busy, r.o_busy);
         model_.clock(in);
-        edge();
+        harness_.edge();
         ++clocks_;
         return want;
     }
     std::uint64_t clocks() const { return clocks_; }
 
 private:
-    bool compare(const char* what, unsigned want, unsigned got) {
-        if (want == got) return true;
-        ADD_FAILURE() << "clock " << clocks_ << ", frame " << frame_ << ", " << what << ": expected " << want << ", got "
-                      << got << " (trace kept: " << trace_path_ << ")";
-        failed_ = true;
-        return false;
-    }
-    void edge() {
-        rtl_->i_clk = 1;
-        rtl_->eval();
-        trace_->dump(++trace_time_);
-        rtl_->i_clk = 0;
-        rtl_->eval();
-        trace_->dump(++trace_time_);
-    }
-
-    std::unique_ptr<VerilatedContext> context_;
-    std::unique_ptr<Vdecas_spi_link> rtl_;
-    std::unique_ptr<VerilatedVcdC> trace_;
+    test::VerilatedHarness<Vdecas_spi_link> harness_;
     SpiLink model_;
-    std::string trace_path_;
-    std::uint64_t clocks_ = 0, trace_time_ = 0;
-    int frame_ = 0;
-    bool failed_ = false;
+    std::uint64_t clocks_ = 0;
 };
 
 std::vector<std::uint8_t> random_bytes(std::mt19937_64& rng, std::size_t n) {

@@ -5,18 +5,16 @@
 // mismatch: the clock, the signal, the axis, expected and actual, and the VCD trace is kept.
 // Prints "matched N clocks, M steps" and fails on zero.
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <random>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <verilated.h>
-#include <verilated_vcd_c.h>
 
 #include "Vdecas_step_stage.h"
 #include "decas/card/pin_timing.hpp"
 #include "decas/card/step_stage.hpp"
+#include "verilated_harness.hpp"
 
 namespace decas::card {
 namespace {
@@ -27,36 +25,26 @@ constexpr int kTimingBits = DECAS_STEP_STAGE_TIMING_BITS;
 class StageBench {
 public:
     StageBench(const std::vector<AxisTiming>& timing, const std::string& trace_name)
-        : context_(std::make_unique<VerilatedContext>()), model_(kAxes, kTimingBits, timing), trace_path_(trace_name) {
-        context_->randReset(0);
-        context_->traceEverOn(true);
-        rtl_ = std::make_unique<Vdecas_step_stage>(context_.get(), "stage");
-        rtl_->i_step_len = rtl_->i_step_space = rtl_->i_dir_setup = rtl_->i_dir_hold = 0;
-        rtl_->i_step_invert = rtl_->i_dir_invert = 0;
+        : harness_(trace_name, "stage"), model_(kAxes, kTimingBits, timing) {
+        Vdecas_step_stage& r = harness_.rtl();
+        r.i_step_len = r.i_step_space = r.i_dir_setup = r.i_dir_hold = 0;
+        r.i_step_invert = r.i_dir_invert = 0;
         for (int a = 0; a < kAxes; ++a) {
             const int shift = a * kTimingBits;
-            rtl_->i_step_len |= timing[a].step_len << shift;
-            rtl_->i_step_space |= timing[a].step_space << shift;
-            rtl_->i_dir_setup |= timing[a].dir_setup << shift;
-            rtl_->i_dir_hold |= timing[a].dir_hold << shift;
-            rtl_->i_step_invert |= static_cast<unsigned>(timing[a].step_invert) << a;
-            rtl_->i_dir_invert |= static_cast<unsigned>(timing[a].dir_invert) << a;
+            r.i_step_len |= timing[a].step_len << shift;
+            r.i_step_space |= timing[a].step_space << shift;
+            r.i_dir_setup |= timing[a].dir_setup << shift;
+            r.i_dir_hold |= timing[a].dir_hold << shift;
+            r.i_step_invert |= static_cast<unsigned>(timing[a].step_invert) << a;
+            r.i_dir_invert |= static_cast<unsigned>(timing[a].dir_invert) << a;
         }
-        trace_ = std::make_unique<VerilatedVcdC>();
-        rtl_->trace(trace_.get(), 99);
-        trace_->open(trace_path_.c_str());
-        rtl_->i_reset = 1;
-        rtl_->i_valid = 0;
-        rtl_->i_estop = 0;
-        rtl_->i_clk = 0;
-        rtl_->eval();
-        edge();
-        rtl_->i_reset = 0;
-    }
-    ~StageBench() {
-        trace_->close();
-        rtl_->final();
-        if (!failed_) std::filesystem::remove(trace_path_);
+        r.i_reset = 1;
+        r.i_valid = 0;
+        r.i_estop = 0;
+        r.i_clk = 0;
+        r.eval();
+        harness_.edge();
+        r.i_reset = 0;
     }
 
     struct Seen {
@@ -66,58 +54,47 @@ public:
     };
     // One cycle with these inputs: compare, then the clock edge.
     Seen cycle(const StageInput& in) {
-        rtl_->i_valid = in.valid;
-        rtl_->i_step = in.step;
-        rtl_->i_dir = in.dir;
-        rtl_->i_estop = in.estop;
-        rtl_->eval();
+        Vdecas_step_stage& r = harness_.rtl();
+        r.i_valid = in.valid;
+        r.i_step = in.step;
+        r.i_dir = in.dir;
+        r.i_estop = in.estop;
+        r.eval();
         const StageOutputs want = model_.outputs();
         const bool want_ready = model_.ready(in);
-        bool ok = compare("o_ready", want_ready, rtl_->o_ready, false) && compare("o_step_pin", want.step_pin, rtl_->o_step_pin) &&
-                  compare("o_dir_pin", want.dir_pin, rtl_->o_dir_pin) &&
-                  compare("o_step_event", want.step_event, rtl_->o_step_event) &&
-                  compare("o_step_negative", want.step_negative, rtl_->o_step_negative) &&
-                  compare("o_overrun", want.overrun, rtl_->o_overrun, false);
+        bool ok = compare("o_ready", want_ready, r.o_ready, false) && compare("o_step_pin", want.step_pin, r.o_step_pin) &&
+                  compare("o_dir_pin", want.dir_pin, r.o_dir_pin) &&
+                  compare("o_step_event", want.step_event, r.o_step_event) &&
+                  compare("o_step_negative", want.step_negative, r.o_step_negative) &&
+                  compare("o_overrun", want.overrun, r.o_overrun, false);
         for (int a = 0; a < kAxes; ++a) steps_ += (want.step_event >> a) & 1U;
         model_.clock(in);
-        edge();
+        harness_.edge();
         ++clocks_;
         return {ok, want_ready, want};
     }
     std::uint64_t clocks() const { return clocks_; }
     std::uint64_t steps() const { return steps_; }
-    bool failed() const { return failed_; }
+    bool failed() const { return harness_.failed(); }
 
 private:
+    // Names the first axis whose bit differs (per_axis), expected and actual.
     bool compare(const char* what, std::uint32_t want, std::uint32_t got, bool per_axis = true) {
         if (want == got) return true;
         for (int a = 0; a < kAxes; ++a) {
             if (((want ^ got) >> a) & 1U) {
-                ADD_FAILURE() << "clock " << clocks_ << ", " << what << (per_axis ? " axis " + std::to_string(a) : std::string())
-                              << ": expected " << ((want >> a) & 1U) << ", got " << ((got >> a) & 1U)
-                              << " (trace kept: " << trace_path_ << ")";
-                break;
+                return harness_.fail("clock " + std::to_string(clocks_) + ", " + what +
+                                     (per_axis ? " axis " + std::to_string(a) : std::string()) + ": expected " +
+                                     std::to_string((want >> a) & 1U) + ", got " + std::to_string((got >> a) & 1U));
             }
         }
-        failed_ = true;
-        return false;
-    }
-    void edge() {
-        rtl_->i_clk = 1;
-        rtl_->eval();
-        trace_->dump(++trace_time_);
-        rtl_->i_clk = 0;
-        rtl_->eval();
-        trace_->dump(++trace_time_);
+        return harness_.fail("clock " + std::to_string(clocks_) + ", " + what + ": expected " + std::to_string(want) +
+                             ", got " + std::to_string(got));
     }
 
-    std::unique_ptr<VerilatedContext> context_;
-    std::unique_ptr<Vdecas_step_stage> rtl_;
-    std::unique_ptr<VerilatedVcdC> trace_;
+    test::VerilatedHarness<Vdecas_step_stage> harness_;
     StepStage model_;
-    std::string trace_path_;
-    std::uint64_t clocks_ = 0, steps_ = 0, trace_time_ = 0;
-    bool failed_ = false;
+    std::uint64_t clocks_ = 0, steps_ = 0;
 };
 
 TEST(StepStage, MatchesTheModelEveryClock) {

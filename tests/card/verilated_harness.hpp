@@ -1,0 +1,70 @@
+// verilated_harness.hpp -- the clock edges and the VCD trace of one verilated card module, for
+// the card's lockstep benches (tests/card): the trace gets both edges of every clock and is
+// removed at the end unless a comparison failed, so a failing run keeps its waveform.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <verilated.h>
+#include <verilated_vcd_c.h>
+
+namespace decas::card::test {
+
+template <class Rtl>
+class VerilatedHarness {
+public:
+    explicit VerilatedHarness(const std::string& trace_path, const char* instance = "dut")
+        : context_(std::make_unique<VerilatedContext>()), trace_path_(trace_path) {
+        context_->randReset(0);
+        context_->traceEverOn(true);
+        rtl_ = std::make_unique<Rtl>(context_.get(), instance);
+        trace_ = std::make_unique<VerilatedVcdC>();
+        rtl_->trace(trace_.get(), 99);
+        trace_->open(trace_path_.c_str());
+    }
+    ~VerilatedHarness() {
+        trace_->close();
+        rtl_->final();
+        if (!failed_) std::filesystem::remove(trace_path_);
+    }
+    VerilatedHarness(const VerilatedHarness&) = delete;
+    VerilatedHarness& operator=(const VerilatedHarness&) = delete;
+
+    Rtl& rtl() { return *rtl_; }
+    // One rising and one falling edge of i_clk, both in the trace.
+    void edge() {
+        rtl_->i_clk = 1;
+        rtl_->eval();
+        trace_->dump(++trace_time_);
+        rtl_->i_clk = 0;
+        rtl_->eval();
+        trace_->dump(++trace_time_);
+    }
+    // Reports a mismatch (`what` names the clock, the signal, expected and actual) and keeps
+    // the trace. Returns false, for use in a chain of comparisons.
+    bool fail(const std::string& what) {
+        ADD_FAILURE() << what << " (trace kept: " << trace_path_ << ")";
+        failed_ = true;
+        return false;
+    }
+    // `where` (e.g. "clock 12, frame 3") and the signal: expected and actual.
+    bool compare(const std::string& where, const char* signal, std::uint64_t want, std::uint64_t got) {
+        if (want == got) return true;
+        return fail(where + ", " + signal + ": expected " + std::to_string(want) + ", got " + std::to_string(got));
+    }
+    bool failed() const { return failed_; }
+
+private:
+    std::unique_ptr<VerilatedContext> context_;
+    std::unique_ptr<Rtl> rtl_;
+    std::unique_ptr<VerilatedVcdC> trace_;
+    std::string trace_path_;
+    std::uint64_t trace_time_ = 0;
+    bool failed_ = false;
+};
+
+}  // namespace decas::card::test
