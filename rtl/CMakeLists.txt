@@ -53,7 +53,7 @@ if(DECAS_FORMAL_YOSYS AND DECAS_YOSYS_SMTBMC AND DECAS_Z3)
   foreach(job IN LISTS decas_formal_jobs)
     add_test(NAME rtl_formal_${job}
       COMMAND ${DECAS_FORMAL_SCRIPT} --workdir ${CMAKE_CURRENT_BINARY_DIR}/formal ${job})
-    set_tests_properties(rtl_formal_${job} PROPERTIES LABELS formal TIMEOUT 600)
+    set_tests_properties(rtl_formal_${job} PROPERTIES LABELS formal TIMEOUT 600 COST 100)  # started first: the longest tests
   endforeach()
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DECAS_FORMAL_SCRIPT})
 else()

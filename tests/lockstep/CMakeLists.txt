@@ -28,7 +28,9 @@ target_compile_definitions(decas_cli_backend_tests PRIVATE DECAS_VCORE_SETS_ARE_
 add_test(NAME lockstep.cli_backend
          COMMAND decas_cli_backend_tests --decas $<TARGET_FILE:decas> --examples ${DECAS_EXAMPLES_DIR}
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_backend_work)
-set_tests_properties(lockstep.cli_backend PROPERTIES TIMEOUT 600 LABELS verilator)
+# COST: CTest starts the costly tests first (a fresh tree has no timings), so that a long one
+# does not run alone at the end of a parallel run.
+set_tests_properties(lockstep.cli_backend PROPERTIES TIMEOUT 600 LABELS verilator COST 30)
 
 # Soak: not in CTest. `decas_lockstep_soak --seed S --iterations N [--core NAME]`.
 add_executable(decas_lockstep_soak soak_main.cpp)

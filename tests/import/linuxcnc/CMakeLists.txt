@@ -12,12 +12,12 @@ if(DECAS_RS274 AND EXISTS ${decas_ncfiles})
   add_test(NAME import.linuxcnc.shipped_programs
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_programs $<TARGET_FILE:decas> ${DECAS_RS274} ${decas_ncfiles}
       ${CMAKE_CURRENT_BINARY_DIR}/shipped)
-  set_tests_properties(import.linuxcnc.shipped_programs PROPERTIES TIMEOUT 300)
+  set_tests_properties(import.linuxcnc.shipped_programs PROPERTIES TIMEOUT 300 COST 50)  # COST: started first
   # The same programs with rational arcs: exact landing, and nothing refused that cubics read.
   add_test(NAME import.linuxcnc.shipped_programs_rational
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_programs_rational $<TARGET_FILE:decas> ${decas_ncfiles}
       ${CMAKE_CURRENT_BINARY_DIR}/shipped_rational)
-  set_tests_properties(import.linuxcnc.shipped_programs_rational PROPERTIES TIMEOUT 300)
+  set_tests_properties(import.linuxcnc.shipped_programs_rational PROPERTIES TIMEOUT 300 COST 50)
 endif()
 
 # An interrupted run leaves no temporary: SIGTERM while LinuxCNC's interpreter loops endlessly

@@ -29,7 +29,7 @@ target_link_libraries(decas_sc_lockstep PRIVATE decas_lockstep decas_kernel)
 target_compile_definitions(decas_sc_lockstep PRIVATE DECAS_SC_M_MAX=${DECAS_VCORE_M_MAX}
                            SC_CPLUSPLUS=${DECAS_SYSTEMC_CPLUSPLUS})
 add_test(NAME lockstep.systemc_lockstep COMMAND decas_sc_lockstep --seed 1 --segments 400)
-set_tests_properties(lockstep.systemc_lockstep PROPERTIES TIMEOUT 300 LABELS verilator)
+set_tests_properties(lockstep.systemc_lockstep PROPERTIES TIMEOUT 300 LABELS verilator COST 20)  # COST: started early
 
 # SystemC lockstep of the governed core (decas_core + the feed governor), (3, 3), every clock,
 # with FRAC_BITS = 8 and fractional control points (the core bench above covers FRAC_BITS = 0).
@@ -49,4 +49,4 @@ target_compile_definitions(decas_sc_governed PRIVATE DECAS_SC_GOV_M_MAX=${DECAS_
                            DECAS_SC_GOV_FRAC_BITS=${DECAS_SC_GOV_FRAC_BITS}
                            SC_CPLUSPLUS=${DECAS_SYSTEMC_CPLUSPLUS})
 add_test(NAME lockstep.systemc_governed COMMAND decas_sc_governed --seed 1 --segments 200)
-set_tests_properties(lockstep.systemc_governed PROPERTIES TIMEOUT 300 LABELS verilator)
+set_tests_properties(lockstep.systemc_governed PROPERTIES TIMEOUT 300 LABELS verilator COST 20)
