@@ -74,6 +74,7 @@ set(DECAS_EXAMPLES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/examples)
 # Layers, bottom up (each folder one library; README.md "Layout").
 add_subdirectory(model)      # decas_kernel, decas_geometry, decas_formats, decas_analysis
 add_subdirectory(import)     # decas_import: G-code, SVG, text -> paths
+add_subdirectory(host)       # decas_host: the motion card's host library (link client, spidev)
 add_subdirectory(sim)        # decas_sim: verilated cores as a product (verilator backend)
 add_subdirectory(apps/decas) # the command
 add_subdirectory(rtl)        # RTL lint, formal, synthesis tests (the RTL itself is not built here)

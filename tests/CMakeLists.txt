@@ -7,6 +7,7 @@
 #   cli/       the decas command end to end, and the layering checks
 #   lockstep/  the Verilator and SystemC lockstep benches, the soak, the verilator backend
 #   card/      the motion card: the step/dir stage's timing checker, and its lockstep (Verilator)
+#   host/      the card's host library (decas_host): the link client, the spidev transport
 #   fuzz/      libFuzzer targets of the parsers and the kernel, CTest smoke runs (DECAS_FUZZ=ON)
 # RTL lint, formal and synthesis tests are declared in rtl/CMakeLists.txt beside the RTL.
 include(GoogleTest)
@@ -25,6 +26,7 @@ if(TARGET decas_sim)
   add_subdirectory(lockstep)
 endif()
 add_subdirectory(card)
+add_subdirectory(host)
 if(DECAS_FUZZ)
   add_subdirectory(fuzz)
 endif()
