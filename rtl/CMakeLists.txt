@@ -287,3 +287,28 @@ if(DECAS_WITH_VERILATOR)
     endforeach()
   endif()
 endif()
+
+# The card's command unit (docs/card.md, "Command unit"): lint at the parameter extremes,
+# reject illegal values (needs verilator).
+if(DECAS_WITH_VERILATOR)
+  find_program(DECAS_VERILATOR verilator)
+  if(DECAS_VERILATOR)
+    foreach(params "AXES=1,TIMING_BITS=2,QUEUE_DEPTH_LOG2=2" "AXES=3,TIMING_BITS=16,QUEUE_DEPTH_LOG2=9"
+                   "AXES=6,TIMING_BITS=16,QUEUE_DEPTH_LOG2=14")
+      string(REPLACE "," ";-G" lint_args "-G${params}")
+      string(REGEX REPLACE "[=,]" "_" lint_name "${params}")
+      add_test(NAME rtl_lint_card_cmd_${lint_name}
+        COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} ${lint_args}
+                --top-module decas_card_cmd ${DECAS_RTL_DIR}/decas_card_cmd.v
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endforeach()
+    foreach(bad AXES=0 AXES=7 TIMING_BITS=1 TIMING_BITS=17 QUEUE_DEPTH_LOG2=1 QUEUE_DEPTH_LOG2=15)
+      string(REPLACE "=" "_" bad_name "${bad}")
+      add_test(NAME rtl_reject_verilator_card_cmd_${bad_name}
+        COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}
+                --top-module decas_card_cmd ${DECAS_RTL_DIR}/decas_card_cmd.v
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties(rtl_reject_verilator_card_cmd_${bad_name} PROPERTIES WILL_FAIL TRUE)
+    endforeach()
+  endif()
+endif()

@@ -99,4 +99,26 @@
 `define DECAS_CARD_CRC_POLY 4129
 `define DECAS_CARD_CRC_INIT 65535
 
+// The command unit (docs/card.md, "Command unit"): PUSH entries, the config register map and
+// the READ_STATUS reply
+`define DECAS_CARD_PUSH_ENTRY_BYTES 5  // a PUSH entry: flags byte, then the 32-bit word big-endian
+`define DECAS_CARD_PUSH_FLAG_PORT 1  // flags bit mask: 0 core image port, 1 governor profile port
+`define DECAS_CARD_PUSH_FLAG_LAST 2  // flags bit mask: the word ends its frame (other bits must be 0)
+`define DECAS_CARD_CONFIG_BYTES 5  // WRITE_CONFIG payload: address byte, 32-bit value big-endian
+`define DECAS_CARD_OVERRIDE_BYTES 1  // OVERRIDE payload: the feed override in percent
+`define DECAS_CARD_REG_AXIS_SHIFT 3  // axis a's registers are at (a << 3) + field
+`define DECAS_CARD_REG_STEP_LEN 0  // field: step_len (TIMING_BITS; only while idle)
+`define DECAS_CARD_REG_STEP_SPACE 1  // field: step_space
+`define DECAS_CARD_REG_DIR_SETUP 2  // field: dir_setup
+`define DECAS_CARD_REG_DIR_HOLD 3  // field: dir_hold
+`define DECAS_CARD_REG_POLARITY 4  // field: polarity bits (masks below)
+`define DECAS_CARD_POLARITY_STEP_INVERT 1  // polarity bit mask: the step pin is active low
+`define DECAS_CARD_POLARITY_DIR_INVERT 2  // polarity bit mask: the dir pin is high for the positive direction
+`define DECAS_CARD_REG_OVERRIDE 128  // the feed override register (any time)
+`define DECAS_CARD_OVERRIDE_MIN 1  // feed override range, percent
+`define DECAS_CARD_OVERRIDE_MAX 200
+`define DECAS_CARD_OVERRIDE_RESET 100
+`define DECAS_CARD_STATUS_HEAD_BYTES 13  // READ_STATUS reply: state, 6 16-bit fields, ...
+`define DECAS_CARD_STATUS_POSITION_BYTES 4  // ... then a 32-bit position per axis
+
 `endif

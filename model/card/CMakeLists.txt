@@ -15,3 +15,6 @@ decas_library(card SOURCES
 target_sources(decas_card PRIVATE
   src/segment_queue.cpp
   src/position_counters.cpp)
+
+# The command unit (rtl/decas_card_cmd.v), clock by clock.
+target_sources(decas_card PRIVATE src/command_unit.cpp)

@@ -79,3 +79,30 @@ if(TARGET decas_sim)
   gtest_discover_tests(decas_queue_lockstep_tests TEST_PREFIX "card.lockstep." DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 300 LABELS "card;verilator")
 endif()
+
+# The command unit (docs/card.md, "Command unit"): model tests behind the link model in
+# decas_card_tests, and, with Verilator, rtl/decas_card_cmd.v in lockstep with
+# decas::card::CommandUnit every clock, both fed by the link model driven at its pins.
+target_sources(decas_card_tests PRIVATE test_command_unit.cpp)
+if(TARGET decas_sim)
+  set(DECAS_CARD_CMD_AXES 3)
+  set(DECAS_CARD_CMD_TIMING_BITS 8)
+  set(DECAS_CARD_CMD_QUEUE_DEPTH_LOG2 4)
+  add_executable(decas_card_cmd_tests test_card_cmd_lockstep.cpp)
+  verilate(decas_card_cmd_tests ${decas_trace_option} TRACE
+    PREFIX Vdecas_card_cmd
+    SOURCES ${PROJECT_SOURCE_DIR}/rtl/decas_card_cmd.v
+    VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${PROJECT_SOURCE_DIR}/rtl --top-module decas_card_cmd
+                   -GAXES=${DECAS_CARD_CMD_AXES} -GTIMING_BITS=${DECAS_CARD_CMD_TIMING_BITS}
+                   -GQUEUE_DEPTH_LOG2=${DECAS_CARD_CMD_QUEUE_DEPTH_LOG2}
+    OPT_SLOW -O1)
+  decas_use_shared_verilator_runtime(decas_card_cmd_tests)
+  target_link_libraries(decas_card_cmd_tests PRIVATE decas_card GTest::gtest GTest::gtest_main)
+  target_compile_definitions(decas_card_cmd_tests PRIVATE DECAS_CARD_CMD_AXES=${DECAS_CARD_CMD_AXES}
+                             DECAS_CARD_CMD_TIMING_BITS=${DECAS_CARD_CMD_TIMING_BITS}
+                             DECAS_CARD_CMD_QUEUE_DEPTH_LOG2=${DECAS_CARD_CMD_QUEUE_DEPTH_LOG2})
+  # -Wall only: with -Wextra the Verilator runtime headers warn (unused parameters)
+  set_source_files_properties(test_card_cmd_lockstep.cpp PROPERTIES COMPILE_OPTIONS "-Wall")
+  gtest_discover_tests(decas_card_cmd_tests TEST_PREFIX "card.lockstep." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300 LABELS "card;verilator")
+endif()

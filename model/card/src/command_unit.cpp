@@ -1,0 +1,200 @@
+// command_unit.cpp -- the command unit (command_unit.hpp); the RTL is rtl/decas_card_cmd.v,
+// statement for statement.
+#include "decas/card/command_unit.hpp"
+
+#include <stdexcept>
+
+#include "decas/card/frame.hpp"
+
+namespace decas::card {
+namespace {
+
+constexpr std::uint8_t cmd(Command c) { return static_cast<std::uint8_t>(c); }
+constexpr std::uint8_t st(Status s) { return static_cast<std::uint8_t>(s); }
+
+}  // namespace
+
+CommandUnit::CommandUnit(int axes, int timing_bits, int queue_depth_log2)
+    : axes_(axes), timing_bits_(timing_bits), queue_depth_log2_(queue_depth_log2) {
+    if (axes < 1 || axes > DECAS_MAX_AXES) throw std::invalid_argument("CommandUnit: axes must be 1..DECAS_MAX_AXES");
+    if (timing_bits < 2 || timing_bits > 16) throw std::invalid_argument("CommandUnit: timing_bits must be 2..16");
+    if (queue_depth_log2 < 2 || queue_depth_log2 > 14)
+        throw std::invalid_argument("CommandUnit: queue_depth_log2 must be 2..14");
+    reset();
+}
+
+void CommandUnit::reset() {
+    bad_len_ = full_ = staging_ = bad_flags_ = false;
+    entry_pos_ = 0;
+    payload_ = 0;
+    address_ = 0;
+    snapshot_.assign(status_reply_bytes(axes_), 0);
+    out_ = CommandOutputs{};
+    const auto n = static_cast<std::size_t>(axes_);
+    out_.tx_status = st(Status::Ok);
+    out_.step_len.assign(n, 0);
+    out_.step_space.assign(n, 0);
+    out_.dir_setup.assign(n, 0);
+    out_.dir_hold.assign(n, 0);
+    out_.step_invert.assign(n, false);
+    out_.dir_invert.assign(n, false);
+    out_.override_percent = kOverrideReset;
+}
+
+std::uint8_t CommandUnit::config_address_of(const CommandInput& in) const {
+    return in.rx_cmd == cmd(Command::Override) ? kRegOverride : address_;
+}
+std::uint32_t CommandUnit::config_value_of(const CommandInput& in) const {
+    return in.rx_cmd == cmd(Command::Override) ? (payload_ & 0xFFU) : payload_;
+}
+bool CommandUnit::config_is_axis(const CommandInput& in) const {
+    const std::uint8_t address = config_address_of(in);
+    const unsigned axis = address >> kRegAxisShift;
+    const unsigned field = address & ((1U << kRegAxisShift) - 1);
+    return address != kRegOverride && axis < static_cast<unsigned>(axes_) &&
+           field <= static_cast<unsigned>(ConfigField::Polarity);
+}
+bool CommandUnit::config_ok(const CommandInput& in) const {
+    const std::uint8_t address = config_address_of(in);
+    const std::uint32_t value = config_value_of(in);
+    if (address == kRegOverride) return value >= kOverrideMin && value <= kOverrideMax;
+    const unsigned field = address & ((1U << kRegAxisShift) - 1);
+    const bool fits = field == static_cast<unsigned>(ConfigField::Polarity)
+                          ? value <= (kPolarityStepInvert | kPolarityDirInvert)
+                          : (value >> timing_bits_) == 0;
+    return config_is_axis(in) && fits;
+}
+
+std::uint8_t CommandUnit::verdict(const CommandInput& in) const {
+    const bool is_push = in.rx_cmd == cmd(Command::Push);
+    const bool is_config = in.rx_cmd == cmd(Command::WriteConfig) || in.rx_cmd == cmd(Command::Override);
+    const bool bad = bad_len_ || (is_push && (bad_flags_ || entry_pos_ != 0)) || (is_config && !config_ok(in));
+    const bool exempt = in.rx_cmd == cmd(Command::ReadStatus) || in.rx_cmd == cmd(Command::Nop) ||
+                        in.rx_cmd == cmd(Command::Abort) || in.rx_cmd == cmd(Command::Rearm);
+    const bool not_now = (in.estop_latched && !exempt) || (is_config && config_is_axis(in) && !in.idle);
+    if (bad) return st(Status::BadCommand);
+    if (not_now) return st(Status::NotNow);
+    if (is_push && full_) return st(Status::QueueFull);
+    return st(Status::Ok);
+}
+
+std::vector<std::uint8_t> CommandUnit::status_bytes(const CommandInput& in) const {
+    const std::uint32_t count_mask = (2U << queue_depth_log2_) - 1;
+    std::vector<std::uint8_t> bytes;
+    auto put16 = [&bytes](std::uint32_t v) {
+        bytes.push_back(static_cast<std::uint8_t>((v >> 8) & 0xFF));
+        bytes.push_back(static_cast<std::uint8_t>(v & 0xFF));
+    };
+    bytes.push_back(in.state);
+    put16(in.queue_level & count_mask);
+    put16(in.queue_free & count_mask);
+    put16(in.crc_errors);
+    put16(in.frame_errors);
+    put16(out_.refused_pushes);
+    put16(in.tag);
+    for (int a = 0; a < axes_; ++a) {
+        const auto index = static_cast<std::size_t>(a);
+        const std::uint32_t p = index < in.positions.size() ? in.positions[index] : 0;
+        for (int shift = 24; shift >= 0; shift -= 8) bytes.push_back(static_cast<std::uint8_t>((p >> shift) & 0xFF));
+    }
+    return bytes;
+}
+
+void CommandUnit::clock(const CommandInput& in) {
+    if (in.reset) {
+        reset();
+        return;
+    }
+    const std::uint8_t push = cmd(Command::Push);
+    const bool is_push = in.rx_cmd == push;
+    const bool is_config = in.rx_cmd == cmd(Command::WriteConfig) || in.rx_cmd == cmd(Command::Override);
+    const std::uint32_t count_mask = (2U << queue_depth_log2_) - 1;
+    const std::uint32_t free_bytes = (in.queue_free & count_mask) * static_cast<std::uint32_t>(kPushEntryBytes);
+    const bool push_fits = in.rx_len <= free_bytes;
+    const auto last_pos = static_cast<unsigned>(kPushEntryBytes - 1);
+    const bool entry_done = in.rx_byte_valid && entry_pos_ == last_pos;
+    const auto entry_flags = static_cast<std::uint8_t>(payload_ >> 24);
+    const std::uint8_t the_verdict = verdict(in);
+    const bool done = in.rx_good && the_verdict == st(Status::Ok);
+    const std::uint8_t address = config_address_of(in);
+    const std::uint32_t value = config_value_of(in);
+    const bool axis_register = config_is_axis(in);
+
+    // registered outputs: everything below reads the state before this edge
+    CommandOutputs next = out_;
+    next.tx_byte = in.tx_index < snapshot_.size() ? snapshot_[in.tx_index] : 0;
+    next.wr_valid = false;
+    next.commit = next.discard = false;
+    next.start = next.hold = next.resume = next.abort = next.rearm = false;
+    bool bad_len = bad_len_, full = full_, staging = staging_, bad_flags = bad_flags_;
+    unsigned entry_pos = entry_pos_;
+    std::uint32_t payload = payload_;
+    std::uint8_t address_reg = address_;
+
+    if (in.rx_header) {
+        std::uint16_t right_len = 0;
+        if (in.rx_cmd == cmd(Command::WriteConfig)) right_len = static_cast<std::uint16_t>(kConfigBytes);
+        if (in.rx_cmd == cmd(Command::Override)) right_len = static_cast<std::uint16_t>(kOverrideBytes);
+        bad_len = in.rx_cmd > cmd(Command::Rearm) || (is_push ? in.rx_len == 0 : in.rx_len != right_len);
+        full = !push_fits;
+        staging = is_push && in.rx_len != 0 && push_fits;
+        bad_flags = false;
+        entry_pos = 0;
+    }
+    if (in.rx_byte_valid) {
+        payload = (payload_ << 8) | in.rx_byte;
+        address_reg = static_cast<std::uint8_t>(payload_ >> 24);
+        entry_pos = entry_pos_ == last_pos ? 0 : entry_pos_ + 1;
+    }
+    if (entry_done) {
+        if ((entry_flags & ~(kPushFlagPort | kPushFlagLast) & 0xFF) != 0) bad_flags = true;
+        next.wr_valid = staging_;
+        next.wr_word = (payload_ << 8) | in.rx_byte;
+        next.wr_port = (entry_flags & kPushFlagPort) != 0;
+        next.wr_last = (entry_flags & kPushFlagLast) != 0;
+    }
+    if ((in.rx_good || in.rx_crc_error || in.rx_abort) && staging_) {
+        staging = false;
+        next.commit = done;
+        next.discard = !done;
+    }
+    if (in.rx_good) {
+        next.tx_status = the_verdict;
+        next.tx_len = done && in.rx_cmd == cmd(Command::ReadStatus) ? static_cast<std::uint16_t>(snapshot_.size()) : 0;
+        if (is_push && the_verdict == st(Status::QueueFull) && out_.refused_pushes != 0xFFFF) ++next.refused_pushes;
+    }
+    if (done) {
+        if (in.rx_cmd == cmd(Command::ReadStatus)) snapshot_ = status_bytes(in);
+        next.start = in.rx_cmd == cmd(Command::Start);
+        next.hold = in.rx_cmd == cmd(Command::Hold);
+        next.resume = in.rx_cmd == cmd(Command::Resume);
+        next.abort = in.rx_cmd == cmd(Command::Abort);
+        next.rearm = in.rx_cmd == cmd(Command::Rearm);
+        if (is_config && address == kRegOverride) next.override_percent = static_cast<std::uint8_t>(value);
+        if (is_config && axis_register) {
+            const auto axis = static_cast<std::size_t>(address >> kRegAxisShift);
+            const auto field = static_cast<ConfigField>(address & ((1U << kRegAxisShift) - 1));
+            const std::uint32_t timing = value & ((1U << timing_bits_) - 1);
+            switch (field) {
+                case ConfigField::StepLen: next.step_len[axis] = timing; break;
+                case ConfigField::StepSpace: next.step_space[axis] = timing; break;
+                case ConfigField::DirSetup: next.dir_setup[axis] = timing; break;
+                case ConfigField::DirHold: next.dir_hold[axis] = timing; break;
+                case ConfigField::Polarity:
+                    next.step_invert[axis] = (value & kPolarityStepInvert) != 0;
+                    next.dir_invert[axis] = (value & kPolarityDirInvert) != 0;
+                    break;
+            }
+        }
+    }
+    bad_len_ = bad_len;
+    full_ = full;
+    staging_ = staging;
+    bad_flags_ = bad_flags;
+    entry_pos_ = entry_pos;
+    payload_ = payload;
+    address_ = address_reg;
+    out_ = std::move(next);
+}
+
+}  // namespace decas::card
