@@ -7,17 +7,15 @@
 // random status fields. On a mismatch: the clock, the frame, the signal, expected and actual,
 // and the VCD trace is kept. Prints "matched N clocks, M frames" and fails on zero.
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <random>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <verilated.h>
-#include <verilated_vcd_c.h>
 
 #include "Vdecas_card_cmd.h"
 #include "card_link_cmd.hpp"
+#include "verilated_harness.hpp"
 
 namespace decas::card {
 namespace {
@@ -28,28 +26,17 @@ constexpr int kDepthLog2 = DECAS_CARD_CMD_QUEUE_DEPTH_LOG2;
 
 class CmdBench {
 public:
-    explicit CmdBench(const std::string& trace_path)
-        : context_(std::make_unique<VerilatedContext>()), trace_path_(trace_path) {
-        context_->randReset(0);
-        context_->traceEverOn(true);
-        rtl_ = std::make_unique<Vdecas_card_cmd>(context_.get(), "cmd");
-        trace_ = std::make_unique<VerilatedVcdC>();
-        rtl_->trace(trace_.get(), 99);
-        trace_->open(trace_path_.c_str());
-        rtl_->i_reset = 1;
-        rtl_->i_clk = 0;
-        rtl_->eval();
-        edge();
-        rtl_->i_reset = 0;
-    }
-    ~CmdBench() {
-        trace_->close();
-        rtl_->final();
-        if (!failed_) std::filesystem::remove(trace_path_);
+    explicit CmdBench(const std::string& trace_path) : harness_(trace_path, "cmd") {
+        Vdecas_card_cmd& r = harness_.rtl();
+        r.i_reset = 1;
+        r.i_clk = 0;
+        r.eval();
+        harness_.edge();
+        r.i_reset = 0;
     }
     // The inputs of this clock, the model's outputs before its edge: compare, then the edge.
     bool cycle(const CommandInput& in, const CommandOutputs& want, int frame) {
-        Vdecas_card_cmd& r = *rtl_;
+        Vdecas_card_cmd& r = harness_.rtl();
         r.i_rx_header = in.rx_header;
         r.i_rx_cmd = in.rx_cmd;
         r.i_rx_len = in.rx_len;
@@ -69,7 +56,10 @@ public:
         r.i_tag = in.tag;
         for (int a = 0; a < kAxes; ++a) r.i_positions[a] = in.positions.at(static_cast<std::size_t>(a));
         r.eval();
-        frame_ = frame;
+        const std::string c = "clock " + std::to_string(clocks_) + ", frame " + std::to_string(frame);
+        const auto compare = [&](const char* signal, std::uint64_t expected, std::uint64_t actual) {
+            return harness_.compare(c, signal, expected, actual);
+        };
         std::uint64_t step_len = 0, step_space = 0, dir_setup = 0, dir_hold = 0, step_invert = 0, dir_invert = 0;
         for (int a = kAxes - 1; a >= 0; --a) {
             const auto i = static_cast<std::size_t>(a);
@@ -94,36 +84,15 @@ public:
                         compare("o_step_invert", step_invert, r.o_step_invert) &&
                         compare("o_dir_invert", dir_invert, r.o_dir_invert) &&
                         compare("o_override", want.override_percent, r.o_override);
-        edge();
+        harness_.edge();
         ++clocks_;
         return ok;
     }
     std::uint64_t clocks() const { return clocks_; }
 
 private:
-    bool compare(const char* what, std::uint64_t want, std::uint64_t got) {
-        if (want == got) return true;
-        ADD_FAILURE() << "clock " << clocks_ << ", frame " << frame_ << ", " << what << ": expected " << want << ", got "
-                      << got << " (trace kept: " << trace_path_ << ")";
-        failed_ = true;
-        return false;
-    }
-    void edge() {
-        rtl_->i_clk = 1;
-        rtl_->eval();
-        trace_->dump(++trace_time_);
-        rtl_->i_clk = 0;
-        rtl_->eval();
-        trace_->dump(++trace_time_);
-    }
-
-    std::unique_ptr<VerilatedContext> context_;
-    std::unique_ptr<Vdecas_card_cmd> rtl_;
-    std::unique_ptr<VerilatedVcdC> trace_;
-    std::string trace_path_;
-    std::uint64_t clocks_ = 0, trace_time_ = 0;
-    int frame_ = 0;
-    bool failed_ = false;
+    test::VerilatedHarness<Vdecas_card_cmd> harness_;
+    std::uint64_t clocks_ = 0;
 };
 
 // A random request payload for `cmd`: usually well formed, sometimes not.
