@@ -163,23 +163,6 @@ if(DECAS_WITH_VERILATOR)
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(rtl_reject_verilator_governed_${bad_name} PROPERTIES WILL_FAIL TRUE)
     endforeach()
-    # The card's step/dir output stage (docs/card.md): lint at its extremes, reject illegal values.
-    foreach(params "AXES=1,TIMING_BITS=2" "AXES=6,TIMING_BITS=16")
-      string(REPLACE "," ";-G" lint_args "-G${params}")
-      string(REGEX REPLACE "[=,]" "_" lint_name "${params}")
-      add_test(NAME rtl_lint_step_stage_${lint_name}
-        COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} ${lint_args}
-                --top-module decas_step_stage ${DECAS_RTL_DIR}/decas_step_stage.v
-        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    endforeach()
-    foreach(bad AXES=0 AXES=7 TIMING_BITS=1 TIMING_BITS=17)
-      string(REPLACE "=" "_" bad_name "${bad}")
-      add_test(NAME rtl_reject_verilator_step_stage_${bad_name}
-        COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}
-                --top-module decas_step_stage ${DECAS_RTL_DIR}/decas_step_stage.v
-        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-      set_tests_properties(rtl_reject_verilator_step_stage_${bad_name} PROPERTIES WILL_FAIL TRUE)
-    endforeach()
   else()
     message(STATUS "rtl: verilator not found, RTL lint tests skipped")
   endif()
@@ -227,88 +210,50 @@ if(DECAS_WITH_SYNTH)
   endif()
 endif()
 
-# The card's host link (docs/card.md, "Host link"): rtl/decas_spi_link.v and its CRC unit
-# rtl/decas_crc16.v linted at MAX_PAYLOAD's extremes; illegal values must not elaborate.
-if(DECAS_WITH_VERILATOR AND DECAS_VERILATOR)
-  set(decas_spi_link_sources ${DECAS_RTL_DIR}/decas_spi_link.v ${DECAS_RTL_DIR}/decas_crc16.v)
-  foreach(max_payload 1 255 65535)
-    add_test(NAME rtl_lint_spi_link_max_payload_${max_payload}
-      COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} -GMAX_PAYLOAD=${max_payload}
-              --top-module decas_spi_link ${decas_spi_link_sources}
+# The card's modules (docs/card.md): each linted (-Wall) at its parameter extremes, and each
+# illegal value must stop elaboration. decas_card_module_checks(NAME name TOP module SOURCES
+# files... LINT "P=v,Q=w" ... REJECT "P=v" ...) adds rtl_lint_<name>_<P_v_Q_w> and
+# rtl_reject_verilator_<name>_<P_v> (a minus sign spelt m).
+function(decas_card_module_checks)
+  cmake_parse_arguments(arg "" "NAME;TOP" "SOURCES;LINT;REJECT" ${ARGN})
+  foreach(params IN LISTS arg_LINT)
+    string(REPLACE "," ";-G" args "-G${params}")
+    string(REGEX REPLACE "[=,]" "_" suffix "${params}")
+    string(REPLACE "-" "m" suffix "${suffix}")
+    add_test(NAME rtl_lint_${arg_NAME}_${suffix}
+      COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} ${args} --top-module ${arg_TOP} ${arg_SOURCES}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
+  foreach(bad IN LISTS arg_REJECT)
+    string(REGEX REPLACE "[=,]" "_" suffix "${bad}")
+    string(REPLACE "-" "m" suffix "${suffix}")
+    add_test(NAME rtl_reject_verilator_${arg_NAME}_${suffix}
+      COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad} --top-module ${arg_TOP} ${arg_SOURCES}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(rtl_reject_verilator_${arg_NAME}_${suffix} PROPERTIES WILL_FAIL TRUE)
+  endforeach()
+endfunction()
+
+if(DECAS_WITH_VERILATOR AND DECAS_VERILATOR)
+  decas_card_module_checks(NAME step_stage TOP decas_step_stage SOURCES ${DECAS_RTL_DIR}/decas_step_stage.v
+    LINT "AXES=1,TIMING_BITS=2" "AXES=6,TIMING_BITS=16"
+    REJECT AXES=0 AXES=7 TIMING_BITS=1 TIMING_BITS=17)
+  decas_card_module_checks(NAME spi_link TOP decas_spi_link
+    SOURCES ${DECAS_RTL_DIR}/decas_spi_link.v ${DECAS_RTL_DIR}/decas_crc16.v
+    LINT MAX_PAYLOAD=1 MAX_PAYLOAD=255 MAX_PAYLOAD=65535
+    REJECT MAX_PAYLOAD=0 MAX_PAYLOAD=65536 MAX_PAYLOAD=-1)
   add_test(NAME rtl_lint_crc16
     COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} --top-module decas_crc16 ${DECAS_RTL_DIR}/decas_crc16.v
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  foreach(bad 0 65536 -1)
-    string(REPLACE "-" "m" bad_name "${bad}")
-    add_test(NAME rtl_reject_verilator_spi_link_MAX_PAYLOAD_${bad_name}
-      COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -GMAX_PAYLOAD=${bad}
-              --top-module decas_spi_link ${decas_spi_link_sources}
-      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(rtl_reject_verilator_spi_link_MAX_PAYLOAD_${bad_name} PROPERTIES WILL_FAIL TRUE)
-  endforeach()
-endif()
-
-# The card's segment queue and position counters (docs/card.md): lint at the parameter
-# extremes, reject illegal values (needs verilator).
-if(DECAS_WITH_VERILATOR)
-  find_program(DECAS_VERILATOR verilator)
-  if(DECAS_VERILATOR)
-    foreach(depth 2 4 9 14)
-      add_test(NAME rtl_lint_segment_queue_DEPTH_LOG2_${depth}
-        COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} -GDEPTH_LOG2=${depth}
-                --top-module decas_segment_queue ${DECAS_RTL_DIR}/decas_segment_queue.v
-        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    endforeach()
-    foreach(bad DEPTH_LOG2=1 DEPTH_LOG2=15)
-      string(REPLACE "=" "_" bad_name "${bad}")
-      add_test(NAME rtl_reject_verilator_segment_queue_${bad_name}
-        COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}
-                --top-module decas_segment_queue ${DECAS_RTL_DIR}/decas_segment_queue.v
-        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-      set_tests_properties(rtl_reject_verilator_segment_queue_${bad_name} PROPERTIES WILL_FAIL TRUE)
-    endforeach()
-    foreach(params "AXES=1,POSITION_BITS=8" "AXES=6,POSITION_BITS=32" "AXES=3,POSITION_BITS=17")
-      string(REPLACE "," ";-G" lint_args "-G${params}")
-      string(REGEX REPLACE "[=,]" "_" lint_name "${params}")
-      add_test(NAME rtl_lint_position_counters_${lint_name}
-        COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} ${lint_args}
-                --top-module decas_position_counters ${DECAS_RTL_DIR}/decas_position_counters.v
-        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    endforeach()
-    foreach(bad AXES=0 AXES=7 POSITION_BITS=7 POSITION_BITS=33)
-      string(REPLACE "=" "_" bad_name "${bad}")
-      add_test(NAME rtl_reject_verilator_position_counters_${bad_name}
-        COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}
-                --top-module decas_position_counters ${DECAS_RTL_DIR}/decas_position_counters.v
-        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-      set_tests_properties(rtl_reject_verilator_position_counters_${bad_name} PROPERTIES WILL_FAIL TRUE)
-    endforeach()
-  endif()
-endif()
-
-# The card's command unit (docs/card.md, "Command unit"): lint at the parameter extremes,
-# reject illegal values (needs verilator).
-if(DECAS_WITH_VERILATOR)
-  find_program(DECAS_VERILATOR verilator)
-  if(DECAS_VERILATOR)
-    foreach(params "AXES=1,TIMING_BITS=2,QUEUE_DEPTH_LOG2=2" "AXES=3,TIMING_BITS=16,QUEUE_DEPTH_LOG2=9"
-                   "AXES=6,TIMING_BITS=16,QUEUE_DEPTH_LOG2=14")
-      string(REPLACE "," ";-G" lint_args "-G${params}")
-      string(REGEX REPLACE "[=,]" "_" lint_name "${params}")
-      add_test(NAME rtl_lint_card_cmd_${lint_name}
-        COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} ${lint_args}
-                --top-module decas_card_cmd ${DECAS_RTL_DIR}/decas_card_cmd.v
-        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    endforeach()
-    foreach(bad AXES=0 AXES=7 TIMING_BITS=1 TIMING_BITS=17 QUEUE_DEPTH_LOG2=1 QUEUE_DEPTH_LOG2=15)
-      string(REPLACE "=" "_" bad_name "${bad}")
-      add_test(NAME rtl_reject_verilator_card_cmd_${bad_name}
-        COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad}
-                --top-module decas_card_cmd ${DECAS_RTL_DIR}/decas_card_cmd.v
-        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-      set_tests_properties(rtl_reject_verilator_card_cmd_${bad_name} PROPERTIES WILL_FAIL TRUE)
-    endforeach()
-  endif()
+  decas_card_module_checks(NAME segment_queue TOP decas_segment_queue SOURCES ${DECAS_RTL_DIR}/decas_segment_queue.v
+    LINT DEPTH_LOG2=2 DEPTH_LOG2=4 DEPTH_LOG2=9 DEPTH_LOG2=14
+    REJECT DEPTH_LOG2=1 DEPTH_LOG2=15)
+  decas_card_module_checks(NAME position_counters TOP decas_position_counters
+    SOURCES ${DECAS_RTL_DIR}/decas_position_counters.v
+    LINT "AXES=1,POSITION_BITS=8" "AXES=6,POSITION_BITS=32" "AXES=3,POSITION_BITS=17"
+    REJECT AXES=0 AXES=7 POSITION_BITS=7 POSITION_BITS=33)
+  decas_card_module_checks(NAME card_cmd TOP decas_card_cmd SOURCES ${DECAS_RTL_DIR}/decas_card_cmd.v
+    LINT "AXES=1,TIMING_BITS=2,QUEUE_DEPTH_LOG2=2" "AXES=3,TIMING_BITS=16,QUEUE_DEPTH_LOG2=9"
+         "AXES=6,TIMING_BITS=16,QUEUE_DEPTH_LOG2=14"
+    REJECT AXES=0 AXES=7 TIMING_BITS=1 TIMING_BITS=17 QUEUE_DEPTH_LOG2=1 QUEUE_DEPTH_LOG2=15)
 endif()
