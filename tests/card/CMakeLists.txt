@@ -10,8 +10,9 @@ if(NOT TARGET decas_sim)
   return()
 endif()
 
-# decas_card_lockstep(TARGET name SOURCE test.cpp): a lockstep bench (labels card, verilator),
-# to which decas_card_verilate adds its verilated modules.
+# decas_card_lockstep(TARGET name SOURCE test.cpp): a lockstep bench (label card; one label only:
+# gtest_discover_tests passes a list of labels on as separate properties), to which
+# decas_card_verilate adds its verilated modules.
 function(decas_card_lockstep)
   cmake_parse_arguments(arg "" "TARGET;SOURCE" "" ${ARGN})
   add_executable(${arg_TARGET} ${arg_SOURCE})
@@ -19,7 +20,7 @@ function(decas_card_lockstep)
   # -Wall only: with -Wextra the Verilator runtime headers warn (unused parameters)
   set_source_files_properties(${arg_SOURCE} PROPERTIES COMPILE_OPTIONS "-Wall")
   gtest_discover_tests(${arg_TARGET} TEST_PREFIX "card.lockstep." DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 300 LABELS "card;verilator")
+                       PROPERTIES TIMEOUT 300 LABELS card)
 endfunction()
 
 # decas_card_verilate(TARGET name TOP module SOURCES files... PARAMS P=v ... DEFINE_PREFIX X_):
