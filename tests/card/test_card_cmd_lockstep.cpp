@@ -56,7 +56,7 @@ public:
         r.i_tag = in.tag;
         for (int a = 0; a < kAxes; ++a) r.i_positions[a] = in.positions.at(static_cast<std::size_t>(a));
         r.eval();
-        const std::string c = "clock " + std::to_string(clocks_) + ", frame " + std::to_string(frame);
+        const test::Where c{clocks_, frame};
         const auto compare = [&](const char* signal, std::uint64_t expected, std::uint64_t actual) {
             return harness_.compare(c, signal, expected, actual);
         };

@@ -58,7 +58,7 @@ public:
         r.i_gv_ready = in.gv_ready;
         r.eval();
         const QueueOutputs want = model_.outputs();
-        const std::string c = "clock " + std::to_string(clocks_);
+        const test::Where c{clocks_};
         const bool ok = harness_.compare(c, "o_ld_valid", want.ld_valid, r.o_ld_valid) &&
                         harness_.compare(c, "o_ld_data", want.ld_data, r.o_ld_data) &&
                         harness_.compare(c, "o_ld_last", want.ld_last, r.o_ld_last) &&
@@ -258,8 +258,7 @@ public:
         bool ok = true;
         for (int a = 0; a < kAxes && ok; ++a) {
             const std::uint64_t got = (static_cast<std::uint64_t>(r.o_position) >> (a * kPositionBits)) & ((1U << kPositionBits) - 1);
-            const std::string what = "o_position axis " + std::to_string(a);
-            ok = harness_.compare("clock " + std::to_string(clocks_), what.c_str(), model_.outputs()[a], got);
+            ok = harness_.compare(test::Where{clocks_, -1, a}, "o_position", model_.outputs()[a], got);
         }
         for (int a = 0; a < kAxes; ++a) steps_ += (in.step_event >> a) & 1U;
         model_.clock(in);

@@ -52,7 +52,7 @@ public:
         r.i_tx_byte = in.tx_byte;
         r.eval();
         const LinkOutputs want = model_.outputs();
-        const std::string c = "clock " + std::to_string(clocks_) + ", frame " + std::to_string(frame);
+        const test::Where c{clocks_, frame};
         ok = harness_.compare(c, "o_miso", want.miso, r.o_miso) && harness_.compare(c, "o_rx_header", want.rx_header, r.o_rx_header) &&
              harness_.compare(c, "o_rx_cmd", want.rx_cmd, r.o_rx_cmd) && harness_.compare(c, "o_rx_seq", want.rx_seq, r.o_rx_seq) &&
              harness_.compare(c, "o_rx_len", want.rx_len, r.o_rx_len) &&

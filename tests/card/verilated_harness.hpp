@@ -14,6 +14,20 @@
 
 namespace decas::card::test {
 
+// Where a comparison happens, put into words only for a mismatch (the benches compare every
+// output every clock, so nothing is formatted on the way).
+struct Where {
+    std::uint64_t clock = 0;
+    int frame = -1;  // -1: the bench has no frames
+    int axis = -1;   // -1: not a per-axis signal
+    std::string text() const {
+        std::string s = "clock " + std::to_string(clock);
+        if (frame >= 0) s += ", frame " + std::to_string(frame);
+        if (axis >= 0) s += ", axis " + std::to_string(axis);
+        return s;
+    }
+};
+
 template <class Rtl>
 class VerilatedHarness {
 public:
@@ -51,10 +65,10 @@ public:
         failed_ = true;
         return false;
     }
-    // `where` (e.g. "clock 12, frame 3") and the signal: expected and actual.
-    bool compare(const std::string& where, const char* signal, std::uint64_t want, std::uint64_t got) {
+    // The signal at `where`: expected and actual.
+    bool compare(const Where& where, const char* signal, std::uint64_t want, std::uint64_t got) {
         if (want == got) return true;
-        return fail(where + ", " + signal + ": expected " + std::to_string(want) + ", got " + std::to_string(got));
+        return fail(where.text() + ", " + signal + ": expected " + std::to_string(want) + ", got " + std::to_string(got));
     }
     bool failed() const { return failed_; }
 
