@@ -6,7 +6,8 @@
 #   planner   the feed governor's path planner: arc length, junction speeds, trapezoid profiles
 #   governor  the feed governor clock by clock (bit-exact with the RTL), its registers, governed runs
 #   baseline  the chord baseline decas is measured against (chords + Bresenham lines)
-#   card      the motion card clock by clock (bit-exact with its RTL): the step/dir output stage
+#   card      the motion card clock by clock (bit-exact with its RTL): link, command unit, queue,
+#             the governed core fed by load words, step/dir stage, counters, the whole card
 function(decas_library name)
   cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(decas_${name} STATIC ${arg_SOURCES})

@@ -120,5 +120,14 @@
 `define DECAS_CARD_OVERRIDE_RESET 100
 `define DECAS_CARD_STATUS_HEAD_BYTES 13  // READ_STATUS reply: state, 6 16-bit fields, ...
 `define DECAS_CARD_STATUS_POSITION_BYTES 4  // ... then a 32-bit position per axis
+// The card state byte (READ_STATUS byte 0, decas_card o_state; docs/card.md, "Card top"): bit masks.
+`define DECAS_CARD_STATE_STARTED 1  // START was taken (cleared by an e-stop, abort or fault)
+`define DECAS_CARD_STATE_FEED_HOLD 2  // HOLD was taken and no RESUME since: the feed ramps to 0
+`define DECAS_CARD_STATE_BUSY 4  // the core has a segment active
+`define DECAS_CARD_STATE_HELD 8  // in a feed hold with the governor's feed at 0
+`define DECAS_CARD_STATE_UNDERRUN 16  // sticky: the core ran out of segments while started (cleared by START, REARM)
+`define DECAS_CARD_STATE_ESTOP_LATCHED 32  // nothing moves until REARM (also after reset)
+`define DECAS_CARD_STATE_ESTOP_PIN 64  // the e-stop input, as synchronized, is active now
+`define DECAS_CARD_STATE_FAULT 128  // sticky: a core, governor or step-stage fault latched the e-stop (cleared by REARM)
 
 `endif

@@ -32,6 +32,7 @@ module decas_governed_core #(
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: core and governor
     input  wire              i_enable,     // iteration enable: low holds the governor (no fire, nothing moves)
+    input  wire              i_feed_hold,  // feed hold: the governor ramps V down to 0 (docs/governor.md 3)
     // segment images (decas_core's load port)
     input  wire              i_ld_valid,
     output wire              o_ld_ready,
@@ -104,6 +105,7 @@ module decas_governed_core #(
         .i_clk       (i_clk),
         .i_reset     (i_reset),
         .i_enable    (i_enable),
+        .i_feed_hold (i_feed_hold),
         .i_gv_valid  (i_gv_valid),
         .o_gv_ready  (o_gv_ready),
         .i_gv_data   (i_gv_data),

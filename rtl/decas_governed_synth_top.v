@@ -135,6 +135,7 @@ module decas_governed_synth_top #(
         .i_clk          (i_clk),
         .i_reset        (reset),
         .i_enable       (r_ce_sync[1]),
+        .i_feed_hold    (1'b0),
         .i_ld_valid     (r_word_valid & ~r_word_sel),
         .o_ld_ready     (core_ready),
         .i_ld_data      (r_word),

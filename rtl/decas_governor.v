@@ -7,7 +7,8 @@
 //   * the budget B grows by the feed V each clock and is charged the exact c of every fired
 //     iteration when its sample leaves the pipeline (F[P]); o_ce fires when B covers the
 //     iterations in flight and the next one, B >= (n+1) c 2^SH (section 3);
-//   * V ramps by a towards the target T (cruise Vc, exit Vx from iteration kd on);
+//   * V ramps by a towards the target T (cruise Vc, exit Vx from iteration kd on; 0 while
+//     i_feed_hold is high: the feed hold of the card, a stop along the path at the ramp rate a);
 //   * the segment profiles (section 4) arrive through their own double-buffered load port
 //     (decas_load_buffer, DECAS_GOV_PROFILE_WORDS words) and become active with the image
 //     (i_activate); no profile pending at an activation is a sticky fault.
@@ -43,6 +44,7 @@ module decas_governor #(
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: clears every register
     input  wire              i_enable,     // low: hold (nothing moves, no fire); activations are still served
+    input  wire              i_feed_hold,  // high: the target T is 0 (V ramps down by a to 0, then the budget runs out)
     // profile load port (docs/governor.md 4; framing as the core's image, docs/rtl.md)
     input  wire              i_gv_valid,
     output wire              o_gv_ready,   // = !o_gv_pending && !i_reset
@@ -238,9 +240,10 @@ module decas_governor #(
     wire b_low  =  b_sum[EW-1] & ~(&b_sum[EW-2:BW-1]);  // b_sum < -CAP-1
     wire signed [BW-1:0] b_clamped = b_high ? CAP_W[BW-1:0] : b_low ? FLOOR_W[BW-1:0] : b_sum[BW-1:0];
 
-    // T = Vx from iteration kd on, else Vc; V moves towards T by at most a, without overshoot.
+    // T = 0 in a feed hold, else Vx from iteration kd on, else Vc; V moves towards T by at most a,
+    // without overshoot.
     wire [WB-1:0]  k_w = {{(WB-KW){1'b0}}, r_k};
-    wire [VW-1:0]  target = (k_w >= r_kd) ? r_vx : r_vc;
+    wire [VW-1:0]  target = i_feed_hold ? {VW{1'b0}} : (k_w >= r_kd) ? r_vx : r_vc;
     // V <- V + clamp(T - V, -a, a): min(V + a, T) below T, max(V - a, T) above, without wrap
     wire signed [VW+1:0] v_dist = $signed({2'b00, target}) - $signed({2'b00, r_v});   // T - V
     wire signed [VW+1:0] v_acc  = $signed({2'b00, r_acc});
@@ -408,6 +411,9 @@ module decas_governor #(
             if ($past(r_v) >= $past(target)) assert(r_v <= $past(r_v) && r_v >= $past(target));
             assert({1'b0, r_v} <= {1'b0, $past(r_v)} + {1'b0, $past(r_acc)});
             assert({1'b0, $past(r_v)} <= {1'b0, r_v} + {1'b0, $past(r_acc)});
+            // a feed hold never speeds up, and a stop stays a stop
+            if ($past(i_feed_hold)) assert(r_v <= $past(r_v));
+            if ($past(i_feed_hold) && $past(r_v) == 0) assert(r_v == 0);
             // B grows by V minus the charge of the fire P clocks ago (saturated at CAP)
             assert(r_b == $past(b_clamped));
             if ($past(b_sum) <= CAP_W && $past(b_sum) >= FLOOR_W) assert($signed({{2{r_b[BW-1]}}, r_b}) == $past(b_sum));

@@ -55,14 +55,16 @@ card::Reply LinkClient::exchange(Command command, std::span<const std::uint8_t> 
             }
             continue;
         }
-        if (reply.seq != seq) {
-            problem = "the reply is for seq " + std::to_string(reply.seq) + ", not " + std::to_string(seq);
-            if (!safe_to_repeat(command)) throw LinkError(name + ": " + problem + "; the command may have run, so it is not sent again");
-            continue;
-        }
+        // CRC_ERROR first: the card rejected the request, which did not run. Its SEQ is the one the
+        // card received, so a bit flipped in the request's SEQ byte shows here as another SEQ.
         if (reply.status == static_cast<std::uint8_t>(Status::CrcError)) {
             ++stats_.crc_errors;
             problem = "the card saw a CRC error in the request";
+            continue;
+        }
+        if (reply.seq != seq) {
+            problem = "the reply is for seq " + std::to_string(reply.seq) + ", not " + std::to_string(seq);
+            if (!safe_to_repeat(command)) throw LinkError(name + ": " + problem + "; the command may have run, so it is not sent again");
             continue;
         }
         if (command == Command::Push && reply.status == static_cast<std::uint8_t>(Status::QueueFull)) ++stats_.refused_pushes;

@@ -18,3 +18,10 @@ target_sources(decas_card PRIVATE
 
 # The command unit (rtl/decas_card_cmd.v), clock by clock.
 target_sources(decas_card PRIVATE src/command_unit.cpp)
+
+# The card top (rtl/decas_card.v): the governed core fed by load words (its image decoded into
+# the kernel's cascade, the governor's model behind its profile port), and the whole card.
+target_sources(decas_card PRIVATE
+  src/core_model.cpp
+  src/card.cpp)
+target_link_libraries(decas_card PUBLIC decas_governor)

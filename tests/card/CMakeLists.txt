@@ -1,8 +1,9 @@
 # The motion card (docs/card.md): model-only tests of decas_card (the step/dir stage's timing
 # checker, the link's frames and pins, the queue and counters, the command unit behind the link
 # model), and, with Verilator, each card module in lockstep with its model every clock.
-add_executable(decas_card_tests test_pin_timing.cpp test_spi_link_model.cpp test_segment_queue.cpp test_command_unit.cpp)
-target_link_libraries(decas_card_tests PRIVATE decas_card GTest::gtest_main)
+add_executable(decas_card_tests test_pin_timing.cpp test_spi_link_model.cpp test_segment_queue.cpp test_command_unit.cpp
+  test_card_model.cpp)
+target_link_libraries(decas_card_tests PRIVATE decas_card decas_host GTest::gtest_main)
 target_compile_options(decas_card_tests PRIVATE -Wall -Wextra -Wpedantic)
 gtest_discover_tests(decas_card_tests TEST_PREFIX "card." DISCOVERY_MODE PRE_TEST PROPERTIES LABELS card)
 
@@ -64,3 +65,16 @@ decas_card_verilate(TARGET decas_queue_lockstep_tests TOP decas_position_counter
 decas_card_lockstep(TARGET decas_card_cmd_tests SOURCE test_card_cmd_lockstep.cpp)
 decas_card_verilate(TARGET decas_card_cmd_tests TOP decas_card_cmd SOURCES ${rtl}/decas_card_cmd.v
   PARAMS AXES=3 TIMING_BITS=8 QUEUE_DEPTH_LOG2=4 DEFINE_PREFIX DECAS_CARD_CMD_)
+
+# The whole card (docs/card.md, "Card top") against the card model at the pins, driven by the
+# host library's link client.
+decas_card_lockstep(TARGET decas_card_lockstep_tests SOURCE test_card_lockstep.cpp)
+target_link_libraries(decas_card_lockstep_tests PRIVATE decas_host)
+decas_card_verilate(TARGET decas_card_lockstep_tests TOP decas_card
+  SOURCES ${rtl}/decas_card.v ${rtl}/decas_sync.v ${rtl}/decas_spi_link.v ${rtl}/decas_crc16.v ${rtl}/decas_card_cmd.v
+          ${rtl}/decas_segment_queue.v ${rtl}/decas_governed_core.v ${rtl}/decas_core.v ${rtl}/decas_governor.v
+          ${rtl}/decas_gov_norm.v ${rtl}/decas_gov_cordic.v ${rtl}/decas_load_buffer.v ${rtl}/decas_exact_axis.v
+          ${rtl}/decas_paper_axis.v ${rtl}/decas_paper_integrator.v ${rtl}/decas_rational_axis.v
+          ${rtl}/decas_rational_weight.v ${rtl}/decas_bit_select.v ${rtl}/decas_step_stage.v ${rtl}/decas_position_counters.v
+  PARAMS DEGREE=3 AXES=3 M_MAX=12 FRAC_BITS=0 QUEUE_DEPTH_LOG2=6 TIMING_BITS=8 MAX_PAYLOAD=255
+  DEFINE_PREFIX DECAS_CARD_TOP_)

@@ -31,13 +31,14 @@ struct Where {
 template <class Rtl>
 class VerilatedHarness {
 public:
-    explicit VerilatedHarness(const std::string& trace_path, const char* instance = "dut")
+    // levels: how deep the trace goes into the hierarchy (1: the top's ports only, for a big design).
+    explicit VerilatedHarness(const std::string& trace_path, const char* instance = "dut", int levels = 99)
         : context_(std::make_unique<VerilatedContext>()), trace_path_(trace_path) {
         context_->randReset(0);
         context_->traceEverOn(true);
         rtl_ = std::make_unique<Rtl>(context_.get(), instance);
         trace_ = std::make_unique<VerilatedVcdC>();
-        rtl_->trace(trace_.get(), 99);
+        rtl_->trace(trace_.get(), levels);
         trace_->open(trace_path_.c_str());
     }
     ~VerilatedHarness() {

@@ -34,6 +34,7 @@ struct Executed {
 class ScriptedCard final : public Transport {
 public:
     int corrupt_requests = 0;  // the request arrives with a bad CRC: CRC_ERROR, nothing runs
+    int corrupt_seq = 0;       // the request's SEQ byte flips on the way: CRC_ERROR echoing that SEQ
     int corrupt_replies = 0;   // the command runs, a bit of its reply flips on the way back
     int wrong_seq = 0;         // the command runs, the reply carries another SEQ
     int silent = 0;            // MISO stays 0 (the command does not run)
@@ -53,9 +54,15 @@ public:
         const std::uint16_t crc = card::crc16_ccitt_false(mosi.subspan(0, card::kHeaderBytes + len));
         const bool crc_ok = mosi[request_bytes - 2] == (crc >> 8) && mosi[request_bytes - 1] == (crc & 0xFF);
         std::vector<std::uint8_t> reply;
-        if (!crc_ok || corrupt_requests > 0) {
-            if (corrupt_requests > 0) --corrupt_requests;
-            reply = card::encode_reply(DECAS_CARD_STATUS_CRC_ERROR, mosi[1], {});
+        if (!crc_ok || corrupt_requests > 0 || corrupt_seq > 0) {
+            std::uint8_t seq = mosi[1];
+            if (corrupt_requests > 0) {
+                --corrupt_requests;
+            } else if (corrupt_seq > 0) {
+                --corrupt_seq;
+                seq ^= 0x04;
+            }
+            reply = card::encode_reply(DECAS_CARD_STATUS_CRC_ERROR, seq, {});
         } else {
             executed.push_back({mosi[0], mosi[1], std::vector<std::uint8_t>(mosi.begin() + 4, mosi.begin() + 4 + len)});
             const std::size_t reply_payload = mosi.size() - card::transaction_bytes(request_bytes, 0);
@@ -117,6 +124,19 @@ TEST(LinkClient, ACorruptedRequestIsSentAgainAndRunsOnce) {
     EXPECT_EQ(client.stats().retries, 2U);
     EXPECT_EQ(client.stats().crc_errors, 2U);
     EXPECT_EQ(client.stats().frames, 3U);
+}
+
+// The card echoes the SEQ it received; a CRC_ERROR reply to a request whose SEQ was hit says
+// the request did not run all the same (found by the card lockstep's corrupted frames).
+TEST(LinkClient, ACrcErrorReplyWithACorruptedSeqIsSentAgainEvenForAPush) {
+    ScriptedCard card;
+    card.corrupt_seq = 1;
+    LinkClient client(card);
+    const Reply reply = client.exchange(Command::Push, kEntry);
+    EXPECT_EQ(reply.status, DECAS_CARD_STATUS_OK);
+    ASSERT_EQ(card.executed.size(), 1U);
+    EXPECT_EQ(client.stats().retries, 1U);
+    EXPECT_EQ(client.stats().crc_errors, 1U);
 }
 
 TEST(LinkClient, ALostReplyOfAPushIsNotSentAgain) {

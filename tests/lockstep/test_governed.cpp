@@ -44,6 +44,7 @@ struct BenchOptions {
     double reset_probability = 0.0;  // a reset of 1..3 clocks starts at a clock
     bool send_profiles = true;       // false: the core runs without profiles (a governor fault)
     double hold_probability = 0.0;   // i_enable goes low for 1..64 clocks at a clock
+    double feed_hold_probability = 0.0;  // i_feed_hold toggles at a clock
 };
 
 struct BenchStats {
@@ -52,12 +53,15 @@ struct BenchStats {
     std::uint64_t underruns = 0;       // the core went idle with segments still to come
     std::uint64_t saturations = 0;     // clocks with the budget at its cap
     std::uint64_t holds = 0;           // runs of i_enable low
+    std::uint64_t feed_holds = 0;      // runs of i_feed_hold high
+    std::uint64_t held_stops = 0;      // clocks in a feed hold with V = 0 while busy (stopped mid-path)
     std::string summary() const {
         return "matched " + std::to_string(clocks) + " clocks, " + std::to_string(iterations) + " iterations, " +
                std::to_string(steps) + " steps (" + std::to_string(fires) + " fires, " + std::to_string(segments) +
                " segments, " + std::to_string(running_clocks) + " running clocks, " + std::to_string(underruns) +
                " underruns, " + std::to_string(saturations) + " saturated clocks, " + std::to_string(holds) +
-               " holds, " + std::to_string(resets) + " resets)";
+               " holds, " + std::to_string(feed_holds) + " feed holds, " +
+               std::to_string(held_stops) + " stopped clocks, " + std::to_string(resets) + " resets)";
     }
 };
 
@@ -179,6 +183,11 @@ private:
             ++stats_.holds;
         }
         gin.enable = enable_low_left_ == 0;
+        if (std::bernoulli_distribution(options_.feed_hold_probability)(rng_)) {
+            feed_hold_ = !feed_hold_;
+            if (feed_hold_) ++stats_.feed_holds;
+        }
+        gin.feed_hold = feed_hold_;
         dut_.set_inputs(gin);
         dut_.eval();
         const sim::GovernedOutputs before = dut_.outputs();
@@ -242,7 +251,8 @@ private:
             governor_ = Governor(GovernorConfig{kAxes});
             sending_.clear();
         } else {
-            governor_.clock(busy, model_.events().activated, x, hold);
+            if (feed_hold_ && busy && governor_.feed() == 0) ++stats_.held_stops;
+            governor_.clock(busy, model_.events().activated, x, hold, feed_hold_);
             if (gv_accept && word->last) governor_.push_profile(*word->profile);
         }
         if (fire) ++stats_.fires;
@@ -283,6 +293,7 @@ private:
     std::string failure_;
     int reset_left_ = 0;
     int enable_low_left_ = 0;
+    bool feed_hold_ = false;
 };
 
 // Random profiles: cruise and exit feeds from 2^-7 to 2 BLU per clock (above one iteration per
@@ -353,6 +364,21 @@ TEST_P(GovernedCoreTest, ResetsHoldsAndLoadGapsMatchEveryClock) {
     const bool ok = bench.run(random_jobs(params(), 7, 200, 5), 50'000'000);
     EXPECT_TRUE(ok) << bench.failure();
     EXPECT_GT(bench.stats().iterations, 0U);
+}
+
+// The card's feed hold (i_feed_hold): the target feed is 0, so V ramps down at the profile's a
+// and the governor stops mid-segment; released, it ramps up again. Compared every clock.
+TEST_P(GovernedCoreTest, FeedHoldsRampDownStopAndResumeMatchEveryClock) {
+    BenchOptions options;
+    options.valid_probability = 0.9;
+    options.feed_hold_probability = 0.0004;
+    auto dut = make();
+    GovernedBench bench(*dut, options, 4);
+    const bool ok = bench.run(random_jobs(params(), 29, 100, 5), 50'000'000);
+    EXPECT_TRUE(ok) << bench.failure();
+    EXPECT_GT(bench.stats().iterations, 0U);
+    EXPECT_GT(bench.stats().feed_holds, 0U);
+    EXPECT_GT(bench.stats().held_stops, 0U);  // some hold reached V = 0 with the segment unfinished
 }
 
 TEST_P(GovernedCoreTest, AnImageWithoutAProfileIsAGovernorFault) {

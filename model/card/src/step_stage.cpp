@@ -15,21 +15,25 @@ bool bit(std::uint32_t mask, int axis) { return ((mask >> axis) & 1U) != 0; }
 
 }  // namespace
 
-StepStage::StepStage(int axes, int timing_bits, std::vector<AxisTiming> timing)
-    : axes_(axes), timing_(std::move(timing)) {
+StepStage::StepStage(int axes, int timing_bits, std::vector<AxisTiming> timing) : axes_(axes) {
     if (axes < 1 || axes > kMaxAxes) throw std::invalid_argument("StepStage: axes must be 1.." + std::to_string(kMaxAxes));
     if (timing_bits < 2 || timing_bits > 16) throw std::invalid_argument("StepStage: timing bits must be 2..16");
-    if (static_cast<int>(timing_.size()) != axes) throw std::invalid_argument("StepStage: one AxisTiming per axis");
     age_max_ = (std::uint32_t{1} << timing_bits) - 1;
-    for (const AxisTiming& t : timing_) {
+    set_timing(std::move(timing));
+    reset();
+}
+
+void StepStage::set_timing(std::vector<AxisTiming> timing) {
+    if (static_cast<int>(timing.size()) != axes_) throw std::invalid_argument("StepStage: one AxisTiming per axis");
+    for (const AxisTiming& t : timing) {
         for (std::uint32_t v : {t.step_len, t.step_space, t.dir_setup, t.dir_hold}) {
             if (v > age_max_) {
                 throw std::invalid_argument("StepStage: a timing setting of " + std::to_string(v) + " cycles exceeds " +
-                                            std::to_string(timing_bits) + " bits");
+                                            std::to_string(age_max_) + " (its bits)");
             }
         }
     }
-    reset();
+    timing_ = std::move(timing);
 }
 
 void StepStage::reset() {

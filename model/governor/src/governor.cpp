@@ -165,6 +165,7 @@ GovernorControl::GovernorControl(const GovernorConfig& config)
       history_mask_((std::uint64_t{1} << config.latency()) - 1),
       cap_(config.budget_cap()) {
     config.validate();
+    reset();
 }
 
 void GovernorControl::reset() {
@@ -173,7 +174,7 @@ void GovernorControl::reset() {
     fired_ = 0;
     in_flight_ = 0;
     k_ = 0;
-    warm_ = 0;
+    warm_ = latency_;  // as rtl/decas_governor.v's reset: a governor held from reset on still warms up
     active_ = pending_ = SegmentProfile{};
     active_valid_ = pending_valid_ = false;
     fault_code_ = 0;
@@ -190,7 +191,8 @@ std::optional<SegmentProfile> GovernorControl::active_profile() const {
     return active_;
 }
 
-std::uint64_t GovernorControl::target_feed() const {
+std::uint64_t GovernorControl::target_feed(bool feed_hold) const {
+    if (feed_hold) return 0;
     return k_ >= active_.decel_iteration ? active_.exit : active_.cruise;
 }
 
@@ -199,7 +201,7 @@ bool GovernorControl::fire(bool busy, std::int64_t c, bool core_fault) const {
     return budget_ >= (static_cast<std::int64_t>(in_flight_) + 1) * c * (std::int64_t{1} << kBudgetShift);
 }
 
-void GovernorControl::clock(bool busy, bool activate, std::int64_t c, bool core_fault) {
+void GovernorControl::clock(bool busy, bool activate, std::int64_t c, bool core_fault, bool feed_hold) {
     if (core_fault || fault_code_ != 0) {
         // hold: a fault (the core's or the governor's own) freezes the registers.
     } else if (!busy) {
@@ -219,7 +221,7 @@ void GovernorControl::clock(bool busy, bool activate, std::int64_t c, bool core_
         budget_ = next < cap_ ? next : cap_;
         fired_ = ((fired_ << 1) | (fired ? 1U : 0U)) & history_mask_;
         in_flight_ += (fired ? 1 : 0) - (charged ? 1 : 0);
-        const std::uint64_t target = target_feed();
+        const std::uint64_t target = target_feed(feed_hold);
         const std::uint64_t a = active_.accel;
         if (feed_ < target) {
             feed_ = target - feed_ <= a ? target : feed_ + a;
@@ -340,12 +342,12 @@ void Governor::reset() {
 void Governor::push_profile(const SegmentProfile& profile) { control_.push_profile(profile); }
 bool Governor::profile_pending() const { return control_.profile_pending(); }
 bool Governor::fire(bool busy, bool core_fault) const { return control_.fire(busy, pipeline_.output(), core_fault); }
-void Governor::clock(bool busy, bool activate, const std::vector<std::int64_t>& x, bool core_fault) {
+void Governor::clock(bool busy, bool activate, const std::vector<std::int64_t>& x, bool core_fault, bool feed_hold) {
     if (x.size() != static_cast<std::size_t>(config_.axes)) {
         throw std::invalid_argument("Governor::clock: " + std::to_string(x.size()) + " inputs for " +
                                     std::to_string(config_.axes) + " axes");
     }
-    control_.clock(busy, activate, pipeline_.output(), core_fault);
+    control_.clock(busy, activate, pipeline_.output(), core_fault, feed_hold);
     pipeline_.clock(x.data());
 }
 std::uint64_t Governor::feed() const { return control_.feed(); }

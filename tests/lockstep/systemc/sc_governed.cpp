@@ -246,7 +246,8 @@ SC_MODULE(Checker) {
 
 struct Bench {
     sc_signal<bool> i_reset{"i_reset", true}, i_ld_valid{"i_ld_valid", false}, i_ld_last{"i_ld_last", false},
-        i_gv_valid{"i_gv_valid", false}, i_gv_last{"i_gv_last", false}, i_enable{"i_enable", true};
+        i_gv_valid{"i_gv_valid", false}, i_gv_last{"i_gv_last", false}, i_enable{"i_enable", true},
+        i_feed_hold{"i_feed_hold", false};  // the card's feed hold: covered by the C++ governed bench
     sc_signal<uint32_t> i_ld_data{"i_ld_data", 0}, i_gv_data{"i_gv_data", 0};
     sc_signal<bool> o_ld_ready, o_gv_ready, o_tick, o_seg_last, o_busy, o_pending, o_fault, o_ce, o_gv_fault, o_activate,
         o_gv_pending;
@@ -271,6 +272,7 @@ struct Bench {
         dut.i_gv_data(i_gv_data);
         dut.i_gv_last(i_gv_last);
         dut.i_enable(i_enable);
+        dut.i_feed_hold(i_feed_hold);
         dut.o_tick(o_tick);
         dut.o_step(o_step);
         dut.o_dir(o_dir);

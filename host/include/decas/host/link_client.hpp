@@ -5,7 +5,7 @@
 // exchange() sends a request and returns the card's reply. It retries, in a new transaction
 // with a new sequence number, when
 //   * the reply says CRC_ERROR: the request was corrupted on the way and did nothing, so any
-//     command is sent again;
+//     command is sent again (whatever SEQ the reply carries: the card echoes the SEQ it got);
 //   * MISO stayed 0 after the request (the card answers every frame that passed its header; a
 //     corrupted LEN or a cut transaction gives silence, and nothing ran): sent again too;
 //   * the reply cannot be read (its CRC fails, or its SEQ is not the request's), for a command

@@ -24,6 +24,7 @@ struct GovernedInputs {
     std::uint32_t gv_data = 0;
     bool gv_last = false;
     bool enable = true;      // i_enable: low holds the governor (nothing fires, nothing moves)
+    bool feed_hold = false;  // i_feed_hold: the governor ramps its feed down to 0
 };
 
 // Outputs. `core` as DutOutputs (its ld_ready, busy, pending: before the next edge); the

@@ -36,6 +36,7 @@ public:
         t.i_gv_data = in.gv_data;
         t.i_gv_last = in.gv_last ? 1 : 0;
         t.i_enable = in.enable ? 1 : 0;
+        t.i_feed_hold = in.feed_hold ? 1 : 0;
     }
     void eval() override { v_.eval(); }
     void tick() override { v_.tick(); }

@@ -44,6 +44,9 @@ public:
     StepStage(int axes, int timing_bits, std::vector<AxisTiming> timing);
 
     void reset();
+    // The timing inputs (wires in the RTL: the card sets them from the command unit's registers
+    // every clock). Throws std::invalid_argument as the constructor.
+    void set_timing(std::vector<AxisTiming> timing);
     // o_ready for these inputs in the present cycle (combinational, as in the RTL).
     bool ready(const StageInput& in) const;
     StageOutputs outputs() const;

@@ -110,8 +110,9 @@ public:
     // The decision of this clock (o_ce) from the registers, the core's o_busy and o_fault and
     // the norm output c: low unless running (busy, warmed up, a valid profile, no fault).
     bool fire(bool busy, std::int64_t c, bool core_fault = false) const;
-    // One clock edge. core_fault: the core's o_fault (a fault of either freezes the registers).
-    void clock(bool busy, bool activate, std::int64_t c, bool core_fault = false);
+    // One clock edge. core_fault: the core's o_fault (a fault of either freezes the registers);
+    // feed_hold: i_feed_hold (the target T is 0, V ramps down by a).
+    void clock(bool busy, bool activate, std::int64_t c, bool core_fault = false, bool feed_hold = false);
 
     std::uint64_t feed() const { return feed_; }                // V
     std::int64_t budget() const { return budget_; }             // B
@@ -123,13 +124,13 @@ public:
     int fault_code() const { return fault_code_; }
     std::optional<SegmentProfile> active_profile() const;
     bool running(bool busy) const { return busy && warm_ == 0 && active_valid_ && fault_code_ == 0; }
-    std::uint64_t target_feed() const;                          // T
+    std::uint64_t target_feed(bool feed_hold = false) const;    // T (0 in a feed hold)
 
     // Bulk clocks (run_governed's skip). quiet_clocks(c): how many clocks from now can pass with
     // nothing but B and V changing in closed form (running with busy high, no fire, no charge,
     // V at its target or on a ramp that does not reach it before the last of them), assuming c
     // stays as it is; 2^64-1 for ever. skip_quiet_clocks(count) performs them: exactly `count`
-    // clock() calls with busy high, activate low and this c. Precondition (std::logic_error):
+    // clock() calls with busy high, activate low, no feed hold and this c. Precondition (std::logic_error):
     // count <= quiet_clocks(c).
     std::uint64_t quiet_clocks(std::int64_t c) const;
     void skip_quiet_clocks(std::uint64_t count, std::int64_t c);
@@ -224,8 +225,10 @@ public:
     bool fire(bool busy, bool core_fault = false) const;
     // One clock edge. busy/activate/core_fault: the core's o_busy, o_activate and o_fault this
     // clock; x: the normalized D_1 of every axis this clock (normalize_d1 of the core's
-    // registers).
-    void clock(bool busy, bool activate, const std::vector<std::int64_t>& x, bool core_fault = false);
+    // registers); core_fault: the core's o_fault or a low i_enable (both freeze the registers);
+    // feed_hold: i_feed_hold.
+    void clock(bool busy, bool activate, const std::vector<std::int64_t>& x, bool core_fault = false,
+               bool feed_hold = false);
     // Registers, for debugging and comparison.
     std::uint64_t feed() const;          // V
     std::int64_t budget() const;         // B

@@ -1,0 +1,185 @@
+// test_card_model.cpp -- the card top's model on its own (docs/card.md, "Card top"): the load
+// framing, the image decoding, the profile words, and the whole card model driven at its pins
+// by the host library's link client (model only: these also run in the sanitizer tree).
+#include <random>
+#include <span>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "card_link_cmd.hpp"
+#include "decas/card/card.hpp"
+#include "decas/card/core_model.hpp"
+#include "decas/host/link_client.hpp"
+#include "decas/kernel/core_config.hpp"
+#include "decas/kernel/setup.hpp"
+#include "spi_master.hpp"
+
+namespace decas::card::test {
+namespace {
+
+TEST(CardFrameBuffer, CompletesMarkedFramesAndRejectsEarlyAndMissingMarks) {
+    FrameBuffer b(3);
+    EXPECT_FALSE(b.clock(false, true, 1, false, false));
+    EXPECT_FALSE(b.clock(false, true, 2, false, false));
+    EXPECT_TRUE(b.clock(false, true, 3, true, false));
+    EXPECT_TRUE(b.pending());
+    EXPECT_FALSE(b.ready(false));
+    EXPECT_EQ(b.frame(), (std::vector<std::uint32_t>{1, 2, 3}));
+    EXPECT_FALSE(b.clock(false, true, 9, true, true));  // not accepted while pending; taken
+    EXPECT_FALSE(b.pending());
+    // early mark: rejected, the next word starts a new frame
+    EXPECT_FALSE(b.clock(false, true, 4, true, false));
+    EXPECT_TRUE(b.error());
+    EXPECT_FALSE(b.clock(false, true, 5, false, false));
+    EXPECT_FALSE(b.error());
+    EXPECT_FALSE(b.clock(false, true, 6, false, false));
+    EXPECT_TRUE(b.clock(false, true, 7, true, false));
+    EXPECT_EQ(b.frame(), (std::vector<std::uint32_t>{5, 6, 7}));
+    b.clock(false, false, 0, false, true);
+    // missing mark: rejected at the third word, the words up to the next mark skipped
+    b.clock(false, true, 1, false, false);
+    b.clock(false, true, 2, false, false);
+    EXPECT_FALSE(b.clock(false, true, 3, false, false));
+    EXPECT_TRUE(b.error());
+    EXPECT_FALSE(b.clock(false, true, 4, true, false));  // the end of the bad frame
+    EXPECT_FALSE(b.pending());
+    EXPECT_THROW(FrameBuffer(1), std::invalid_argument);
+}
+
+TEST(CardCoreModel, AnImageDecodesToTheCascadeItWasMadeFrom) {
+    CoreConfig core;
+    core.degree = 3;
+    core.axes = 3;
+    core.m_max = 12;
+    std::mt19937_64 rng(5);
+    std::uniform_int_distribution<std::int64_t> coord(-500, 500);
+    for (int trial = 0; trial < 20; ++trial) {
+        Segment s;
+        for (int k = 0; k < 4; ++k) s.points.push_back({coord(rng), coord(rng), coord(rng)});
+        const int m = std::min(std::max(velocity_m(s), 1), core.m_max);
+        if (velocity_m(s) > core.m_max) continue;
+        const auto image = make_load_image(s, m, 7, core);
+        auto decoded = exact_cascade_from_image(image, core);
+        auto reference = make_cascade(s, Mode::Exact, m, core.degree);
+        ASSERT_EQ(decoded->iterations(), reference->iterations());
+        for (std::uint64_t i = 0; i < reference->iterations(); ++i) {
+            ASSERT_EQ(decoded->step(), reference->step()) << "trial " << trial << ", iteration " << i;
+        }
+    }
+    std::vector<std::uint32_t> bad(static_cast<std::size_t>(core.words_per_segment()), 0);
+    EXPECT_THROW(exact_cascade_from_image(bad, core), std::invalid_argument);  // m = 0
+    bad.pop_back();
+    EXPECT_THROW(exact_cascade_from_image(bad, core), std::invalid_argument);  // a word short
+}
+
+TEST(CardCoreModel, ProfileWordsKeepTheFeedWidthAndAllOfKd) {
+    governor::SegmentProfile p{0x123456789ULL, 0x42ULL, 0x7ULL, 0xFFFFFFF0U};
+    auto words = governor::profile_words(p);
+    const int vw = governor::GovernorConfig{3}.feed_width();
+    ASSERT_GT(vw, 32);
+    ASSERT_LT(vw, 64);
+    words[1] |= ~((1U << (vw - 32)) - 1);  // bits above VW are ignored
+    words[3] |= 1U << 31;
+    const governor::SegmentProfile q = profile_from_words(words, 3);
+    EXPECT_EQ(q, p);
+    words.pop_back();
+    EXPECT_THROW(profile_from_words(words, 3), std::invalid_argument);
+}
+
+// The card model alone, at its pins, under the link client.
+class ModelTransport final : public host::Transport {
+public:
+    explicit ModelTransport(Card& card) : card_(card) {}
+    std::vector<std::uint8_t> transfer(std::span<const std::uint8_t> mosi) override {
+        std::vector<std::uint8_t> bytes(mosi.begin(), mosi.end());
+        SpiMaster master(bytes, 4, bytes.size(), 2);
+        while (!master.done()) {
+            const bool miso = card_.outputs().miso;
+            const SpiPins p = master.pins();
+            card_.clock(CardPins{p.sclk, p.cs_n, p.mosi, false});
+            master.clock(miso);
+        }
+        std::vector<std::uint8_t> out = master.miso_bytes();
+        out.resize(bytes.size(), 0);
+        return out;
+    }
+    std::size_t max_transaction_bytes() const override { return 4096; }
+    void idle(int clocks) {
+        for (int i = 0; i < clocks; ++i) card_.clock(CardPins{});
+    }
+
+private:
+    Card& card_;
+};
+
+TEST(CardModel, RunsTwoSegmentsToTheirEndUnderTheLinkClient) {
+    CardConfig config;
+    config.m_max = 12;
+    config.queue_depth_log2 = 7;
+    Card card(config);
+    ModelTransport transport(card);
+    host::LinkClient client(transport);
+    const auto ok = static_cast<std::uint8_t>(Status::Ok);
+    EXPECT_EQ(client.exchange(Command::Start, {}).status, static_cast<std::uint8_t>(Status::NotNow));  // latched after reset
+    ASSERT_EQ(client.exchange(Command::Rearm, {}).status, ok);
+
+    Path path;
+    path.axes = {"x", "y", "z"};
+    for (const std::vector<Point>& points : {std::vector<Point>{{0, 0, 0}, {30, 10, -5}, {50, 40, -20}, {60, 70, -10}},
+                                             std::vector<Point>{{60, 70, -10}, {70, 100, 0}, {40, 110, 10}, {20, 100, 25}}}) {
+        Segment s;
+        s.points = points;
+        path.segments.push_back(s);
+    }
+    std::vector<int> ms;
+    for (const Segment& s : path.segments) ms.push_back(velocity_m(s));
+    governor::FeedRequest request;
+    request.feed = 4e5;
+    request.accel = 4e9;
+    request.clock_hz = 48e6;
+    const auto plan = governor::plan_governor(path, ms, governor::GovernorConfig{3}, request);
+    std::vector<QueueWrite> entries;
+    for (std::size_t s = 0; s < path.segments.size(); ++s) {
+        const auto profile = governor::profile_words(plan.profiles[s]);
+        for (std::size_t i = 0; i < profile.size(); ++i) entries.push_back({profile[i], true, i + 1 == profile.size()});
+        const auto image = make_load_image(path.segments[s], ms[s], static_cast<std::uint32_t>(s), config.core());
+        for (std::size_t i = 0; i < image.size(); ++i) entries.push_back({image[i], false, i + 1 == image.size()});
+    }
+    for (std::size_t i = 0; i < entries.size(); i += 40) {
+        const std::vector<QueueWrite> chunk(entries.begin() + static_cast<std::ptrdiff_t>(i),
+                                            entries.begin() + static_cast<std::ptrdiff_t>(std::min(entries.size(), i + 40)));
+        ASSERT_EQ(client.exchange(Command::Push, push_payload(chunk)).status, ok);
+    }
+    ASSERT_EQ(client.exchange(Command::Start, {}).status, ok);
+    for (int i = 0; i < 200 && (card.core().busy() || card.queue().outputs().level > 0); ++i) transport.idle(5000);
+    const Reply status = client.exchange(Command::ReadStatus, {}, status_reply_bytes(3));
+    ASSERT_EQ(status.status, ok);
+    EXPECT_TRUE(status.payload[0] & kStateUnderrun);
+    EXPECT_FALSE(status.payload[0] & kStateFault);
+    const std::vector<std::int64_t> want = {20, 100, 25};
+    for (int a = 0; a < 3; ++a) {
+        const std::size_t at = kStatusHeadBytes + 4 * static_cast<std::size_t>(a);
+        const auto raw = static_cast<std::int32_t>((std::uint32_t{status.payload[at]} << 24) |
+                                                   (std::uint32_t{status.payload[at + 1]} << 16) |
+                                                   (std::uint32_t{status.payload[at + 2]} << 8) | status.payload[at + 3]);
+        EXPECT_EQ(raw, want[static_cast<std::size_t>(a)]) << "axis " << a;
+        EXPECT_EQ(card.counters().position(a), want[static_cast<std::size_t>(a)]);
+    }
+    EXPECT_GT(card.core().iterations(), 0U);
+}
+
+TEST(CardModel, ParametersTheRtlRejectsAreRefused) {
+    CardConfig c;
+    c.max_payload = 4;
+    EXPECT_THROW(Card{c}, std::invalid_argument);
+    c = CardConfig{};
+    c.queue_depth_log2 = 15;
+    EXPECT_THROW(Card{c}, std::invalid_argument);
+    c = CardConfig{};
+    c.axes = 7;
+    EXPECT_THROW(Card{c}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace decas::card::test
