@@ -71,6 +71,16 @@ endif()
 
 set(DECAS_EXAMPLES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/examples)
 
+# The card of `decas run --card` (docs/card.md): the model card and the verilated one of the
+# verilator backend have these parameters, so that their step files can be compared byte for byte.
+set(DECAS_RUN_CARD_DEGREE 3)
+set(DECAS_RUN_CARD_AXES 3)
+set(DECAS_RUN_CARD_M_MAX 20)
+set(DECAS_RUN_CARD_FRAC_BITS 8)
+set(DECAS_RUN_CARD_QUEUE_DEPTH_LOG2 9)
+set(DECAS_RUN_CARD_TIMING_BITS 16)
+set(DECAS_RUN_CARD_MAX_PAYLOAD 255)
+
 # Layers, bottom up (each folder one library; README.md "Layout").
 add_subdirectory(model)      # decas_kernel, decas_geometry, decas_formats, decas_analysis
 add_subdirectory(import)     # decas_import: G-code, SVG, text -> paths

@@ -5,4 +5,9 @@
 decas_library(host SOURCES
   src/link_client.cpp
   src/spidev_transport.cpp
+  src/transport.cpp
+  # a path made ready for the card, streamed with flow control, and the simulated card's pins
+  src/card_program.cpp
+  src/card_session.cpp
+  src/pin_transport.cpp
   PUBLIC decas_card)

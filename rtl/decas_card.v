@@ -55,7 +55,8 @@ module decas_card #(
     // status (also in READ_STATUS)
     output wire [7:0]             o_state,        // DECAS_CARD_STATE_* bits, registered
     output wire [AXES*32-1:0]     o_positions,    // axis a at [a*32 +: 32], signed
-    output wire [QUEUE_DEPTH_LOG2:0] o_queue_level
+    output wire [QUEUE_DEPTH_LOG2:0] o_queue_level,
+    output wire [15:0]            o_tag           // registered: the tag of the core's last iteration (the segment a waiting or passing step belongs to)
 );
     generate
         if (MAX_PAYLOAD < `DECAS_CARD_CONFIG_BYTES || MAX_PAYLOAD > 65535) begin : g_bad_max_payload
@@ -351,6 +352,7 @@ module decas_card #(
     assign o_enable      = ~r_latched;
     assign o_state       = r_state;
     assign o_queue_level = queue_level;
+    assign o_tag         = tag16;
 endmodule
 
 `default_nettype wire

@@ -262,10 +262,26 @@ const std::vector<CoreInfo>& verilated_cores() {
 ]=] @ONLY)
 
 # decas_sim: the registry of verilated cores, every core, tracing, and the verilator backend.
+# The card of `decas run --card --backend verilator` (docs/card.md): decas_card with the
+# parameters the model card of `decas run --card` has (DECAS_RUN_CARD_*, the top CMakeLists.txt).
+add_library(decas_vcard STATIC src/verilated_card.cpp)
+verilate(decas_vcard
+  PREFIX Vdecas_card_run
+  SOURCES ${DECAS_RTL_DIR}/decas_card.v
+  VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR} --top-module decas_card
+                 -GDEGREE=${DECAS_RUN_CARD_DEGREE} -GAXES=${DECAS_RUN_CARD_AXES} -GM_MAX=${DECAS_RUN_CARD_M_MAX}
+                 -GFRAC_BITS=${DECAS_RUN_CARD_FRAC_BITS}
+                 -GQUEUE_DEPTH_LOG2=${DECAS_RUN_CARD_QUEUE_DEPTH_LOG2} -GTIMING_BITS=${DECAS_RUN_CARD_TIMING_BITS}
+                 -GMAX_PAYLOAD=${DECAS_RUN_CARD_MAX_PAYLOAD}
+  OPT_SLOW -O1)
+target_compile_definitions(decas_vcard PRIVATE DECAS_RUN_CARD_AXES=${DECAS_RUN_CARD_AXES})
+target_link_libraries(decas_vcard PUBLIC decas_sim_config decas_verilated_runtime decas_card)
+set_target_properties(decas_vcard PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 add_library(decas_sim STATIC src/cores.cpp src/trace.cpp src/verilator_backend.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/cores_registry.cpp ${CMAKE_CURRENT_BINARY_DIR}/governed_registry.cpp)
 add_library(decas::sim ALIAS decas_sim)
-target_link_libraries(decas_sim PUBLIC decas_sim_config decas_kernel decas_governor)
+target_link_libraries(decas_sim PUBLIC decas_sim_config decas_kernel decas_governor decas_vcard)
 foreach(name IN LISTS decas_vcore_names)
   target_link_libraries(decas_sim PUBLIC decas_vcore_${name})
 endforeach()

@@ -8,6 +8,7 @@
 #include <exception>
 #include <optional>
 #include <filesystem>
+#include <memory>
 #include <iostream>
 #include <string>
 #include <string_view>
@@ -25,7 +26,12 @@
 #include "decas/formats/user_text.hpp"
 #include "decas/formats/report.hpp"
 #include "decas/formats/steps.hpp"
+#include "decas/card/card.hpp"
 #include "decas/governor/governor.hpp"
+#include "decas/host/card_program.hpp"
+#include "decas/host/card_session.hpp"
+#include "decas/host/link_client.hpp"
+#include "decas/host/pin_transport.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/run.hpp"
 #include "exit_status.hpp"
@@ -70,10 +76,32 @@ struct FeedArgs {
 
 constexpr double kDefaultClockHz = 48e6;
 
+// --card and its options (docs/card.md, "decas run --card"): the run goes through the whole
+// motion card, host library, link, queue, governor and step/dir stage.
+struct CardArgs {
+    bool card = false;
+    std::vector<std::uint32_t> step_len, step_space, dir_setup, dir_hold;  // clocks: one value, or one per axis
+    std::optional<std::uint32_t> queue_depth;                              // entries (model backend)
+    int corrupt_frames = 0;
+    std::uint64_t seed = 1;
+    // The first card option given without --card, for messages.
+    std::string given_without_card() const {
+        if (card) return "";
+        if (!step_len.empty()) return "--step-len";
+        if (!step_space.empty()) return "--step-space";
+        if (!dir_setup.empty()) return "--dir-setup";
+        if (!dir_hold.empty()) return "--dir-hold";
+        if (queue_depth) return "--queue-depth";
+        if (corrupt_frames) return "--corrupt-frames";
+        return "";
+    }
+};
+
 struct RunArgs {
     std::string input;
     InterpolatorArgs interpolator;
     FeedArgs feed;
+    CardArgs card;
     std::string mode = "exact";
     int m = 0;
     std::string backend = "model";
@@ -149,6 +177,7 @@ std::vector<int> plan_within_limit(const decas::Path& path, decas::RunOptions& o
 
 int do_run_chords(const RunArgs& args);
 int do_run_feed(const RunArgs& args);
+int do_run_card(const RunArgs& args);
 
 // The import options of a run that takes no rational segments (`who`: the feed governor, paper
 // mode): arcs as cubics unless --arcs says otherwise, and --arcs rational
@@ -201,6 +230,10 @@ void fit_to_backend(decas::app::LoadedToolpath& loaded, const std::string& input
 #endif
 
 int do_run(const RunArgs& args) {
+    if (!args.card.given_without_card().empty()) {
+        throw decas::InputError(args.card.given_without_card() + " applies only to --card");
+    }
+    if (args.card.card) return do_run_card(args);
     if (args.feed.any()) return do_run_feed(args);
     if (args.interpolator.name == "chords" || args.interpolator.chord_tolerance) return do_run_chords(args);
     check_backend(args.backend);
@@ -433,6 +466,165 @@ int do_run_feed(const RunArgs& args) {
     return kExitOk;
 }
 
+// The card the run goes through (docs/card.md, "decas run --card"): (3, 3) with 8 fraction bits,
+// as the verilated card of the verilator backend is built.
+decas::card::CardConfig card_config(const CardArgs& args) {
+    decas::card::CardConfig config;
+    config.degree = DECAS_RUN_CARD_DEGREE;
+    config.axes = DECAS_RUN_CARD_AXES;
+    config.m_max = DECAS_RUN_CARD_M_MAX;
+    config.frac_bits = DECAS_RUN_CARD_FRAC_BITS;
+    config.queue_depth_log2 = DECAS_RUN_CARD_QUEUE_DEPTH_LOG2;
+    config.timing_bits = DECAS_RUN_CARD_TIMING_BITS;
+    config.max_payload = DECAS_RUN_CARD_MAX_PAYLOAD;
+    if (args.queue_depth) {
+        const std::uint32_t n = *args.queue_depth;
+        int log2 = 0;
+        while ((std::uint32_t{1} << log2) < n) ++log2;
+        if ((std::uint32_t{1} << log2) != n || log2 < 2 || log2 > 14) {
+            throw decas::InputError("--queue-depth " + std::to_string(n) + ": must be a power of two, 4 .. 16384 entries");
+        }
+        config.queue_depth_log2 = log2;
+    }
+    return config;
+}
+
+// One timing option: one value for every axis or one per axis, each below 2^TIMING_BITS.
+std::vector<std::uint32_t> per_axis(const char* option, const std::vector<std::uint32_t>& values, int axes, int bits) {
+    if (values.empty()) return std::vector<std::uint32_t>(static_cast<std::size_t>(axes), 0);
+    if (values.size() != 1 && values.size() != static_cast<std::size_t>(axes)) {
+        throw decas::InputError(std::string(option) + ": " + std::to_string(values.size()) + " values; give one, or one per axis (" +
+                                std::to_string(axes) + ")");
+    }
+    for (std::uint32_t v : values) {
+        if (v >= (std::uint32_t{1} << bits)) {
+            throw decas::InputError(std::string(option) + " " + std::to_string(v) + ": the card's settings are " +
+                                    std::to_string(bits) + " bits (at most " + std::to_string((1U << bits) - 1) + " clocks)");
+        }
+    }
+    return values.size() == 1 ? std::vector<std::uint32_t>(static_cast<std::size_t>(axes), values[0]) : values;
+}
+
+// `run --card`: the path streamed through the whole card at its pins (docs/card.md).
+int do_run_card(const RunArgs& args) {
+    const CardArgs& c = args.card;
+    if (args.interpolator.name == "chords" || args.interpolator.chord_tolerance) {
+        throw decas::InputError("--card runs the cascade (--interpolator decas), not the chord baseline");
+    }
+    if (args.mode != "exact") throw decas::InputError("--card needs --mode exact: the card's core is the exact-mode core");
+    if (args.m != 0) throw decas::InputError("--m does not apply to --card: the host gives each piece its own m");
+    if (!args.feed.any()) throw decas::InputError("--card needs --feed F and --accel A (the card's governor moves at a feed)");
+    check_feed_args(args);
+    if (c.corrupt_frames < 0) throw decas::InputError("--corrupt-frames must be >= 0");
+    decas::card::CardConfig config = card_config(c);
+    if (args.backend == "verilator" && config.queue_depth_log2 != DECAS_RUN_CARD_QUEUE_DEPTH_LOG2) {
+        throw decas::InputError("--queue-depth: the verilated card is built with " +
+                                std::to_string(1U << DECAS_RUN_CARD_QUEUE_DEPTH_LOG2) + " entries");
+    }
+    std::vector<decas::card::AxisTiming> timing(static_cast<std::size_t>(config.axes));
+    {
+        const auto len = per_axis("--step-len", c.step_len, config.axes, config.timing_bits);
+        const auto space = per_axis("--step-space", c.step_space, config.axes, config.timing_bits);
+        const auto setup = per_axis("--dir-setup", c.dir_setup, config.axes, config.timing_bits);
+        const auto hold = per_axis("--dir-hold", c.dir_hold, config.axes, config.timing_bits);
+        for (std::size_t a = 0; a < timing.size(); ++a) timing[a] = {len[a], space[a], setup[a], hold[a], false, false};
+    }
+    decas::OutputSet outputs({args.input});
+    const RunOutputNames names = add_run_outputs(args, outputs);
+
+    const std::string who = "the card (--card)";
+    decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, polynomial_import(args.import, who));
+    refuse_rational(loaded.path, args.input, who);
+    const decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
+    // Pieces that fit the card's M_MAX, as the host cuts them (docs/algorithm.md 4.8).
+    decas::app::fit_to_m_max(loaded, config.m_max, args.input);
+
+    decas::host::CardProgram program;
+    try {
+        program = decas::host::plan_card_program(loaded.path, config, request);
+    } catch (const decas::InputError& error) {
+        throw decas::InputError(args.input + ": " + error.what());
+    }
+    std::unique_ptr<decas::card::CardDevice> card;
+#ifdef DECAS_HAVE_VERILATOR_BACKEND
+    if (args.backend == "verilator") card = decas::verilator_backend::make_card();
+#endif
+    if (!card) card = std::make_unique<decas::card::Card>(config);
+    decas::host::PinTransport transport(*card, config.axes, request.clock_hz);
+    transport.corrupt_frames(c.corrupt_frames, c.seed);
+    decas::host::LinkClient client(transport);
+    decas::host::CardSession session(client, transport, config);
+    decas::host::StreamOptions stream_options;
+    stream_options.timing = timing;
+    decas::host::StreamResult streamed;
+    try {
+        streamed = session.stream(program, stream_options);
+    } catch (const std::runtime_error& error) {  // LinkError too: the card or the link failed
+        throw decas::InternalError(args.input + ": the card run failed: " + error.what());
+    }
+
+    decas::StepFile step_file;
+    step_file.axes = loaded.path.axis_count();
+    step_file.start = loaded.path.start();
+    step_file.mode = decas::Mode::Exact;
+    step_file.clock_hz = request.clock_hz;
+    step_file.steps = transport.take_steps();
+    // The card's status must agree with the steps its pins made.
+    for (int a = 0; a < config.axes; ++a) {
+        std::int64_t sum = 0;
+        for (const decas::StepRecord& r : step_file.steps) sum += r.step[static_cast<std::size_t>(a)];
+        const std::int64_t status = streamed.final_status.positions[static_cast<std::size_t>(a)];
+        if (status != sum) {
+            throw decas::InternalError(args.input + ": axis " + std::to_string(a) + ": the card's position counter says " +
+                                       std::to_string(status) + ", its step pins made " + std::to_string(sum));
+        }
+    }
+    decas::AnalysisOptions analysis_options;
+    analysis_options.progress = decas::app::terminal_progress("decas: measuring steps");
+    if (!loaded.notes.empty()) analysis_options.notes = &loaded.notes;
+    decas::Report report = decas::analyse(loaded.path, step_file, analysis_options);
+    report.subdivision = loaded.subdivision;
+    report.command = "run";
+    report.backend = args.backend;
+    decas::CardReport card_report;
+    const decas::host::LinkStats& link = client.stats();
+    card_report.frames = link.frames;
+    card_report.bytes = link.bytes;
+    card_report.crc_errors = link.crc_errors;
+    card_report.retries = link.retries;
+    card_report.refused_pushes = link.refused_pushes;
+    card_report.underruns = streamed.underruns;
+    for (int a = 0; a < step_file.axes; ++a) {
+        card_report.final_positions.push_back(step_file.start[static_cast<std::size_t>(a)] +
+                                              streamed.final_status.positions[static_cast<std::size_t>(a)]);
+    }
+    card_report.clocks = transport.clocks();
+    card_report.corrupted_frames = static_cast<std::uint64_t>(transport.corrupted());
+    report.card = card_report;
+
+    const std::string report_text = decas::report_to_json(report);
+    const std::string plot_text = decas::render_plot_svg(
+        loaded.path, step_file, report,
+        std::filesystem::path(args.input).filename().string() + " (the card, feed " + decas::format_number(request.feed, 6) +
+            " BLU/s, accel " + decas::format_number(request.accel, 6) + " BLU/s^2)");
+    const decas::OutputWriter steps_writer = [&step_file](decas::OutputStream& out) {
+        decas::write_step_file(step_file, [&out](std::string_view piece) { out.write(piece); });
+    };
+    outputs.commit({steps_writer, text_writer(report_text), text_writer(plot_text)});
+    if (!args.quiet) {
+        std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
+        print_summary(out, report, names.steps);
+        std::fprintf(out, "card: %llu clocks, link %llu frames, %llu bytes, %llu CRC errors, %llu retries, %llu refused pushes, "
+                          "%llu underruns\n",
+                     static_cast<unsigned long long>(card_report.clocks), static_cast<unsigned long long>(link.frames),
+                     static_cast<unsigned long long>(link.bytes), static_cast<unsigned long long>(link.crc_errors),
+                     static_cast<unsigned long long>(link.retries), static_cast<unsigned long long>(link.refused_pushes),
+                     static_cast<unsigned long long>(streamed.underruns));
+        std::fprintf(out, "report: %s\nplot: %s\n", names.report.c_str(), names.plot.c_str());
+    }
+    return kExitOk;
+}
+
 // `run --interpolator chords`: the host's chords within the tolerance, stepped by a line
 // interpolator, written and measured like the cascade's steps.
 int do_run_chords(const RunArgs& args) {
@@ -592,6 +784,19 @@ int main(int argc, char** argv) {
     decas::app::add_import_options(*run, run_args.import);
     add_interpolator_options(*run, run_args.interpolator);
     add_feed_options(*run, run_args.feed);
+    run->add_flag("--card", run_args.card.card,
+                  "run through the whole motion card (host library, SPI link, queue, governor, step/dir stage; "
+                  "needs --feed and --accel)");
+    run->add_option("--step-len", run_args.card.step_len, "--card: step pulse length, clocks (one value, or one per axis)")
+        ->delimiter(',');
+    run->add_option("--step-space", run_args.card.step_space, "--card: least clocks between step pulses")->delimiter(',');
+    run->add_option("--dir-setup", run_args.card.dir_setup, "--card: dir stable before a step pulse, clocks")->delimiter(',');
+    run->add_option("--dir-hold", run_args.card.dir_hold, "--card: dir stable after a step pulse, clocks")->delimiter(',');
+    run->add_option_function<std::uint32_t>("--queue-depth", [&](std::uint32_t v) { run_args.card.queue_depth = v; },
+                                            "--card, model backend: segment queue entries (a power of two)");
+    run->add_option("--corrupt-frames", run_args.card.corrupt_frames,
+                    "--card: flip a bit in K requests on the simulated link (the result must not change)");
+    run->add_option("--seed", run_args.card.seed, "--card: seed of --corrupt-frames");
 
     CheckArgs check_args;
     CLI::App* check = app.add_subcommand("check", "measure a step file made anywhere against its toolpath");

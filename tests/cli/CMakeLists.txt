@@ -18,6 +18,8 @@ decas_add_cli_test(decas_cli_chords_tests test_cli_chords.cpp)
 decas_add_cli_test(decas_cli_feed_tests test_cli_feed.cpp)
 # Fractional control points and exact subdivision through the command (--fraction-bits, --m-max).
 decas_add_cli_test(decas_cli_fraction_tests test_cli_fraction.cpp)
+# Runs through the motion card (--card: host library, link, queue, governor, step/dir stage).
+decas_add_cli_test(decas_cli_card_tests test_cli_card.cpp)
 
 # Layering: the shipped command links no test code (no symbol of the lockstep benches, of
 # GoogleTest or of the test support library), and no kernel header includes a higher layer.

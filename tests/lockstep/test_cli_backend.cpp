@@ -166,6 +166,28 @@ TEST(CliBackend, RandomPathsDegrees1To7) {
     }
 }
 
+// `--card` (docs/card.md): the path through the whole card, the card model against the verilated
+// decas_card, each driven by the host library at its pins; the step files (ticks from the card's
+// start, segments from its o_tag) must be identical byte for byte, with and without frames
+// corrupted on the link, and with per-axis step timing.
+TEST(CliBackend, TheCardModelAndTheVerilatedCardMakeTheSameSteps) {
+    std::mt19937_64 rng(2026);
+    int compared = 0;
+    for (int axes = 2; axes <= 3; ++axes) {
+        const decas::Path path = decas::tb::test::random_path(rng, 3, axes, 6, decas::Mode::Exact, 8);
+        const std::string tag = "card_random_a" + std::to_string(axes);
+        const fs::path file = g_workdir / (tag + ".json");
+        std::ofstream(file) << decas::path_to_json(path);
+        for (const std::string& extra : {std::string(""), std::string(" --corrupt-frames 8 --seed 3"),
+                                         std::string(" --step-len 3 --step-space 5 --dir-setup 4,2,7 --dir-hold 2")}) {
+            std::string safe = tag + (extra.empty() ? "" : extra.find("corrupt") != std::string::npos ? "_corrupt" : "_timing");
+            compare_backends(file, "exact", safe, true, "--card --feed 400000 --accel 4000000000" + extra);
+            ++compared;
+        }
+    }
+    std::printf("card: %d runs compared byte for byte\n", compared);
+}
+
 TEST(CliBackend, ModeRationalRunsOnTheRationalCore) {
     // `--mode rational` (docs/algorithm.md 7): every segment through the rational cascade, on
     // the verilated rational core (3,3,20, F = 8): the same step files as the model backend.

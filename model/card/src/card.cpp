@@ -80,6 +80,7 @@ CardOutputs Card::outputs() const {
     out.state = state_;
     out.positions = counters_.outputs();
     out.queue_level = queue_.outputs().level;
+    out.tag = core_.outputs().tag;
     return out;
 }
 

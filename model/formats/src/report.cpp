@@ -53,6 +53,18 @@ std::string report_to_json(const Report& report) {
         }
         j["feed_caps"] = caps;
     }
+    if (report.card) {
+        const CardReport& c = *report.card;
+        j["link"] = {{"frames", c.frames},
+                     {"bytes", c.bytes},
+                     {"crc_errors", c.crc_errors},
+                     {"retries", c.retries},
+                     {"refused_pushes", c.refused_pushes},
+                     {"corrupted_frames", c.corrupted_frames}};
+        j["underruns"] = c.underruns;
+        j["final_positions"] = c.final_positions;
+        j["card_clocks"] = c.clocks;
+    }
     ordered_json segments = ordered_json::array();
     for (std::size_t i = 0; i < report.per_segment.size(); ++i) {
         const SegmentReport& s = report.per_segment[i];

@@ -19,6 +19,9 @@ public:
     virtual std::vector<std::uint8_t> transfer(std::span<const std::uint8_t> mosi) = 0;
     // The longest transaction the transport takes, in bytes.
     virtual std::size_t max_transaction_bytes() const = 0;
+    // Lets `seconds` pass between transactions (the host waiting for the card to move): a real
+    // card's transport sleeps, a simulated card's clocks the card with CS high.
+    virtual void idle(double seconds);
 };
 
 }  // namespace decas::host

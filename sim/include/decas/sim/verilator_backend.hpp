@@ -2,9 +2,11 @@
 // decas_core (library decas_sim, sim/).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "decas/card/card.hpp"
 #include "decas/governor/governor.hpp"
 #include "decas/kernel/path.hpp"
 #include "decas/kernel/run.hpp"
@@ -63,5 +65,9 @@ std::string select_core(const Path& path, const RunOptions& options);
 
 // "(DEGREE, AXES) = (1, 2), (3, 3), ...; M_MAX 20; FRAC_BITS 0 8; modes exact paper".
 std::string available_cores();
+
+// The verilated motion card (decas_card with the parameters of `decas run --card`, docs/card.md)
+// at its pins, after its reset: the same interface as the card model.
+std::unique_ptr<card::CardDevice> make_card();
 
 }  // namespace decas::verilator_backend

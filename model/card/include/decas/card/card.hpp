@@ -65,15 +65,25 @@ struct CardOutputs {
     std::uint8_t state = 0;      // o_state
     std::vector<std::uint32_t> positions;  // o_positions, per axis (32-bit two's complement)
     std::uint32_t queue_level = 0;
+    std::uint32_t tag = 0;       // o_tag: the tag of the core's last iteration
     bool operator==(const CardOutputs&) const = default;
 };
 
-class Card {
+// A card at its pins, whatever simulates it (this model, a verilated decas_card): each clock,
+// outputs() before the edge, then clock() with the pins of that clock.
+class CardDevice {
+public:
+    virtual ~CardDevice() = default;
+    virtual CardOutputs outputs() const = 0;
+    virtual void clock(const CardPins& pins) = 0;
+};
+
+class Card final : public CardDevice {
 public:
     explicit Card(const CardConfig& config);
     void reset();                       // i_reset
-    CardOutputs outputs() const;
-    void clock(const CardPins& pins);   // one edge
+    CardOutputs outputs() const override;
+    void clock(const CardPins& pins) override;  // one edge
 
     const CardConfig& config() const { return config_; }
     // The parts, for tests and messages.

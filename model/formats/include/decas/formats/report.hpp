@@ -58,6 +58,16 @@ struct FeedReport {
     std::vector<double> profile_s, profile_speed;  // the planned profile, sampled
 };
 
+// A run through the motion card (decas run --card): the host link's figures and what the card's
+// status said at the end (docs/card.md, "Host library").
+struct CardReport {
+    std::uint64_t frames = 0, bytes = 0, crc_errors = 0, retries = 0, refused_pushes = 0;  // the link
+    std::uint64_t underruns = 0;              // the queue ran dry while the host still had entries
+    std::vector<std::int64_t> final_positions;  // per axis, read back from the card's status
+    std::uint64_t clocks = 0;                 // card clocks simulated (0 on a real card)
+    std::uint64_t corrupted_frames = 0;       // requests the simulated link corrupted on purpose
+};
+
 struct Report {
     std::string command;       // "run" or "check": which command wrote the report
     std::string mode;          // "exact", "paper", "unknown" (check of a foreign file), or
@@ -82,6 +92,7 @@ struct Report {
     std::optional<double> time_s;
     std::optional<FeedReport> feed;   // `run` with a feed only: what needs the plan
     std::optional<SubdivisionReport> subdivision;  // --m-max, or a core with a smaller M_MAX
+    std::optional<CardReport> card;   // `run --card` only
     // Per visited lattice point (one per step record): the contour error, for the plot.
     std::vector<float> contour_trace;
 };

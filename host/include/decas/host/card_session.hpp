@@ -1,0 +1,63 @@
+// card_session.hpp -- the host's side of a program on the card (docs/card.md, "Host library"):
+// re-arm, step timing, PUSH with flow control, START, status polling to the end.
+//
+// stream() pushes the program's entries in frames as large as the link and the queue take, and when the
+// queue refuses one (QUEUE_FULL) it starts the card (if not yet), lets the poll interval pass
+// (Transport::idle) and reads the status until the free space takes the next frame. A status
+// showing UNDERRUN while entries remain is counted and cleared with START (the card stopped at
+// the end of its last queued segment and goes on with the next one). After the last push it
+// polls until the core is idle with an empty queue.
+//
+// Errors: decas::card::LinkError from the link client; std::runtime_error when the card answers
+// a command with another status than OK (naming the command and the status), reports an e-stop
+// or a fault during the program (naming the state), or does not finish within `max_polls`.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "decas/card/card.hpp"
+#include "decas/host/card_program.hpp"
+#include "decas/host/link_client.hpp"
+
+namespace decas::host {
+
+// READ_STATUS, decoded (docs/card.md, "Command unit": the reply table).
+struct CardStatus {
+    std::uint8_t state = 0;  // DECAS_CARD_STATE_* bits
+    std::uint16_t queue_level = 0, queue_free = 0, crc_errors = 0, frame_errors = 0, refused_pushes = 0, tag = 0;
+    std::vector<std::int64_t> positions;
+};
+// Throws decas::card::LinkError when the payload is not a status of `axes` axes.
+CardStatus decode_status(const std::vector<std::uint8_t>& payload, int axes);
+
+struct StreamOptions {
+    std::vector<card::AxisTiming> timing;  // per axis (all axes of the card); empty: reset values
+    double poll_seconds = 100e-6;          // between status reads while waiting
+    std::uint64_t max_polls = 10'000'000;  // then the card is taken to be stuck
+};
+
+struct StreamResult {
+    std::uint64_t underruns = 0;      // the queue ran dry while entries remained
+    std::uint64_t polls = 0;          // status reads while waiting
+    std::uint64_t pushes = 0;         // PUSH frames taken
+    CardStatus final_status;          // after the program
+};
+
+class CardSession {
+public:
+    CardSession(LinkClient& client, Transport& transport, const card::CardConfig& card);
+    CardStatus status();
+    // REARM, then the step timing and polarity of every axis.
+    void prepare(const std::vector<card::AxisTiming>& timing);
+    StreamResult stream(const CardProgram& program, const StreamOptions& options);
+
+private:
+    void command(card::Command command, const std::vector<std::uint8_t>& payload = {});
+
+    LinkClient& client_;
+    Transport& transport_;
+    card::CardConfig card_;
+};
+
+}  // namespace decas::host

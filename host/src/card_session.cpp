@@ -1,0 +1,137 @@
+// card_session.cpp -- a program on the card (card_session.hpp).
+#include "decas/host/card_session.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace decas::host {
+
+using card::Command;
+using card::Status;
+
+CardStatus decode_status(const std::vector<std::uint8_t>& payload, int axes) {
+    if (payload.size() != card::status_reply_bytes(axes)) {
+        throw card::LinkError("READ_STATUS: " + std::to_string(payload.size()) + " bytes, a card of " + std::to_string(axes) +
+                              " axes sends " + std::to_string(card::status_reply_bytes(axes)));
+    }
+    const auto be16 = [&](std::size_t i) { return static_cast<std::uint16_t>((payload[i] << 8) | payload[i + 1]); };
+    CardStatus s;
+    s.state = payload[0];
+    s.queue_level = be16(1);
+    s.queue_free = be16(3);
+    s.crc_errors = be16(5);
+    s.frame_errors = be16(7);
+    s.refused_pushes = be16(9);
+    s.tag = be16(11);
+    for (int a = 0; a < axes; ++a) {
+        const std::size_t i = card::kStatusHeadBytes + static_cast<std::size_t>(a) * card::kStatusPositionBytes;
+        const std::uint32_t raw = (std::uint32_t{payload[i]} << 24) | (std::uint32_t{payload[i + 1]} << 16) |
+                                  (std::uint32_t{payload[i + 2]} << 8) | payload[i + 3];
+        s.positions.push_back(static_cast<std::int32_t>(raw));
+    }
+    return s;
+}
+
+CardSession::CardSession(LinkClient& client, Transport& transport, const card::CardConfig& card)
+    : client_(client), transport_(transport), card_(card) {}
+
+void CardSession::command(Command command, const std::vector<std::uint8_t>& payload) {
+    const card::Reply reply = client_.exchange(command, payload);
+    if (reply.status != static_cast<std::uint8_t>(Status::Ok)) {
+        throw std::runtime_error(card::command_name(static_cast<std::uint8_t>(command)) + ": the card answered " +
+                                 card::status_name(reply.status));
+    }
+}
+
+CardStatus CardSession::status() {
+    const card::Reply reply = client_.exchange(Command::ReadStatus, {}, card::status_reply_bytes(card_.axes));
+    if (reply.status != static_cast<std::uint8_t>(Status::Ok)) {
+        throw std::runtime_error("READ_STATUS: the card answered " + card::status_name(reply.status));
+    }
+    return decode_status(reply.payload, card_.axes);
+}
+
+void CardSession::prepare(const std::vector<card::AxisTiming>& timing) {
+    command(Command::Rearm);
+    if (!timing.empty() && static_cast<int>(timing.size()) != card_.axes) {
+        throw std::invalid_argument("CardSession::prepare: one timing per axis of the card");
+    }
+    for (int a = 0; a < static_cast<int>(timing.size()); ++a) {
+        const card::AxisTiming& t = timing[static_cast<std::size_t>(a)];
+        const std::pair<card::ConfigField, std::uint32_t> fields[] = {
+            {card::ConfigField::StepLen, t.step_len},
+            {card::ConfigField::StepSpace, t.step_space},
+            {card::ConfigField::DirSetup, t.dir_setup},
+            {card::ConfigField::DirHold, t.dir_hold},
+            {card::ConfigField::Polarity, (t.step_invert ? card::kPolarityStepInvert : 0U) |
+                                              (t.dir_invert ? card::kPolarityDirInvert : 0U)}};
+        for (const auto& [field, value] : fields) command(Command::WriteConfig, config_payload(card::config_address(a, field), value));
+    }
+}
+
+namespace {
+// A state in which the program cannot go on.
+void check_running(const CardStatus& s) {
+    if (s.state & card::kStateFault) throw std::runtime_error("the card reports a fault (state byte " + std::to_string(s.state) + ")");
+    if (s.state & card::kStateEstopLatched) {
+        throw std::runtime_error(std::string("the card's e-stop latched during the program") +
+                                 ((s.state & card::kStateEstopPin) ? " (the e-stop input is active)" : ""));
+    }
+}
+}  // namespace
+
+StreamResult CardSession::stream(const CardProgram& program, const StreamOptions& options) {
+    prepare(options.timing);
+    StreamResult result;
+    // The entries in order, pushed in frames of at most max_payload / 5 entries.
+    std::vector<PushEntry> all;
+    all.reserve(program.entry_count());
+    for (const auto& e : program.entries) all.insert(all.end(), e.begin(), e.end());
+    // frames of at most what the link takes and what the queue holds (a bigger one never fits)
+    const std::size_t frame_entries = std::min(static_cast<std::size_t>(card_.max_payload) / card::kPushEntryBytes,
+                                               std::size_t{1} << card_.queue_depth_log2);
+    bool started = false;
+    std::size_t next = 0;
+    const auto poll = [&] {
+        if (++result.polls > options.max_polls) throw std::runtime_error("the card did not take the program in time");
+        transport_.idle(options.poll_seconds);
+        const CardStatus s = status();
+        check_running(s);
+        return s;
+    };
+    while (next < all.size()) {
+        const std::size_t count = std::min(frame_entries, all.size() - next);
+        const std::span<const PushEntry> chunk(all.data() + next, count);
+        const card::Reply reply = client_.exchange(Command::Push, push_payload(chunk));
+        if (reply.status == static_cast<std::uint8_t>(Status::Ok)) {
+            next += count;
+            ++result.pushes;
+            continue;
+        }
+        if (reply.status != static_cast<std::uint8_t>(Status::QueueFull)) {
+            throw std::runtime_error("PUSH: the card answered " + card::status_name(reply.status));
+        }
+        if (!started) {
+            command(Command::Start);
+            started = true;
+        }
+        for (CardStatus s = poll();; s = poll()) {
+            if (s.state & card::kStateUnderrun) {
+                ++result.underruns;
+                command(Command::Start);  // clears UNDERRUN; the card goes on when segments come
+            }
+            if (s.queue_free >= count) break;
+        }
+    }
+    if (!started) command(Command::Start);
+    for (CardStatus s = poll();; s = poll()) {
+        if (!(s.state & card::kStateBusy) && s.queue_level == 0) {
+            result.final_status = s;
+            break;
+        }
+    }
+    return result;
+}
+
+}  // namespace decas::host
