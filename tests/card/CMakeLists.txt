@@ -70,11 +70,18 @@ decas_card_verilate(TARGET decas_card_cmd_tests TOP decas_card_cmd SOURCES ${rtl
 # host library's link client.
 decas_card_lockstep(TARGET decas_card_lockstep_tests SOURCE test_card_lockstep.cpp)
 target_link_libraries(decas_card_lockstep_tests PRIVATE decas_host)
-decas_card_verilate(TARGET decas_card_lockstep_tests TOP decas_card
-  SOURCES ${rtl}/decas_card.v ${rtl}/decas_sync.v ${rtl}/decas_spi_link.v ${rtl}/decas_crc16.v ${rtl}/decas_card_cmd.v
-          ${rtl}/decas_segment_queue.v ${rtl}/decas_governed_core.v ${rtl}/decas_core.v ${rtl}/decas_governor.v
-          ${rtl}/decas_gov_norm.v ${rtl}/decas_gov_cordic.v ${rtl}/decas_load_buffer.v ${rtl}/decas_exact_axis.v
-          ${rtl}/decas_paper_axis.v ${rtl}/decas_paper_integrator.v ${rtl}/decas_rational_axis.v
-          ${rtl}/decas_rational_weight.v ${rtl}/decas_bit_select.v ${rtl}/decas_step_stage.v ${rtl}/decas_position_counters.v
-  PARAMS DEGREE=3 AXES=3 M_MAX=12 FRAC_BITS=0 QUEUE_DEPTH_LOG2=6 TIMING_BITS=8 MAX_PAYLOAD=255
-  DEFINE_PREFIX DECAS_CARD_TOP_)
+# The card's sources and the parameters both card benches (this one, systemc/) verilate it with.
+set(decas_card_rtl
+    ${rtl}/decas_card.v ${rtl}/decas_sync.v ${rtl}/decas_spi_link.v ${rtl}/decas_crc16.v ${rtl}/decas_card_cmd.v
+    ${rtl}/decas_segment_queue.v ${rtl}/decas_governed_core.v ${rtl}/decas_core.v ${rtl}/decas_governor.v
+    ${rtl}/decas_gov_norm.v ${rtl}/decas_gov_cordic.v ${rtl}/decas_load_buffer.v ${rtl}/decas_exact_axis.v
+    ${rtl}/decas_paper_axis.v ${rtl}/decas_paper_integrator.v ${rtl}/decas_rational_axis.v
+    ${rtl}/decas_rational_weight.v ${rtl}/decas_bit_select.v ${rtl}/decas_step_stage.v ${rtl}/decas_position_counters.v)
+set(decas_card_params DEGREE=3 AXES=3 M_MAX=12 FRAC_BITS=0 QUEUE_DEPTH_LOG2=6 TIMING_BITS=8 MAX_PAYLOAD=255)
+decas_card_verilate(TARGET decas_card_lockstep_tests TOP decas_card SOURCES ${decas_card_rtl}
+  PARAMS ${decas_card_params} DEFINE_PREFIX DECAS_CARD_TOP_)
+
+# The same card as a SystemC co-simulation, with the same scenarios.
+if(DECAS_WITH_SYSTEMC)
+  add_subdirectory(systemc)
+endif()
