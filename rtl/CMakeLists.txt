@@ -5,7 +5,8 @@
 #                   same sets, and on the board wrappers (needs verilator).
 #   rtl_reject_*    a bad parameter must stop elaboration (WILL_FAIL), in Verilator and Yosys.
 #   rtl_synth_*     Yosys synth_ice40 of decas_core (3,3) exact: fails on a latch or on more
-#                   logic cells than the UP5K has (needs yosys; ~10 s).
+#                   logic cells than the UP5K has (needs yosys; ~10 s); of the card's board top
+#                   decas_card_top (~40 s): no latch, its PLL and block RAMs in the netlist.
 #   rtl_pnr_*       nextpnr-ice40 place and route of the wrapper on the UP5K (label "pnr";
 #                   ~30 s; needs nextpnr-ice40). Exclude with  ctest -LE pnr.
 #   rtl_formal_*    scripts/formal, one test per job (label "formal"): the `ifdef FORMAL
@@ -191,6 +192,28 @@ if(DECAS_WITH_SYNTH)
         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
       set_tests_properties(rtl_reject_yosys_${bad_name} PROPERTIES WILL_FAIL TRUE LABELS synth)
     endforeach()
+    # The card's board top with the PLL primitives (Yosys's cells_sim.v blackboxes): the UP5K
+    # one synthesised (~40 s; the card does not fit either part at (3,3), docs/synthesis.md, so
+    # the test checks what the netlist must hold, not the fit: no latch, the PLL, and the
+    # queue's 512 entries of 34 bits in five 512 x 8 block RAMs), the HX8K one (SB_PLL40_CORE)
+    # elaborated, and a VCO outside 533 .. 1066 MHz refused.
+    add_test(NAME rtl_synth_card_top_d3_a3_up5k
+      COMMAND ${DECAS_SYNTH_SCRIPT} --top decas_card_top --device up5k --no-pnr
+              -G M_MAX=20 -G QUEUE_DEPTH_LOG2=9
+              --outdir ${CMAKE_CURRENT_BINARY_DIR}/synth_card_top_d3_a3_up5k)
+    set_tests_properties(rtl_synth_card_top_d3_a3_up5k PROPERTIES LABELS synth TIMEOUT 300
+      PASS_REGULAR_EXPRESSION "\"latches\": 0, .*\"SB_PLL40_PAD\": 1,.*\"ebr\": 5}")
+    set(decas_card_top_hierarchy "read_verilog -lib -specify +/ice40/cells_sim.v; read_verilog -I${DECAS_RTL_DIR} ${decas_rtl_sources_spaced}")
+    add_test(NAME rtl_yosys_card_top_pll_core
+      COMMAND ${DECAS_YOSYS} -q -p
+              "${decas_card_top_hierarchy}; chparam -set PLL 2 -set LED_ACTIVE_LOW 0 decas_card_top; hierarchy -check -top decas_card_top; select -assert-count 1 t:SB_PLL40_CORE"
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(rtl_yosys_card_top_pll_core PROPERTIES LABELS synth)
+    add_test(NAME rtl_reject_yosys_card_top_vco
+      COMMAND ${DECAS_YOSYS} -q -p
+              "${decas_card_top_hierarchy}; chparam -set PLL 1 -set DIVF 10 decas_card_top; hierarchy -check -top decas_card_top"
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(rtl_reject_yosys_card_top_vco PROPERTIES WILL_FAIL TRUE LABELS synth)
     if(DECAS_NEXTPNR_ICE40)
       add_test(NAME rtl_pnr_synth_top_d3_a3_exact_up5k
         COMMAND ${DECAS_SYNTH_SCRIPT} --device up5k -G DEGREE=3 -G AXES=3 -G MODE=0 --max-lc 5280
@@ -212,8 +235,8 @@ endif()
 
 # The card's modules (docs/card.md): each linted (-Wall) at its parameter extremes, and each
 # illegal value must stop elaboration. decas_card_module_checks(NAME name TOP module SOURCES
-# files... LINT "P=v,Q=w" ... REJECT "P=v" ...) adds rtl_lint_<name>_<P_v_Q_w> and
-# rtl_reject_verilator_<name>_<P_v> (a minus sign spelt m).
+# files... LINT "P=v,Q=w" ... REJECT "P=v,Q=w" ...) adds rtl_lint_<name>_<P_v_Q_w> and
+# rtl_reject_verilator_<name>_<P_v_Q_w> (a minus sign spelt m).
 function(decas_card_module_checks)
   cmake_parse_arguments(arg "" "NAME;TOP" "SOURCES;LINT;REJECT" ${ARGN})
   foreach(params IN LISTS arg_LINT)
@@ -225,10 +248,11 @@ function(decas_card_module_checks)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
   foreach(bad IN LISTS arg_REJECT)
+    string(REPLACE "," ";-G" args "-G${bad}")
     string(REGEX REPLACE "[=,]" "_" suffix "${bad}")
     string(REPLACE "-" "m" suffix "${suffix}")
     add_test(NAME rtl_reject_verilator_${arg_NAME}_${suffix}
-      COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} -G${bad} --top-module ${arg_TOP} ${arg_SOURCES}
+      COMMAND ${DECAS_VERILATOR} --lint-only -I${DECAS_RTL_DIR} ${args} --top-module ${arg_TOP} ${arg_SOURCES}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(rtl_reject_verilator_${arg_NAME}_${suffix} PROPERTIES WILL_FAIL TRUE)
   endforeach()
@@ -264,4 +288,13 @@ if(DECAS_WITH_VERILATOR AND DECAS_VERILATOR)
     LINT "DEGREE=1,AXES=1,M_MAX=2,QUEUE_DEPTH_LOG2=2,TIMING_BITS=2,MAX_PAYLOAD=5"
          "DEGREE=3,AXES=3,M_MAX=20,QUEUE_DEPTH_LOG2=9,TIMING_BITS=16,MAX_PAYLOAD=255"
     REJECT MAX_PAYLOAD=4 MAX_PAYLOAD=65536 QUEUE_DEPTH_LOG2=15 TIMING_BITS=1 AXES=7)
+  # the board top (docs/synthesis.md, "Card top"): Verilator has no iCE40 PLL primitive, so it
+  # lints PLL=0 (the oscillator is the card clock); the PLL branches are elaborated by Yosys
+  # against its cells_sim.v (rtl_synth_card_top_*, rtl_yosys_card_top_*). The rejects keep
+  # PLL=0 so that they fail on the parameter rule, not on a missing primitive.
+  decas_card_module_checks(NAME card_top TOP decas_card_top SOURCES ${DECAS_RTL_SOURCES}
+    LINT "PLL=0"
+         "PLL=0,M_MAX=8,TIMING_BITS=8,ESTOP_ACTIVE_LOW=1,ENABLE_ACTIVE_LOW=1,LED_ACTIVE_LOW=0"
+    REJECT PLL=3 "PLL=0,DIVQ=0" "PLL=0,DIVF=128" "PLL=0,ESTOP_ACTIVE_LOW=2" "PLL=0,LED_ACTIVE_LOW=-1"
+           "PLL=0,MAX_PAYLOAD=4")
 endif()
