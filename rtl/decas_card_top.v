@@ -186,6 +186,7 @@ module decas_card_top #(
     /* verilator lint_off UNUSEDSIGNAL */ // reported to the host in READ_STATUS, no pins on these boards
     wire [AXES*32-1:0]       positions;
     wire [QUEUE_DEPTH_LOG2:0] queue_level;
+    wire [15:0]               tag;
     /* verilator lint_on UNUSEDSIGNAL */
 
     decas_card #(
@@ -209,7 +210,8 @@ module decas_card_top #(
         .o_enable     (enable),
         .o_state      (state),
         .o_positions  (positions),
-        .o_queue_level(queue_level)
+        .o_queue_level(queue_level),
+        .o_tag        (tag)
     );
 
     // ---------------------------------------------------------------- drive enable, LEDs

@@ -69,7 +69,8 @@ public:
         bool ok = harness_.compare(where, "o_miso", want.miso, r.o_miso) &&
                   harness_.compare(where, "o_enable", want.enable, r.o_enable) &&
                   harness_.compare(where, "o_state", want.state, r.o_state) &&
-                  harness_.compare(where, "o_queue_level", want.queue_level, r.o_queue_level);
+                  harness_.compare(where, "o_queue_level", want.queue_level, r.o_queue_level) &&
+                  harness_.compare(where, "o_tag", want.tag, r.o_tag);
         for (int a = 0; ok && a < kAxes; ++a) {
             where.axis = a;
             ok = harness_.compare(where, "o_step_pin", (want.step_pin >> a) & 1U, (r.o_step_pin >> a) & 1U) &&

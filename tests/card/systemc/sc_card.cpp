@@ -6,7 +6,7 @@
 //              the host library's LinkClient, over a Transport that drives SCLK/CS/MOSI clock
 //              by clock (wait() on the clock) and samples the RTL's MISO
 //   Checker    SC_METHOD on the falling edge: MISO, every step and dir pin, o_enable, o_state,
-//              o_positions and o_queue_level of the RTL against the model, every clock
+//              o_positions, o_queue_level and o_tag of the RTL against the model, every clock
 // All scenarios run in one simulation, the card reset between them (see CMakeLists.txt); each
 // is a GoogleTest test, paused (sc_pause) at its end. A mismatch names the clock, frame, axis,
 // signal, expected and actual, stops the simulation and keeps the VCD of both cards' pins.
@@ -38,9 +38,9 @@ struct CardSignals {
         : miso((prefix + "_miso").c_str()), enable((prefix + "_enable").c_str()),
           step_pin((prefix + "_step_pin").c_str()), dir_pin((prefix + "_dir_pin").c_str()),
           state((prefix + "_state").c_str()), queue_level((prefix + "_queue_level").c_str()),
-          positions((prefix + "_positions").c_str()) {}
+          tag((prefix + "_tag").c_str()), positions((prefix + "_positions").c_str()) {}
     sc_signal<bool> miso, enable;
-    sc_signal<std::uint32_t> step_pin, dir_pin, state, queue_level;
+    sc_signal<std::uint32_t> step_pin, dir_pin, state, queue_level, tag;
     sc_signal<PositionBits> positions;
 
     void trace(sc_trace_file* file, const std::string& prefix) const {
@@ -50,6 +50,7 @@ struct CardSignals {
         sc_trace(file, dir_pin, prefix + ".o_dir_pin");
         sc_trace(file, state, prefix + ".o_state");
         sc_trace(file, queue_level, prefix + ".o_queue_level");
+        sc_trace(file, tag, prefix + ".o_tag");
         sc_trace(file, positions, prefix + ".o_positions");
     }
 };
@@ -59,7 +60,7 @@ class ModelCard : public sc_module {
 public:
     sc_in<bool> clk, i_reset, i_sclk, i_cs_n, i_mosi, i_estop;
     sc_out<bool> o_miso, o_enable;
-    sc_out<std::uint32_t> o_step_pin, o_dir_pin, o_state, o_queue_level;
+    sc_out<std::uint32_t> o_step_pin, o_dir_pin, o_state, o_queue_level, o_tag;
     sc_out<PositionBits> o_positions;
 
     SC_HAS_PROCESS(ModelCard);
@@ -91,6 +92,7 @@ private:
         o_dir_pin.write(out.dir_pin);
         o_state.write(out.state);
         o_queue_level.write(out.queue_level);
+        o_tag.write(out.tag);
         PositionBits positions;
         for (int a = 0; a < kAxes; ++a) positions.range(32 * a + 31, 32 * a) = out.positions[static_cast<std::size_t>(a)];
         o_positions.write(positions);
@@ -142,7 +144,8 @@ private:
         bool ok = compare("o_miso", -1, model_.miso.read(), rtl_.miso.read()) &&
                   compare("o_enable", -1, model_.enable.read(), rtl_.enable.read()) &&
                   compare("o_state", -1, model_.state.read(), rtl_.state.read()) &&
-                  compare("o_queue_level", -1, model_.queue_level.read(), rtl_.queue_level.read());
+                  compare("o_queue_level", -1, model_.queue_level.read(), rtl_.queue_level.read()) &&
+                  compare("o_tag", -1, model_.tag.read(), rtl_.tag.read());
         const std::uint32_t want_step = model_.step_pin.read(), got_step = rtl_.step_pin.read();
         const std::uint32_t want_dir = model_.dir_pin.read(), got_dir = rtl_.dir_pin.read();
         const PositionBits want_positions = model_.positions.read(), got_positions = rtl_.positions.read();
@@ -277,6 +280,7 @@ struct CardCosim {
         rtl.o_state(rtl_out.state);
         rtl.o_positions(rtl_out.positions);
         rtl.o_queue_level(rtl_out.queue_level);
+        rtl.o_tag(rtl_out.tag);
 
         model.clk(clk);
         model.i_reset(i_reset);
@@ -291,6 +295,7 @@ struct CardCosim {
         model.o_state(model_out.state);
         model.o_positions(model_out.positions);
         model.o_queue_level(model_out.queue_level);
+        model.o_tag(model_out.tag);
 
         checker.clk(clk);
         checker.trace_path = trace_path;
