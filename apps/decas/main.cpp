@@ -84,6 +84,8 @@ struct CardArgs {
     std::optional<std::uint32_t> queue_depth;                              // entries (model backend)
     int corrupt_frames = 0;
     std::uint64_t seed = 1;
+    OutputName pins;  // --pins FILE.vcd
+    std::optional<std::uint64_t> hold_at, resume_at, estop_at;  // clocks after the card's start
     // The first card option given without --card, for messages.
     std::string given_without_card() const {
         if (card) return "";
@@ -93,6 +95,10 @@ struct CardArgs {
         if (!dir_hold.empty()) return "--dir-hold";
         if (queue_depth) return "--queue-depth";
         if (corrupt_frames) return "--corrupt-frames";
+        if (pins.given) return "--pins";
+        if (hold_at) return "--hold-at";
+        if (resume_at) return "--resume-at";
+        if (estop_at) return "--estop-at";
         return "";
     }
 };
@@ -375,6 +381,24 @@ void check_feed_args(const RunArgs& args) {
     }
 }
 
+// Writes the step file, the report and the plot of a run at a feed (tick = clock); `what` names
+// the run in the plot's title.
+void commit_clock_run(decas::OutputSet& outputs, const decas::Path& path, const decas::StepFile& step_file,
+                      const decas::Report& report, const std::string& input, const std::string& what,
+                      const decas::governor::FeedRequest& request, const std::vector<decas::OutputWriter>& more = {}) {
+    const std::string report_text = decas::report_to_json(report);
+    const std::string plot_text = decas::render_plot_svg(
+        path, step_file, report,
+        std::filesystem::path(input).filename().string() + " (" + what + ", feed " + decas::format_number(request.feed, 6) +
+            " BLU/s, accel " + decas::format_number(request.accel, 6) + " BLU/s^2)");
+    const decas::OutputWriter steps_writer = [&step_file](decas::OutputStream& out) {
+        decas::write_step_file(step_file, [&out](std::string_view piece) { out.write(piece); });
+    };
+    std::vector<decas::OutputWriter> writers = {steps_writer, text_writer(report_text), text_writer(plot_text)};
+    writers.insert(writers.end(), more.begin(), more.end());
+    outputs.commit(writers);
+}
+
 // `run --feed F --accel A`: the governed model run (tick = clock), measured along the curve.
 int do_run_feed(const RunArgs& args) {
     check_feed_args(args);
@@ -439,15 +463,7 @@ int do_run_feed(const RunArgs& args) {
     for (const decas::governor::FeedCap& cap : plan.caps) feed.caps.push_back({cap.segment, cap.requested, cap.capped});
     report.feed = std::move(feed);
 
-    const std::string report_text = decas::report_to_json(report);
-    const std::string plot_text = decas::render_plot_svg(
-        loaded.path, step_file, report,
-        std::filesystem::path(args.input).filename().string() + " (exact mode, feed " + decas::format_number(request.feed, 6) +
-            " BLU/s, accel " + decas::format_number(request.accel, 6) + " BLU/s^2)");
-    const decas::OutputWriter steps_writer = [&step_file](decas::OutputStream& out) {
-        decas::write_step_file(step_file, [&out](std::string_view piece) { out.write(piece); });
-    };
-    outputs.commit({steps_writer, text_writer(report_text), text_writer(plot_text)});
+    commit_clock_run(outputs, loaded.path, step_file, report, args.input, "exact mode", request);
     if (!args.quiet) {
         std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
         print_summary(out, report, names.steps);
@@ -516,6 +532,9 @@ int do_run_card(const RunArgs& args) {
     if (!args.feed.any()) throw decas::InputError("--card needs --feed F and --accel A (the card's governor moves at a feed)");
     check_feed_args(args);
     if (c.corrupt_frames < 0) throw decas::InputError("--corrupt-frames must be >= 0");
+    if (c.resume_at && !c.hold_at) throw decas::InputError("--resume-at needs --hold-at");
+    if (c.hold_at && !c.resume_at) throw decas::InputError("--hold-at needs --resume-at (a card held never ends the path)");
+    if (c.resume_at && *c.resume_at <= *c.hold_at) throw decas::InputError("--resume-at must come after --hold-at");
     decas::card::CardConfig config = card_config(c);
     if (args.backend == "verilator" && config.queue_depth_log2 != DECAS_RUN_CARD_QUEUE_DEPTH_LOG2) {
         throw decas::InputError("--queue-depth: the verilated card is built with " +
@@ -531,6 +550,7 @@ int do_run_card(const RunArgs& args) {
     }
     decas::OutputSet outputs({args.input});
     const RunOutputNames names = add_run_outputs(args, outputs);
+    if (c.pins.given) outputs.add("--pins", c.pins.value);
 
     const std::string who = "the card (--card)";
     decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, polynomial_import(args.import, who));
@@ -552,10 +572,25 @@ int do_run_card(const RunArgs& args) {
     if (!card) card = std::make_unique<decas::card::Card>(config);
     decas::host::PinTransport transport(*card, config.axes, request.clock_hz);
     transport.corrupt_frames(c.corrupt_frames, c.seed);
+    if (c.pins.given) transport.record_pins();
+    if (c.estop_at) transport.estop_at(*c.estop_at);
     decas::host::LinkClient client(transport);
     decas::host::CardSession session(client, transport, config);
     decas::host::StreamOptions stream_options;
     stream_options.timing = timing;
+    bool hold_sent = false, resume_sent = false;
+    stream_options.before_transaction = [&] {
+        const std::optional<std::uint64_t> tick = transport.tick();
+        if (!tick) return;
+        if (c.hold_at && !hold_sent && *tick >= *c.hold_at) {
+            hold_sent = true;
+            session.hold();
+        }
+        if (c.resume_at && hold_sent && !resume_sent && *tick >= *c.resume_at) {
+            resume_sent = true;
+            session.resume();
+        }
+    };
     decas::host::StreamResult streamed;
     try {
         streamed = session.stream(program, stream_options);
@@ -594,23 +629,25 @@ int do_run_card(const RunArgs& args) {
     card_report.retries = link.retries;
     card_report.refused_pushes = link.refused_pushes;
     card_report.underruns = streamed.underruns;
+    card_report.pushes = streamed.pushes;
+    card_report.push_bytes = streamed.push_bytes;
     for (int a = 0; a < step_file.axes; ++a) {
         card_report.final_positions.push_back(step_file.start[static_cast<std::size_t>(a)] +
                                               streamed.final_status.positions[static_cast<std::size_t>(a)]);
     }
     card_report.clocks = transport.clocks();
     card_report.corrupted_frames = static_cast<std::uint64_t>(transport.corrupted());
+    card_report.estopped = streamed.estopped;
     report.card = card_report;
 
-    const std::string report_text = decas::report_to_json(report);
-    const std::string plot_text = decas::render_plot_svg(
-        loaded.path, step_file, report,
-        std::filesystem::path(args.input).filename().string() + " (the card, feed " + decas::format_number(request.feed, 6) +
-            " BLU/s, accel " + decas::format_number(request.accel, 6) + " BLU/s^2)");
-    const decas::OutputWriter steps_writer = [&step_file](decas::OutputStream& out) {
-        decas::write_step_file(step_file, [&out](std::string_view piece) { out.write(piece); });
-    };
-    outputs.commit({steps_writer, text_writer(report_text), text_writer(plot_text)});
+    std::vector<decas::OutputWriter> more;
+    if (c.pins.given) {
+        more.push_back([&transport, &config, &request](decas::OutputStream& out) {
+            decas::host::write_pins_vcd(transport.pin_changes(), config.axes, request.clock_hz,
+                                        [&out](std::string_view piece) { out.write(piece); });
+        });
+    }
+    commit_clock_run(outputs, loaded.path, step_file, report, args.input, "the card", request, more);
     if (!args.quiet) {
         std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
         print_summary(out, report, names.steps);
@@ -797,6 +834,13 @@ int main(int argc, char** argv) {
     run->add_option("--corrupt-frames", run_args.card.corrupt_frames,
                     "--card: flip a bit in K requests on the simulated link (the result must not change)");
     run->add_option("--seed", run_args.card.seed, "--card: seed of --corrupt-frames");
+    add_output_option(*run, "--pins", run_args.card.pins, "--card: the card's step, dir and enable pins as a VCD to write");
+    run->add_option_function<std::uint64_t>("--hold-at", [&](std::uint64_t v) { run_args.card.hold_at = v; },
+                                            "--card: send HOLD at this clock after the card's start (the steps' tick)");
+    run->add_option_function<std::uint64_t>("--resume-at", [&](std::uint64_t v) { run_args.card.resume_at = v; },
+                                            "--card: send RESUME at this clock (after --hold-at)");
+    run->add_option_function<std::uint64_t>("--estop-at", [&](std::uint64_t v) { run_args.card.estop_at = v; },
+                                            "--card: raise the e-stop pin at this clock; the run ends where the card stops");
 
     CheckArgs check_args;
     CLI::App* check = app.add_subcommand("check", "measure a step file made anywhere against its toolpath");

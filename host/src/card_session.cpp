@@ -36,8 +36,23 @@ CardStatus decode_status(const std::vector<std::uint8_t>& payload, int axes) {
 CardSession::CardSession(LinkClient& client, Transport& transport, const card::CardConfig& card)
     : client_(client), transport_(transport), card_(card) {}
 
+namespace {
+// A state in which the program cannot go on.
+void check_fault(const CardStatus& s) {
+    if (s.state & card::kStateFault) throw std::runtime_error("the card reports a fault (state byte " + std::to_string(s.state) + ")");
+}
+// Thrown inside stream() when the e-stop latched: the program ends with that status.
+struct EstopLatched {
+    CardStatus status;
+};
+}  // namespace
+
 void CardSession::command(Command command, const std::vector<std::uint8_t>& payload) {
     const card::Reply reply = client_.exchange(command, payload);
+    if (reply.status == static_cast<std::uint8_t>(Status::NotNow) && command != Command::Rearm) {
+        const CardStatus s = status();
+        if (s.state & card::kStateEstopLatched) throw EstopLatched{s};  // stream() ends there
+    }
     if (reply.status != static_cast<std::uint8_t>(Status::Ok)) {
         throw std::runtime_error(card::command_name(static_cast<std::uint8_t>(command)) + ": the card answered " +
                                  card::status_name(reply.status));
@@ -70,16 +85,6 @@ void CardSession::prepare(const std::vector<card::AxisTiming>& timing) {
     }
 }
 
-namespace {
-// A state in which the program cannot go on.
-void check_running(const CardStatus& s) {
-    if (s.state & card::kStateFault) throw std::runtime_error("the card reports a fault (state byte " + std::to_string(s.state) + ")");
-    if (s.state & card::kStateEstopLatched) {
-        throw std::runtime_error(std::string("the card's e-stop latched during the program") +
-                                 ((s.state & card::kStateEstopPin) ? " (the e-stop input is active)" : ""));
-    }
-}
-}  // namespace
 
 StreamResult CardSession::stream(const CardProgram& program, const StreamOptions& options) {
     prepare(options.timing);
@@ -93,22 +98,42 @@ StreamResult CardSession::stream(const CardProgram& program, const StreamOptions
                                                std::size_t{1} << card_.queue_depth_log2);
     bool started = false;
     std::size_t next = 0;
+    const auto before = [&] {
+        if (options.before_transaction) options.before_transaction();
+    };
     const auto poll = [&] {
         if (++result.polls > options.max_polls) throw std::runtime_error("the card did not take the program in time");
         transport_.idle(options.poll_seconds);
+        before();
         const CardStatus s = status();
-        check_running(s);
+        check_fault(s);
+        if (s.state & card::kStateEstopLatched) throw EstopLatched{s};
         return s;
     };
+    try {
+        stream_entries(all, frame_entries, started, next, result, before, poll);
+    } catch (const EstopLatched& e) {
+        result.estopped = true;
+        result.final_status = e.status;
+    }
+    return result;
+}
+
+template <class Before, class Poll>
+void CardSession::stream_entries(const std::vector<PushEntry>& all, std::size_t frame_entries, bool& started,
+                                 std::size_t& next, StreamResult& result, Before& before, Poll& poll) {
     while (next < all.size()) {
         const std::size_t count = std::min(frame_entries, all.size() - next);
         const std::span<const PushEntry> chunk(all.data() + next, count);
+        before();
         const card::Reply reply = client_.exchange(Command::Push, push_payload(chunk));
         if (reply.status == static_cast<std::uint8_t>(Status::Ok)) {
             next += count;
             ++result.pushes;
+            result.push_bytes += card::transaction_bytes(card::kHeaderBytes + count * card::kPushEntryBytes + card::kCrcBytes, 0);
             continue;
         }
+        if (reply.status == static_cast<std::uint8_t>(Status::NotNow)) throw EstopLatched{status()};  // latched
         if (reply.status != static_cast<std::uint8_t>(Status::QueueFull)) {
             throw std::runtime_error("PUSH: the card answered " + card::status_name(reply.status));
         }
@@ -126,12 +151,12 @@ StreamResult CardSession::stream(const CardProgram& program, const StreamOptions
     }
     if (!started) command(Command::Start);
     for (CardStatus s = poll();; s = poll()) {
+        // held: the card stands with its queue; it is not the end
         if (!(s.state & card::kStateBusy) && s.queue_level == 0) {
             result.final_status = s;
             break;
         }
     }
-    return result;
 }
 
 }  // namespace decas::host

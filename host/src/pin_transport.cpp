@@ -30,7 +30,8 @@ void PinTransport::corrupt_frames(int count, std::uint64_t seed) {
 
 // One card clock with these pins, and the step pins read back after its edge.
 void PinTransport::clock(bool sclk, bool cs_n, bool mosi) {
-    card_.clock(card::CardPins{sclk, cs_n, mosi, false});
+    const bool estop = estop_at_ && started_at_ && clocks_ - *started_at_ >= *estop_at_;
+    card_.clock(card::CardPins{sclk, cs_n, mosi, estop});
     ++clocks_;
     const card::CardOutputs out = card_.outputs();
     const std::uint32_t step = out.step_pin ^ step_invert_;
@@ -55,6 +56,64 @@ void PinTransport::clock(bool sclk, bool cs_n, bool mosi) {
     }
     last_step_ = step;
     last_tag_ = out.tag;
+    if (record_pins_ && (pins_.back().step != out.step_pin || pins_.back().dir != out.dir_pin || pins_.back().enable != out.enable)) {
+        pins_.push_back({clocks_, out.step_pin, out.dir_pin, out.enable});
+    }
+}
+
+void PinTransport::record_pins() {
+    record_pins_ = true;
+    const card::CardOutputs out = card_.outputs();
+    pins_ = {{clocks_, out.step_pin, out.dir_pin, out.enable}};
+}
+
+void write_pins_vcd(const std::vector<PinChange>& changes, int axes, double clock_hz,
+                    const std::function<void(std::string_view)>& sink) {
+    const long long period_ps = std::llround(1e12 / clock_hz);
+    std::string out = "$comment decas run --card: the card's drive pins; clock_hz=";
+    out += std::to_string(std::llround(clock_hz));
+    out += " period_ps=";
+    out += std::to_string(period_ps);
+    out += " $end\n$timescale 1ps $end\n$scope module card $end\n";
+    // identifiers: step pins 's0'.., dir pins 'd0'.., enable 'e'
+    for (const char* kind : {"s", "d"}) {
+        for (int a = 0; a < axes; ++a) {
+            const std::string n = std::to_string(a);
+            out += "$var wire 1 ";
+            out += kind;
+            out += n;
+            out += kind[0] == 's' ? " step_" : " dir_";
+            out += n;
+            out += " $end\n";
+        }
+    }
+    out += "$var wire 1 e enable $end\n$upscope $end\n$enddefinitions $end\n";
+    const PinChange* last = nullptr;
+    for (const PinChange& c : changes) {
+        out += '#';
+        out += std::to_string(static_cast<long long>(c.clock) * period_ps);
+        out += '\n';
+        // one line per pin that changed: its value, then its identifier
+        const auto put = [&out](bool value, char kind, int axis) {
+            out.push_back(value ? '1' : '0');
+            out.push_back(kind);
+            if (axis >= 0) out += std::to_string(axis);
+            out.push_back('\n');
+        };
+        for (int a = 0; a < axes; ++a) {
+            const std::uint32_t bit = std::uint32_t{1} << a;
+            const bool s = (c.step & bit) != 0, d = (c.dir & bit) != 0;
+            if (!last || s != ((last->step & bit) != 0)) put(s, 's', a);
+            if (!last || d != ((last->dir & bit) != 0)) put(d, 'd', a);
+        }
+        if (!last || c.enable != last->enable) put(c.enable, 'e', -1);
+        last = &c;
+        if (out.size() > 65536) {
+            sink(out);
+            out.clear();
+        }
+    }
+    sink(out);
 }
 
 std::vector<std::uint8_t> PinTransport::transfer(std::span<const std::uint8_t> mosi) {

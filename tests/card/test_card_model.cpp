@@ -105,7 +105,7 @@ public:
         return out;
     }
     std::size_t max_transaction_bytes() const override { return 4096; }
-    void idle(int clocks) {
+    void idle_clocks(int clocks) {
         for (int i = 0; i < clocks; ++i) card_.clock(CardPins{});
     }
 
@@ -152,7 +152,7 @@ TEST(CardModel, RunsTwoSegmentsToTheirEndUnderTheLinkClient) {
         ASSERT_EQ(client.exchange(Command::Push, push_payload(chunk)).status, ok);
     }
     ASSERT_EQ(client.exchange(Command::Start, {}).status, ok);
-    for (int i = 0; i < 200 && (card.core().busy() || card.queue().outputs().level > 0); ++i) transport.idle(5000);
+    for (int i = 0; i < 200 && (card.core().busy() || card.queue().outputs().level > 0); ++i) transport.idle_clocks(5000);
     const Reply status = client.exchange(Command::ReadStatus, {}, status_reply_bytes(3));
     ASSERT_EQ(status.status, ok);
     EXPECT_TRUE(status.payload[0] & kStateUnderrun);

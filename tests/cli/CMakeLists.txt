@@ -20,6 +20,7 @@ decas_add_cli_test(decas_cli_feed_tests test_cli_feed.cpp)
 decas_add_cli_test(decas_cli_fraction_tests test_cli_fraction.cpp)
 # Runs through the motion card (--card: host library, link, queue, governor, step/dir stage).
 decas_add_cli_test(decas_cli_card_tests test_cli_card.cpp)
+target_link_libraries(decas_cli_card_tests PRIVATE decas_card)  # its pin timing checker reads the --pins VCD
 
 # Layering: the shipped command links no test code (no symbol of the lockstep benches, of
 # GoogleTest or of the test support library), and no kernel header includes a higher layer.

@@ -2,12 +2,15 @@
 // (exit 2, a message, nothing written), a run through the card model to the path's end whose
 // step file `decas check` accepts and whose report says what the link did, the same step file
 // with corrupted frames, and a small queue (refused pushes, the same path).
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "decas/card/pin_timing.hpp"
 #include "decas/test/command.hpp"
 #include "decas/test/command_folder.hpp"
 
@@ -50,6 +53,10 @@ TEST_F(CliCard, BadCardOptionsAreStatusTwoWithAMessageAndWriteNothing) {
         {l + kFeed + " --dir-hold 1,2", "--dir-hold: 2 values; give one, or one per axis (3)"},
         {l + kFeed + " --corrupt-frames -1", "--corrupt-frames must be >= 0"},
         {l + kFeed + " --backend fpga", "--backend: unknown backend 'fpga'"},
+        {l + " --feed 5000 --accel 5e6 --hold-at 10", "--hold-at applies only to --card"},
+        {l + kFeed + " --hold-at 100", "--hold-at needs --resume-at"},
+        {l + kFeed + " --resume-at 100", "--resume-at needs --hold-at"},
+        {l + kFeed + " --hold-at 100 --resume-at 50", "--resume-at must come after --hold-at"},
         {kExamples + "/paths/helix3d.json" + kFeed, "helix3d.json: segment 5: degree 5, the card's DEGREE is 3"},
     };
     for (const Case& c : cases) {
@@ -73,6 +80,9 @@ TEST_F(CliCard, TheCardModelRunsThePathToItsEndAndCheckAcceptsTheSteps) {
     EXPECT_EQ(report["final_positions"], (std::vector<std::int64_t>{40, -30}));  // the path's end
     EXPECT_EQ(report["closure_error"], 0.0);
     EXPECT_GT(report["link"]["frames"].get<int>(), 0);
+    // each piece is 7 profile words and its image, 5 bytes an entry, in PUSH frames of 13 + 5 n bytes
+    EXPECT_GT(report["link"]["push_bytes"].get<int>(), 3 * 7 * 5);
+    EXPECT_LT(report["link"]["push_bytes"].get<int>(), report["link"]["bytes"].get<int>());
     EXPECT_EQ(report["link"]["crc_errors"], 0);
     EXPECT_GT(report["card_clocks"].get<std::uint64_t>(), 0U);
     EXPECT_EQ(report["segments"], 3);
@@ -104,6 +114,112 @@ TEST_F(CliCard, ASmallQueueRefusesPushesAndTheCardStillEndsThere) {
     const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / "small.json"));
     EXPECT_GT(report["link"]["refused_pushes"].get<int>(), 0);
     EXPECT_EQ(report["final_positions"], (std::vector<std::int64_t>{40, -30}));
+}
+
+// The --pins VCD replayed clock by clock into the step/dir stage's independent timing checker.
+struct PinReplay {
+    std::uint64_t clocks = 0, pulses = 0;
+    std::optional<std::string> violation;
+};
+PinReplay replay_pins(const std::string& vcd, const std::vector<decas::card::AxisTiming>& timing) {
+    long long period = 0;
+    const std::size_t at = vcd.find("period_ps=");
+    if (at != std::string::npos) period = std::stoll(vcd.substr(at + 10));
+    PinReplay out;
+    if (period <= 0) {
+        out.violation = "no period_ps in the VCD";
+        return out;
+    }
+    decas::card::PinTimingChecker checker(timing);
+    std::uint32_t step = 0, dir = 0;
+    std::uint64_t clock = 0;
+    std::istringstream in(vcd.substr(vcd.find("$enddefinitions")));
+    std::string line;
+    std::getline(in, line);
+    const auto advance_to = [&](std::uint64_t target) {
+        for (; clock < target; ++clock) checker.cycle(step, dir);
+    };
+    while (std::getline(in, line)) {
+        if (line.empty()) continue;
+        if (line[0] == '#') {
+            advance_to(static_cast<std::uint64_t>(std::stoll(line.substr(1)) / period));
+        } else if (line.size() >= 3 && (line[1] == 's' || line[1] == 'd')) {
+            const int axis = std::stoi(line.substr(2));
+            std::uint32_t& pins = line[1] == 's' ? step : dir;
+            pins = line[0] == '1' ? (pins | (1U << axis)) : (pins & ~(1U << axis));
+        }
+    }
+    advance_to(clock + 64);  // the last pulse ends
+    out.clocks = checker.cycles();
+    out.pulses = checker.pulses();
+    out.violation = checker.violation();
+    return out;
+}
+
+// The rule: the step timing is never violated, checked on the card's pins (the VCD) by
+// the checker that shares no code with the stage; and a stricter timing than the card was given
+// is found violated (the check can fail).
+TEST_F(CliCard, ThePinsVcdKeepsTheStepTimingTheCardWasGiven) {
+    const fs::path loop = write("loop.json", kLoop);
+    const Result r = run("run " + loop.string() + kFeed + " --step-len 3 --step-space 4 --dir-setup 5,6,7 --dir-hold 2" +
+                         outputs("pins") + " --pins " + (dir_ / "pins.vcd").string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::string vcd = slurp(dir_ / "pins.vcd");
+    ASSERT_NE(vcd.find("$var wire 1 s0 step_0 $end"), std::string::npos) << vcd.substr(0, 400);
+    const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / "pins.json"));
+    std::uint64_t steps = 0;
+    for (const auto& s : report["steps"]) steps += s.get<std::uint64_t>();
+    std::vector<decas::card::AxisTiming> given(3);
+    for (int a = 0; a < 3; ++a) given[static_cast<std::size_t>(a)] = {3, 4, static_cast<std::uint32_t>(5 + a), 2, false, false};
+    const PinReplay ok = replay_pins(vcd, given);
+    std::printf("pins: %llu clocks replayed, %llu pulses, %s\n", static_cast<unsigned long long>(ok.clocks),
+                static_cast<unsigned long long>(ok.pulses), ok.violation ? ok.violation->c_str() : "no violation");
+    EXPECT_FALSE(ok.violation) << *ok.violation;
+    EXPECT_EQ(ok.pulses, steps);
+    EXPECT_GT(ok.pulses, 0U);
+    std::vector<decas::card::AxisTiming> stricter = given;
+    for (auto& t : stricter) t.step_len = 4;  // the pulses are 3 clocks long
+    EXPECT_TRUE(replay_pins(vcd, stricter).violation);
+}
+
+// The step records of a step file without their ticks: the lattice path.
+std::vector<std::string> lattice_path(const std::string& steps) {
+    std::vector<std::string> out;
+    std::istringstream in(steps);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        out.push_back(line.substr(line.find(' ') + 1));  // "tick segment d0 d1 ...": drop the tick
+    }
+    return out;
+}
+
+TEST_F(CliCard, AFeedHoldStopsAndResumesOnTheSameLatticePath) {
+    const fs::path loop = write("loop.json", kLoop);
+    ASSERT_EQ(run("run " + loop.string() + kFeed + outputs("plain")).status, 0);
+    const Result r = run("run " + loop.string() + kFeed + " --hold-at 60000 --resume-at 200000" + outputs("held"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::string plain = slurp(dir_ / "plain.steps"), held = slurp(dir_ / "held.steps");
+    EXPECT_NE(plain, held);  // the hold took time
+    EXPECT_EQ(lattice_path(held), lattice_path(plain));
+    EXPECT_GT(lattice_path(held).size(), 100U);
+    const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / "held.json"));
+    EXPECT_EQ(report["final_positions"], (std::vector<std::int64_t>{40, -30}));
+}
+
+TEST_F(CliCard, AnEstopEndsTheRunWhereTheCardStoppedAndTheCountersAgree) {
+    const fs::path loop = write("loop.json", kLoop);
+    const Result r = run("run " + loop.string() + kFeed + " --estop-at 100000" + outputs("stop"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / "stop.json"));
+    EXPECT_EQ(report["estopped"], true);
+    EXPECT_NE(report["final_positions"], (std::vector<std::int64_t>{40, -30}));  // stopped on the way
+    // the command checked the counters against the steps' sums; the last step is before the e-stop
+    const std::vector<std::string> path = lattice_path(slurp(dir_ / "stop.steps"));
+    EXPECT_GT(path.size(), 10U);
+    const std::string steps = slurp(dir_ / "stop.steps");
+    const std::string last = steps.substr(steps.rfind('\n', steps.size() - 2) + 1);
+    EXPECT_LT(std::stoull(last), 100000U + 3U) << last;  // synchronizer and stage: 3 clocks
 }
 
 }  // namespace

@@ -169,7 +169,7 @@ TEST(CliBackend, RandomPathsDegrees1To7) {
 // `--card` (docs/card.md): the path through the whole card, the card model against the verilated
 // decas_card, each driven by the host library at its pins; the step files (ticks from the card's
 // start, segments from its o_tag) must be identical byte for byte, with and without frames
-// corrupted on the link, and with per-axis step timing.
+// corrupted on the link, with per-axis step timing, a feed hold and resume, and an e-stop.
 TEST(CliBackend, TheCardModelAndTheVerilatedCardMakeTheSameSteps) {
     std::mt19937_64 rng(2026);
     int compared = 0;
@@ -178,9 +178,14 @@ TEST(CliBackend, TheCardModelAndTheVerilatedCardMakeTheSameSteps) {
         const std::string tag = "card_random_a" + std::to_string(axes);
         const fs::path file = g_workdir / (tag + ".json");
         std::ofstream(file) << decas::path_to_json(path);
-        for (const std::string& extra : {std::string(""), std::string(" --corrupt-frames 8 --seed 3"),
-                                         std::string(" --step-len 3 --step-space 5 --dir-setup 4,2,7 --dir-hold 2")}) {
-            std::string safe = tag + (extra.empty() ? "" : extra.find("corrupt") != std::string::npos ? "_corrupt" : "_timing");
+        const std::vector<std::pair<std::string, std::string>> runs = {
+            {"", ""},
+            {"_corrupt", " --corrupt-frames 8 --seed 3"},
+            {"_timing", " --step-len 3 --step-space 5 --dir-setup 4,2,7 --dir-hold 2"},
+            {"_hold", " --hold-at 60000 --resume-at 200000"},
+            {"_estop", " --estop-at 100000"}};
+        for (const auto& [suffix, extra] : runs) {
+            const std::string safe = tag + suffix;
             compare_backends(file, "exact", safe, true, "--card --feed 400000 --accel 4000000000" + extra);
             ++compared;
         }

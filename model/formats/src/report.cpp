@@ -60,10 +60,13 @@ std::string report_to_json(const Report& report) {
                      {"crc_errors", c.crc_errors},
                      {"retries", c.retries},
                      {"refused_pushes", c.refused_pushes},
-                     {"corrupted_frames", c.corrupted_frames}};
+                     {"corrupted_frames", c.corrupted_frames},
+                     {"pushes", c.pushes},
+                     {"push_bytes", c.push_bytes}};
         j["underruns"] = c.underruns;
         j["final_positions"] = c.final_positions;
         j["card_clocks"] = c.clocks;
+        j["estopped"] = c.estopped;
     }
     ordered_json segments = ordered_json::array();
     for (std::size_t i = 0; i < report.per_segment.size(); ++i) {

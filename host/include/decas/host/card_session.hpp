@@ -8,12 +8,17 @@
 // the end of its last queued segment and goes on with the next one). After the last push it
 // polls until the core is idle with an empty queue.
 //
+// An e-stop latched during the program ends it: stream() returns with `estopped` and the status
+// read then (the positions are those the card reached). `before_transaction`, when set, is called
+// before every transaction of stream() (a scenario's actions: HOLD and RESUME at given clocks).
+//
 // Errors: decas::card::LinkError from the link client; std::runtime_error when the card answers
-// a command with another status than OK (naming the command and the status), reports an e-stop
-// or a fault during the program (naming the state), or does not finish within `max_polls`.
+// a command with another status than OK (naming the command and the status), reports a fault
+// during the program (naming the state), or does not finish within `max_polls`.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "decas/card/card.hpp"
@@ -35,12 +40,15 @@ struct StreamOptions {
     std::vector<card::AxisTiming> timing;  // per axis (all axes of the card); empty: reset values
     double poll_seconds = 100e-6;          // between status reads while waiting
     std::uint64_t max_polls = 10'000'000;  // then the card is taken to be stuck
+    std::function<void()> before_transaction;
 };
 
 struct StreamResult {
     std::uint64_t underruns = 0;      // the queue ran dry while entries remained
     std::uint64_t polls = 0;          // status reads while waiting
     std::uint64_t pushes = 0;         // PUSH frames taken
+    std::uint64_t push_bytes = 0;     // bytes of the PUSH transactions taken (request and reply)
+    bool estopped = false;            // the e-stop latched: the program ended there
     CardStatus final_status;          // after the program
 };
 
@@ -51,9 +59,16 @@ public:
     // REARM, then the step timing and polarity of every axis.
     void prepare(const std::vector<card::AxisTiming>& timing);
     StreamResult stream(const CardProgram& program, const StreamOptions& options);
+    // HOLD and RESUME, for StreamOptions::before_transaction (an e-stop latched meanwhile ends
+    // the stream() that called it).
+    void hold() { command(card::Command::Hold); }
+    void resume() { command(card::Command::Resume); }
 
 private:
     void command(card::Command command, const std::vector<std::uint8_t>& payload = {});
+    template <class Before, class Poll>
+    void stream_entries(const std::vector<PushEntry>& all, std::size_t frame_entries, bool& started, std::size_t& next,
+                        StreamResult& result, Before& before, Poll& poll);
 
     LinkClient& client_;
     Transport& transport_;

@@ -15,6 +15,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <string_view>
 #include <optional>
 #include <random>
 #include <vector>
@@ -24,6 +26,19 @@
 #include "decas/kernel/run.hpp"
 
 namespace decas::host {
+
+// A change of the card's drive pins (as on the wire, polarity applied) at a clock.
+struct PinChange {
+    std::uint64_t clock = 0;  // since the card's reset
+    std::uint32_t step = 0, dir = 0;  // bit per axis
+    bool enable = false;
+};
+
+// The pin changes as a VCD any waveform viewer reads: one wire per step and dir pin and the
+// enable, the time in picoseconds (a clock is round(1e12 / clock_hz) ps, stated in a $comment
+// with clock_hz), handed to `sink` in pieces.
+void write_pins_vcd(const std::vector<PinChange>& changes, int axes, double clock_hz,
+                    const std::function<void(std::string_view)>& sink);
 
 class PinTransport final : public Transport {
 public:
@@ -39,6 +54,17 @@ public:
     // The polarity the card was given (bit per axis), to read the pins' logical levels.
     void set_polarity(std::uint32_t step_invert, std::uint32_t dir_invert);
     void corrupt_frames(int count, std::uint64_t seed);
+    // The e-stop pin goes active this many clocks after the card's start (the steps' tick 0) and
+    // stays so.
+    void estop_at(std::uint64_t tick) { estop_at_ = tick; }
+    // Clocks since the card's start (the steps' tick), if it started.
+    std::optional<std::uint64_t> tick() const {
+        if (!started_at_) return std::nullopt;
+        return clocks_ - *started_at_;
+    }
+    // Keep every change of the step, dir and enable pins from now on (pin_changes()).
+    void record_pins();
+    const std::vector<PinChange>& pin_changes() const { return pins_; }
 
     const std::vector<StepRecord>& steps() const { return steps_; }
     std::vector<StepRecord>&& take_steps() { return std::move(steps_); }
@@ -63,6 +89,9 @@ private:
     std::int64_t segment_base_ = 0;
     int last_segment_ = 0;
     int corrupt_left_ = 0, corrupted_ = 0;
+    std::optional<std::uint64_t> estop_at_;
+    bool record_pins_ = false;
+    std::vector<PinChange> pins_;
     std::mt19937_64 rng_;
 };
 

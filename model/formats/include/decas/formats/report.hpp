@@ -63,9 +63,11 @@ struct FeedReport {
 struct CardReport {
     std::uint64_t frames = 0, bytes = 0, crc_errors = 0, retries = 0, refused_pushes = 0;  // the link
     std::uint64_t underruns = 0;              // the queue ran dry while the host still had entries
+    std::uint64_t pushes = 0, push_bytes = 0; // PUSH frames taken and their transactions' bytes
     std::vector<std::int64_t> final_positions;  // per axis, read back from the card's status
     std::uint64_t clocks = 0;                 // card clocks simulated (0 on a real card)
     std::uint64_t corrupted_frames = 0;       // requests the simulated link corrupted on purpose
+    bool estopped = false;                    // the e-stop latched: the run ended where the card stood
 };
 
 struct Report {
