@@ -47,7 +47,8 @@ void Card::reset() {
     cmd_.reset();
     queue_.reset();
     core_.reset();
-    stage_.set_timing(timing_from_settings());
+    applied_.clear();
+    apply_settings();
     stage_.reset();
     counters_.reset();
     estop_meta_ = estop_sync_ = false;
@@ -189,8 +190,20 @@ void Card::clock(const CardPins& pins) {
     fault_ = fault;
     was_busy_ = busy;
     state_ = state;
-    // The stage's timing and polarity inputs are the command unit's registers.
-    stage_.set_timing(timing_from_settings());
+    apply_settings();
+}
+
+void Card::apply_settings() {
+    const CommandOutputs& s = cmd_.outputs();
+    bool same = applied_.size() == static_cast<std::size_t>(config_.axes);
+    for (std::size_t a = 0; same && a < applied_.size(); ++a) {
+        const AxisTiming& t = applied_[a];
+        same = t.step_len == s.step_len[a] && t.step_space == s.step_space[a] && t.dir_setup == s.dir_setup[a] &&
+               t.dir_hold == s.dir_hold[a] && t.step_invert == s.step_invert[a] && t.dir_invert == s.dir_invert[a];
+    }
+    if (same) return;
+    applied_ = timing_from_settings();
+    stage_.set_timing(applied_);
 }
 
 }  // namespace decas::card

@@ -99,6 +99,9 @@ public:
 
 private:
     std::vector<AxisTiming> timing_from_settings() const;
+    // The stage's timing inputs are the command unit's setting registers: handed to the stage
+    // when they change (after a WRITE_CONFIG), not rebuilt every clock.
+    void apply_settings();
 
     CardConfig config_;
     SpiLink link_;
@@ -111,6 +114,7 @@ private:
     bool latched_ = true, started_ = false, feed_hold_ = false, underrun_ = false, fault_ = false;
     bool was_busy_ = false;
     std::uint8_t state_ = 0;
+    std::vector<AxisTiming> applied_;  // the timing the stage has
 };
 
 }  // namespace decas::card
