@@ -67,12 +67,25 @@ if(DECAS_WITH_VERILATOR)
     set(ENV{SYSTEMC_LIBDIR} /usr/lib/x86_64-linux-gnu)
   endif()
   find_package(verilator QUIET HINTS $ENV{VERILATOR_ROOT} ${VERILATOR_ROOT})
+  # SystemC for the --sc builds (sim/systemc, tests/lockstep/systemc, tests/card/systemc):
+  # DECAS_HAVE_SYSTEMC, and the C++ standard Debian's libsystemc is built as
+  # (sc_api_version_2_3_4_cxx201703L; the project is C++20).
+  find_path(DECAS_SYSTEMC_H systemc.h HINTS $ENV{SYSTEMC_INCLUDE})
+  find_library(DECAS_SYSTEMC_LIB systemc HINTS $ENV{SYSTEMC_LIBDIR})
+  set(DECAS_HAVE_SYSTEMC OFF)
+  if(DECAS_WITH_SYSTEMC AND DECAS_SYSTEMC_H AND DECAS_SYSTEMC_LIB)
+    set(DECAS_HAVE_SYSTEMC ON)
+  elseif(DECAS_WITH_SYSTEMC)
+    message(STATUS "decas: SystemC not found (set SYSTEMC_INCLUDE / SYSTEMC_LIBDIR): no SystemC benches, no systemc backend")
+  endif()
+  set(DECAS_SYSTEMC_CPLUSPLUS 201703L CACHE STRING "C++ standard libsystemc was built with (its sc_api_version symbol)")
 endif()
 
 set(DECAS_EXAMPLES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/examples)
 
-# The card of `decas run --card` (docs/card.md): the model card and the verilated one of the
-# verilator backend have these parameters, so that their step files can be compared byte for byte.
+# The card of `decas run --card` (docs/card.md): the model card and the verilated ones of the
+# verilator and systemc backends have these parameters, so that their step files can be compared
+# byte for byte (DECAS_RUN_CARD_GPARAMS: the same as Verilator -G options).
 set(DECAS_RUN_CARD_DEGREE 3)
 set(DECAS_RUN_CARD_AXES 3)
 set(DECAS_RUN_CARD_M_MAX 20)
@@ -80,6 +93,9 @@ set(DECAS_RUN_CARD_FRAC_BITS 8)
 set(DECAS_RUN_CARD_QUEUE_DEPTH_LOG2 9)
 set(DECAS_RUN_CARD_TIMING_BITS 16)
 set(DECAS_RUN_CARD_MAX_PAYLOAD 255)
+set(DECAS_RUN_CARD_GPARAMS -GDEGREE=${DECAS_RUN_CARD_DEGREE} -GAXES=${DECAS_RUN_CARD_AXES} -GM_MAX=${DECAS_RUN_CARD_M_MAX}
+    -GFRAC_BITS=${DECAS_RUN_CARD_FRAC_BITS} -GQUEUE_DEPTH_LOG2=${DECAS_RUN_CARD_QUEUE_DEPTH_LOG2}
+    -GTIMING_BITS=${DECAS_RUN_CARD_TIMING_BITS} -GMAX_PAYLOAD=${DECAS_RUN_CARD_MAX_PAYLOAD})
 
 # Layers, bottom up (each folder one library; README.md "Layout").
 add_subdirectory(model)      # decas_kernel, decas_geometry, decas_formats, decas_analysis

@@ -137,7 +137,8 @@ module decas_card #(
     /* verilator lint_on UNUSEDSIGNAL */
     wire [15:0]   tag16;
 
-    decas_card_cmd #(.AXES(AXES), .TIMING_BITS(TIMING_BITS), .QUEUE_DEPTH_LOG2(QUEUE_DEPTH_LOG2)) u_cmd (
+    decas_card_cmd #(.AXES(AXES), .TIMING_BITS(TIMING_BITS), .QUEUE_DEPTH_LOG2(QUEUE_DEPTH_LOG2),
+                     .DEGREE(DEGREE), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS), .MAX_PAYLOAD(MAX_PAYLOAD)) u_cmd (
         .i_clk           (i_clk),
         .i_reset         (i_reset),
         .i_rx_header     (rx_header),

@@ -13,8 +13,9 @@
 //   OVERRIDE      one byte: the feed override, as WRITE_CONFIG to its register.
 //   START, HOLD, RESUME, ABORT, REARM   a one-clock pulse each on o_rx_good.
 //   READ_STATUS   a snapshot of the card's state at o_rx_good, read out through o_tx_byte.
+//   READ_INFO     what the card was built as (DECAS_CARD_INFO_*), through the same register.
 //   NOP           OK.
-// While i_estop_latched every command but READ_STATUS, NOP, ABORT and REARM is NOT_NOW. The
+// While i_estop_latched every command but READ_STATUS, READ_INFO, NOP, ABORT and REARM is NOT_NOW. The
 // reply status and length are registered in the clock after o_rx_good (the link's deadline is
 // 8 SCLK periods later). Every output is a register.
 //
@@ -22,13 +23,19 @@
 //   AXES              1 .. DECAS_MAX_AXES: axes of the step/dir stage and positions reported
 //   TIMING_BITS       2 .. 16: bits of each step/dir timing setting (as decas_step_stage)
 //   QUEUE_DEPTH_LOG2  2 .. 14: the segment queue's DEPTH_LOG2 (sizes i_queue_free, i_queue_level)
+//   DEGREE, M_MAX, FRAC_BITS  0 .. 255, MAX_PAYLOAD 0 .. 65535: the card's core and link, only
+//                     reported by READ_INFO (the card top checks their ranges)
 `default_nettype none
 `include "decas_defs.vh"
 
 module decas_card_cmd #(
     parameter integer AXES             = 3,  // axes (1..DECAS_MAX_AXES)
     parameter integer TIMING_BITS      = 16, // bits of a timing setting (2..16)
-    parameter integer QUEUE_DEPTH_LOG2 = 9   // the segment queue's DEPTH_LOG2 (2..14)
+    parameter integer QUEUE_DEPTH_LOG2 = 9,  // the segment queue's DEPTH_LOG2 (2..14)
+    parameter integer DEGREE           = 3,  // READ_INFO only: the core's DEGREE
+    parameter integer M_MAX            = 20, // READ_INFO only: the core's M_MAX
+    parameter integer FRAC_BITS        = 0,  // READ_INFO only: the core's FRAC_BITS
+    parameter integer MAX_PAYLOAD      = 255 // READ_INFO only: the link's MAX_PAYLOAD
 ) (
     input  wire                        i_clk,
     input  wire                        i_reset,          // synchronous: settings to their reset values, counter 0
@@ -92,6 +99,11 @@ module decas_card_cmd #(
             $error("decas_card_cmd: QUEUE_DEPTH_LOG2 must be 2 .. 14");
             decas_illegal_parameter_card_cmd_queue_depth_log2 u_illegal ();
         end
+        if (DEGREE < 0 || DEGREE > 255 || M_MAX < 0 || M_MAX > 255 || FRAC_BITS < 0 || FRAC_BITS > 255
+            || MAX_PAYLOAD < 0 || MAX_PAYLOAD > 65535) begin : g_bad_info
+            $error("decas_card_cmd: DEGREE, M_MAX, FRAC_BITS must fit a byte, MAX_PAYLOAD 16 bits (READ_INFO)");
+            decas_illegal_parameter_card_cmd_info u_illegal ();
+        end
     endgenerate
 
     localparam [7:0] CMD_NOP          = `DECAS_CARD_CMD_NOP;
@@ -104,6 +116,7 @@ module decas_card_cmd #(
     localparam [7:0] CMD_OVERRIDE     = `DECAS_CARD_CMD_OVERRIDE;
     localparam [7:0] CMD_ABORT        = `DECAS_CARD_CMD_ABORT;
     localparam [7:0] CMD_REARM        = `DECAS_CARD_CMD_REARM;
+    localparam [7:0] CMD_READ_INFO    = `DECAS_CARD_CMD_READ_INFO;
     localparam [7:0] ST_OK            = `DECAS_CARD_STATUS_OK;
     localparam [7:0] ST_BAD_COMMAND   = `DECAS_CARD_STATUS_BAD_COMMAND;
     localparam [7:0] ST_QUEUE_FULL    = `DECAS_CARD_STATUS_QUEUE_FULL;
@@ -130,6 +143,16 @@ module decas_card_cmd #(
     localparam integer STATUS_BYTES   = `DECAS_CARD_STATUS_HEAD_BYTES + AXES * `DECAS_CARD_STATUS_POSITION_BYTES;
     localparam [15:0] STATUS_LEN      = STATUS_BYTES[15:0];
     localparam integer SNAP_BITS      = 8 * STATUS_BYTES;
+    localparam integer INFO_BYTES     = `DECAS_CARD_INFO_BYTES;  // <= STATUS_BYTES: the same register serves both
+    localparam [15:0] INFO_LEN        = INFO_BYTES[15:0];
+    localparam [31:0] INFO_MAGIC      = `DECAS_CARD_INFO_MAGIC;
+    localparam [7:0]  INFO_VERSION    = `DECAS_CARD_INFO_VERSION;
+    localparam [31:0] INFO_AXES = AXES, INFO_DEGREE = DEGREE, INFO_M_MAX = M_MAX, INFO_FRAC_BITS = FRAC_BITS,
+                      INFO_QUEUE = QUEUE_DEPTH_LOG2, INFO_TIMING = TIMING_BITS, INFO_PAYLOAD = MAX_PAYLOAD;
+    // a wire, not a localparam: Verilator 5.006 takes the parameters in a parameter's concatenation as unsized
+    wire [8*INFO_BYTES-1:0] info_reply = {INFO_MAGIC[31:0], INFO_VERSION[7:0], INFO_DEGREE[7:0], INFO_AXES[7:0],
+                                          INFO_M_MAX[7:0], INFO_FRAC_BITS[7:0], INFO_QUEUE[7:0], INFO_TIMING[7:0],
+                                          INFO_PAYLOAD[15:0]};
     localparam [15:0] COUNT_MAX       = 16'hFFFF;
 
     // ---- the request as it arrives ----
@@ -142,7 +165,7 @@ module decas_card_cmd #(
     reg [7:0]  r_address;   // the fifth last (WRITE_CONFIG's address)
 
     wire is_push     = i_rx_cmd == CMD_PUSH;
-    wire known_cmd   = i_rx_cmd <= CMD_REARM;
+    wire known_cmd   = i_rx_cmd <= CMD_READ_INFO;
     wire [15:0] right_len = i_rx_cmd == CMD_WRITE_CONFIG ? CONFIG_LEN : (i_rx_cmd == CMD_OVERRIDE ? OVERRIDE_LEN : 16'd0);
     // N entries fit when L <= 5 * free (L is a multiple of 5 or answered BAD_COMMAND anyway)
     wire [18:0] free_entries = {{(18 - QUEUE_DEPTH_LOG2){1'b0}}, i_queue_free};
@@ -164,7 +187,8 @@ module decas_card_cmd #(
     wire        is_config   = i_rx_cmd == CMD_WRITE_CONFIG || i_rx_cmd == CMD_OVERRIDE;
 
     wire bad = r_bad_len || (is_push && (r_bad_flags || r_entry_pos != 3'd0)) || (is_config && !cfg_ok);
-    wire estop_exempt = i_rx_cmd == CMD_READ_STATUS || i_rx_cmd == CMD_NOP || i_rx_cmd == CMD_ABORT || i_rx_cmd == CMD_REARM;
+    wire estop_exempt = i_rx_cmd == CMD_READ_STATUS || i_rx_cmd == CMD_READ_INFO || i_rx_cmd == CMD_NOP
+                        || i_rx_cmd == CMD_ABORT || i_rx_cmd == CMD_REARM;
     wire not_now = (i_estop_latched && !estop_exempt) || (is_config && cfg_is_axis && !i_idle);
     wire [7:0] verdict = bad ? ST_BAD_COMMAND : (not_now ? ST_NOT_NOW : (is_push && r_full ? ST_QUEUE_FULL : ST_OK));
     wire done = i_rx_good && verdict == ST_OK;  // the command takes effect
@@ -234,12 +258,14 @@ module decas_card_cmd #(
             end
             if (i_rx_good) begin
                 o_tx_status <= verdict;
-                o_tx_len    <= done && i_rx_cmd == CMD_READ_STATUS ? STATUS_LEN : 16'd0;
+                o_tx_len    <= !done ? 16'd0 : (i_rx_cmd == CMD_READ_STATUS ? STATUS_LEN
+                                                 : (i_rx_cmd == CMD_READ_INFO ? INFO_LEN : 16'd0));
                 if (is_push && verdict == ST_QUEUE_FULL && o_refused_pushes != COUNT_MAX)
                     o_refused_pushes <= o_refused_pushes + 16'd1;
             end
             if (done) begin
                 if (i_rx_cmd == CMD_READ_STATUS) r_snapshot <= status_now;
+                if (i_rx_cmd == CMD_READ_INFO) r_snapshot <= {info_reply, {(SNAP_BITS - 8 * INFO_BYTES){1'b0}}};
                 o_start  <= i_rx_cmd == CMD_START;
                 o_hold   <= i_rx_cmd == CMD_HOLD;
                 o_resume <= i_rx_cmd == CMD_RESUME;

@@ -269,10 +269,7 @@ verilate(decas_vcard
   PREFIX Vdecas_card_run
   SOURCES ${DECAS_RTL_DIR}/decas_card.v
   VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR} --top-module decas_card
-                 -GDEGREE=${DECAS_RUN_CARD_DEGREE} -GAXES=${DECAS_RUN_CARD_AXES} -GM_MAX=${DECAS_RUN_CARD_M_MAX}
-                 -GFRAC_BITS=${DECAS_RUN_CARD_FRAC_BITS}
-                 -GQUEUE_DEPTH_LOG2=${DECAS_RUN_CARD_QUEUE_DEPTH_LOG2} -GTIMING_BITS=${DECAS_RUN_CARD_TIMING_BITS}
-                 -GMAX_PAYLOAD=${DECAS_RUN_CARD_MAX_PAYLOAD}
+                 ${DECAS_RUN_CARD_GPARAMS}
   OPT_SLOW -O1)
 target_compile_definitions(decas_vcard PRIVATE DECAS_RUN_CARD_AXES=${DECAS_RUN_CARD_AXES})
 target_link_libraries(decas_vcard PUBLIC decas_sim_config decas_verilated_runtime decas_card)
@@ -290,3 +287,9 @@ foreach(name IN LISTS decas_governed_names)
 endforeach()
 target_compile_options(decas_sim PRIVATE -Wall -Wextra)
 set_target_properties(decas_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The card of `decas run --card --backend systemc`, in its own directory: its --sc Verilator
+# runtime is compiled into it (the --cc runtime above is not its).
+if(DECAS_HAVE_SYSTEMC)
+  add_subdirectory(systemc)
+endif()

@@ -26,6 +26,9 @@ int run_guarded(Body&& body) {
     } catch (const OutputError& error) {
         std::fprintf(stderr, "decas: cannot write: %s\n", error.what());
         return kExitFailure;
+    } catch (const DeviceError& error) {
+        std::fprintf(stderr, "decas: card: %s\n", error.what());
+        return kExitFailure;
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "decas: out of memory\n");
         return kExitFailure;

@@ -2,7 +2,9 @@
 //
 // Exit status (docs/errors.md): 0 success, 2 bad input or usage, 1 an output could not be
 // written or an internal failure.
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -12,10 +14,12 @@
 #include <iostream>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 
 #include "decas/analysis/analyse.hpp"
 #include "decas/analysis/feed_measure.hpp"
@@ -32,6 +36,7 @@
 #include "decas/host/card_session.hpp"
 #include "decas/host/link_client.hpp"
 #include "decas/host/pin_transport.hpp"
+#include "decas/host/spidev_transport.hpp"
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/run.hpp"
 #include "exit_status.hpp"
@@ -39,11 +44,15 @@
 #ifdef DECAS_HAVE_VERILATOR_BACKEND
 #include "decas/sim/verilator_backend.hpp"
 #endif
+#ifdef DECAS_HAVE_SYSTEMC_BACKEND
+#include "decas/sim/systemc_backend.hpp"
+#endif
 
 namespace {
 
 using decas::app::kExitInput;
 using decas::app::kExitOk;
+using decas::app::kExitFailure;
 
 // The default of --max-steps: the step records a run may make (step_record_bound). Each costs
 // about 28 bytes while the command runs (24 in the run, 4 for its contour error); 2^26 records
@@ -113,6 +122,19 @@ struct RunArgs {
     std::string backend = "model";
     OutputName steps, report, plot;
     std::uint64_t max_steps = kDefaultMaxStepRecords;
+    bool quiet = false;
+    decas::app::ImportOptions import;
+};
+
+// `stream PATH --device DEV`: the path sent to a motion card through its host link.
+struct StreamArgs {
+    std::string input;
+    std::string device;  // /dev/spidevB.C, or "model" (the card model behind its pins: a dry run)
+    FeedArgs feed;
+    CardArgs card;       // the step timing options only
+    std::uint32_t speed_hz = 1'000'000;
+    double poll_ms = 1.0;
+    OutputName report;
     bool quiet = false;
     decas::app::ImportOptions import;
 };
@@ -208,9 +230,14 @@ void refuse_rational(const decas::Path& path, const std::string& input, const st
 }
 
 // --backend: model, or verilator when this decas has the verilator backend. Throws InputError.
-void check_backend(const std::string& backend) {
+void check_backend(const std::string& backend, bool card = false) {
+    if (backend == "systemc" && card) return;  // do_run_card finds the SystemC card
+    if (backend == "systemc") {
+        throw decas::InputError("--backend systemc: only with --card (the SystemC simulation is of the whole card)");
+    }
     if (backend != "model" && backend != "verilator") {
-        throw decas::InputError("--backend: unknown backend " + decas::quoted_excerpt(backend) + " (expected model or verilator)");
+        throw decas::InputError("--backend: unknown backend " + decas::quoted_excerpt(backend) +
+                                " (expected model or verilator, or systemc with --card)");
     }
 #ifndef DECAS_HAVE_VERILATOR_BACKEND
     if (backend == "verilator") {
@@ -348,6 +375,7 @@ decas::governor::FeedRequest feed_request(const FeedArgs& feed, const decas::Pat
 }
 
 // Refuses, before any work, the feed options that cannot run. Throws InputError.
+void check_feed_values(const FeedArgs& feed);
 void check_feed_args(const RunArgs& args) {
     const FeedArgs& feed = args.feed;
     if (args.interpolator.name == "chords" || args.interpolator.chord_tolerance) {
@@ -357,7 +385,12 @@ void check_feed_args(const RunArgs& args) {
         throw decas::InputError(feed.first_given() + " needs --mode exact: the governor measures every iteration by exact "
                                 "mode's first differences");
     }
-    check_backend(args.backend);
+    check_backend(args.backend, args.card.card);
+    check_feed_values(feed);
+}
+
+// The feed options' values (any command that plans a feed). Throws InputError.
+void check_feed_values(const FeedArgs& feed) {
     if (feed.feed) checked_feed_value("--feed", *feed.feed, "BLU/s");
     if (feed.accel) checked_feed_value("--accel", *feed.accel, "BLU/s^2");
     if (feed.clock_hz) checked_feed_value("--clock-hz", *feed.clock_hz, "Hz");
@@ -521,6 +554,59 @@ std::vector<std::uint32_t> per_axis(const char* option, const std::vector<std::u
     return values.size() == 1 ? std::vector<std::uint32_t>(static_cast<std::size_t>(axes), values[0]) : values;
 }
 
+// The step timing of every axis from --step-len, --step-space, --dir-setup, --dir-hold.
+std::vector<decas::card::AxisTiming> card_timing(const CardArgs& c, const decas::card::CardConfig& config) {
+    std::vector<decas::card::AxisTiming> timing(static_cast<std::size_t>(config.axes));
+    const auto len = per_axis("--step-len", c.step_len, config.axes, config.timing_bits);
+    const auto space = per_axis("--step-space", c.step_space, config.axes, config.timing_bits);
+    const auto setup = per_axis("--dir-setup", c.dir_setup, config.axes, config.timing_bits);
+    const auto hold = per_axis("--dir-hold", c.dir_hold, config.axes, config.timing_bits);
+    for (std::size_t a = 0; a < timing.size(); ++a) timing[a] = {len[a], space[a], setup[a], hold[a], false, false};
+    return timing;
+}
+
+// The program for `config`: the path (no rational segments) cut into pieces that fit the card's
+// M_MAX, as the host cuts them (docs/algorithm.md 4.8), planned and encoded. Throws InputError
+// naming `input`.
+decas::host::CardProgram card_program(decas::app::LoadedToolpath& loaded, const decas::card::CardConfig& config,
+                                      const decas::governor::FeedRequest& request, const std::string& input,
+                                      const std::string& who) {
+    refuse_rational(loaded.path, input, who);
+    decas::app::fit_to_m_max(loaded, config.m_max, input);
+    try {
+        return decas::host::plan_card_program(loaded.path, config, request);
+    } catch (const decas::InputError& error) {
+        throw decas::InputError(input + ": " + error.what());
+    }
+}
+
+// The command line, for the hand-over to decas-systemc.
+std::vector<char*> g_command_line;
+
+#ifndef DECAS_HAVE_SYSTEMC_BACKEND
+// `run --card --backend systemc` in the decas binary: the same command line runs in decas-systemc,
+// the build of this command with the SystemC card, from the folder of this binary (Verilator's
+// SystemC runtime and the verilator backend's cannot share one binary). Throws InputError when
+// there is none.
+[[noreturn]] void hand_over_to_systemc_command() {
+#ifdef DECAS_SYSTEMC_COMMAND
+    std::error_code error;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+    const std::filesystem::path other = self.parent_path() / DECAS_SYSTEMC_COMMAND;
+    if (!error && std::filesystem::exists(other)) {
+        std::fflush(nullptr);
+        setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);  // libsystemc's banner is not the command's output
+        execv(other.c_str(), g_command_line.data());
+        throw decas::InternalError("--backend systemc: cannot run " + other.string() + ": " + std::strerror(errno));
+    }
+    throw decas::InputError("--backend systemc: " + other.string() + " is missing (the build of decas with the SystemC card)");
+#else
+    throw decas::InputError("--backend systemc: this decas was built without SystemC "
+                            "(configure with libsystemc-dev installed and DECAS_WITH_SYSTEMC=ON)");
+#endif
+}
+#endif
+
 // `run --card`: the path streamed through the whole card at its pins (docs/card.md).
 int do_run_card(const RunArgs& args) {
     const CardArgs& c = args.card;
@@ -536,38 +622,28 @@ int do_run_card(const RunArgs& args) {
     if (c.hold_at && !c.resume_at) throw decas::InputError("--hold-at needs --resume-at (a card held never ends the path)");
     if (c.resume_at && *c.resume_at <= *c.hold_at) throw decas::InputError("--resume-at must come after --hold-at");
     decas::card::CardConfig config = card_config(c);
-    if (args.backend == "verilator" && config.queue_depth_log2 != DECAS_RUN_CARD_QUEUE_DEPTH_LOG2) {
+    if (args.backend != "model" && config.queue_depth_log2 != DECAS_RUN_CARD_QUEUE_DEPTH_LOG2) {
         throw decas::InputError("--queue-depth: the verilated card is built with " +
                                 std::to_string(1U << DECAS_RUN_CARD_QUEUE_DEPTH_LOG2) + " entries");
     }
-    std::vector<decas::card::AxisTiming> timing(static_cast<std::size_t>(config.axes));
-    {
-        const auto len = per_axis("--step-len", c.step_len, config.axes, config.timing_bits);
-        const auto space = per_axis("--step-space", c.step_space, config.axes, config.timing_bits);
-        const auto setup = per_axis("--dir-setup", c.dir_setup, config.axes, config.timing_bits);
-        const auto hold = per_axis("--dir-hold", c.dir_hold, config.axes, config.timing_bits);
-        for (std::size_t a = 0; a < timing.size(); ++a) timing[a] = {len[a], space[a], setup[a], hold[a], false, false};
-    }
+#ifndef DECAS_HAVE_SYSTEMC_BACKEND
+    if (args.backend == "systemc") hand_over_to_systemc_command();  // does not return
+#endif
+    const std::vector<decas::card::AxisTiming> timing = card_timing(c, config);
     decas::OutputSet outputs({args.input});
     const RunOutputNames names = add_run_outputs(args, outputs);
     if (c.pins.given) outputs.add("--pins", c.pins.value);
 
     const std::string who = "the card (--card)";
     decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, polynomial_import(args.import, who));
-    refuse_rational(loaded.path, args.input, who);
     const decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
-    // Pieces that fit the card's M_MAX, as the host cuts them (docs/algorithm.md 4.8).
-    decas::app::fit_to_m_max(loaded, config.m_max, args.input);
-
-    decas::host::CardProgram program;
-    try {
-        program = decas::host::plan_card_program(loaded.path, config, request);
-    } catch (const decas::InputError& error) {
-        throw decas::InputError(args.input + ": " + error.what());
-    }
+    const decas::host::CardProgram program = card_program(loaded, config, request, args.input, who);
     std::unique_ptr<decas::card::CardDevice> card;
 #ifdef DECAS_HAVE_VERILATOR_BACKEND
     if (args.backend == "verilator") card = decas::verilator_backend::make_card();
+#endif
+#ifdef DECAS_HAVE_SYSTEMC_BACKEND
+    if (args.backend == "systemc") card = decas::systemc_backend::make_card();
 #endif
     if (!card) card = std::make_unique<decas::card::Card>(config);
     decas::host::PinTransport transport(*card, config.axes, request.clock_hz);
@@ -660,6 +736,122 @@ int do_run_card(const RunArgs& args) {
         std::fprintf(out, "report: %s\nplot: %s\n", names.report.c_str(), names.plot.c_str());
     }
     return kExitOk;
+}
+
+// `stream PATH --device DEV` (docs/card.md, "decas stream"): asks the card what it is
+// (READ_INFO), plans the path for it, and streams it with flow control until the card is idle.
+// The toolpath and the options are checked before the device is opened, so bad input never
+// reaches the card. A device or card failure is a DeviceError; the report is written only at
+// the end of a program that ran (to its end, or to an e-stop).
+int do_stream(const StreamArgs& args) {
+    const bool dry_run = args.device == "model";
+    if (!args.feed.accel) {
+        throw decas::InputError("stream needs --accel A, and --feed F unless the G-code has F words (the card's governor "
+                                "moves at a feed)");
+    }
+    check_feed_values(args.feed);
+    if (!dry_run && !args.feed.clock_hz) {
+        throw decas::InputError("--device " + args.device + ": give --clock-hz, the card's clock (the card does not report it; "
+                                "the feed is planned in its clocks)");
+    }
+    if (args.speed_hz == 0) throw decas::InputError("--speed-hz must be > 0");
+    if (!std::isfinite(args.poll_ms) || args.poll_ms <= 0 || args.poll_ms > 1000) {
+        throw decas::InputError("--poll-ms " + decas::format_number(args.poll_ms, 6) + ": must be > 0 and at most 1000");
+    }
+    decas::OutputSet outputs({args.input});
+    if (args.report.given) outputs.add("--report", args.report.value);
+    const std::string who = "the card (stream)";
+    decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, polynomial_import(args.import, who));
+    const decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
+    const std::size_t segments_read = loaded.path.segments.size();
+
+    const std::string where = dry_run ? std::string("the card model (--device model)") : args.device;
+    std::unique_ptr<decas::card::Card> model;
+    std::unique_ptr<decas::host::Transport> transport;
+    try {
+        if (dry_run) {
+            model = std::make_unique<decas::card::Card>(card_config(CardArgs{}));
+            transport = std::make_unique<decas::host::PinTransport>(*model, model->config().axes, request.clock_hz);
+        } else {
+            transport = std::make_unique<decas::host::SpidevTransport>(args.device, args.speed_hz);
+        }
+    } catch (const std::system_error& error) {
+        throw decas::DeviceError(error.what());
+    }
+    decas::host::LinkClient client(*transport);
+    decas::card::CardConfig config;
+    try {
+        config = decas::host::read_card_config(client);
+    } catch (const std::runtime_error& error) {  // LinkError, std::system_error
+        throw decas::DeviceError(where + ": " + error.what());
+    }
+    const std::vector<decas::card::AxisTiming> timing = card_timing(args.card, config);
+    const decas::host::CardProgram program = card_program(loaded, config, request, args.input, who);
+
+    decas::host::CardSession session(client, *transport, config);
+    decas::host::StreamOptions options;
+    options.timing = timing;
+    options.poll_seconds = args.poll_ms / 1000;
+    decas::host::StreamResult streamed;
+    std::vector<std::int64_t> counted_from;  // the card's counters before the program (it stands at the path's start)
+    try {
+        counted_from = session.status().positions;
+        streamed = session.stream(program, options);
+    } catch (const std::runtime_error& error) {
+        throw decas::DeviceError(where + ": " + error.what() + " (" + std::to_string(client.stats().frames) +
+                                 " frames sent; the card keeps its position counters: READ_STATUS reads them)");
+    }
+
+    decas::StreamReport report;
+    report.input = args.input;
+    report.device = args.device;
+    report.degree = config.degree;
+    report.axes = config.axes;
+    report.m_max = config.m_max;
+    report.frac_bits = config.frac_bits;
+    report.queue_entries = 1 << config.queue_depth_log2;
+    report.timing_bits = config.timing_bits;
+    report.max_payload = config.max_payload;
+    report.clock_hz = request.clock_hz;
+    report.feed = request.feed;
+    report.accel = request.accel;
+    report.segments_read = segments_read;
+    report.pieces = program.entries.size();
+    report.entries = program.entry_count();
+    report.start = loaded.path.start();
+    const decas::host::LinkStats& link = client.stats();
+    decas::CardReport& c = report.card;
+    c.frames = link.frames;
+    c.bytes = link.bytes;
+    c.crc_errors = link.crc_errors;
+    c.retries = link.retries;
+    c.refused_pushes = link.refused_pushes;
+    c.underruns = streamed.underruns;
+    c.pushes = streamed.pushes;
+    c.push_bytes = streamed.push_bytes;
+    for (std::size_t a = 0; a < streamed.final_status.positions.size(); ++a) {
+        c.final_positions.push_back((a < report.start.size() ? report.start[a] : 0) + streamed.final_status.positions[a] -
+                                    counted_from.at(a));
+    }
+    c.estopped = streamed.estopped;
+    report.polls = streamed.polls;
+    report.final_state = streamed.final_status.state;
+    if (args.report.given) outputs.commit({text_writer(decas::stream_report_to_json(report))});
+    if (!args.quiet) {
+        std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
+        std::fprintf(out, "stream: %zu segments as %zu pieces to %s (%s)\n", segments_read, program.entries.size(),
+                     where.c_str(), decas::host::describe(config).c_str());
+        std::fprintf(out, "link: %llu frames, %llu bytes, %llu CRC errors, %llu retries, %llu refused pushes; %llu underruns\n",
+                     static_cast<unsigned long long>(link.frames), static_cast<unsigned long long>(link.bytes),
+                     static_cast<unsigned long long>(link.crc_errors), static_cast<unsigned long long>(link.retries),
+                     static_cast<unsigned long long>(link.refused_pushes), static_cast<unsigned long long>(streamed.underruns));
+        std::string positions;
+        for (std::int64_t p : c.final_positions) positions += (positions.empty() ? "" : ", ") + std::to_string(p);
+        std::fprintf(out, "%s at (%s)\n", streamed.estopped ? "e-stop: the card stopped" : "done: the card stands",
+                     positions.c_str());
+        if (args.report.given) std::fprintf(out, "report: %s\n", args.report.value.c_str());
+    }
+    return streamed.estopped ? kExitFailure : kExitOk;
 }
 
 // `run --interpolator chords`: the host's chords within the tolerance, stepped by a line
@@ -794,7 +986,14 @@ CLI::Option* add_output_option(CLI::App& command, const std::string& flag, Outpu
 
 }  // namespace
 
+#ifdef DECAS_HAVE_SYSTEMC_BACKEND
+// decas-systemc is a SystemC program: libsystemc's main() starts the kernel and calls sc_main.
+extern "C" int sc_main(int argc, char** argv) {
+#else
 int main(int argc, char** argv) {
+#endif
+    g_command_line.assign(argv, argv + argc);
+    g_command_line.push_back(nullptr);
     CLI::App app{"decas: cascaded de Casteljau DDA interpolation of Bezier toolpaths"};
     app.require_subcommand(1);
     decas::remove_temporaries_on_signal();
@@ -809,7 +1008,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"exact", "paper", "rational"}));
     run->add_option("--m", run_args.m, "iterations per segment = 2^M (default: smallest valid per segment)")
         ->check(CLI::Range(1, 64));
-    run->add_option("--backend", run_args.backend, "model (default) or verilator");
+    run->add_option("--backend", run_args.backend, "model (default) or verilator; with --card also systemc");
     add_output_option(*run, "--steps", run_args.steps, "step file to write (default: <stem>.steps.txt; - for stdout)");
     add_output_option(*run, "--report", run_args.report, "JSON report to write (default: <stem>.report.json; - for stdout)");
     add_output_option(*run, "--plot", run_args.plot, "SVG plot to write (default: <stem>.plot.svg; - for stdout)");
@@ -842,6 +1041,24 @@ int main(int argc, char** argv) {
     run->add_option_function<std::uint64_t>("--estop-at", [&](std::uint64_t v) { run_args.card.estop_at = v; },
                                             "--card: raise the e-stop pin at this clock; the run ends where the card stops");
 
+    StreamArgs stream_args;
+    CLI::App* stream = app.add_subcommand("stream", "send a toolpath to a motion card over SPI (docs/card.md, \"decas stream\")");
+    stream->add_option("path", stream_args.input, "toolpath: decas-path/1 JSON, G-code, SVG")->required();
+    stream->add_option("--device", stream_args.device,
+                       "the card's spidev device (/dev/spidevB.C), or model: the card model behind its pins (a dry run)")
+        ->required();
+    stream->add_option("--speed-hz", stream_args.speed_hz, "SPI clock, Hz (default 1000000; at most a quarter of the card's clock)");
+    stream->add_option("--poll-ms", stream_args.poll_ms, "wait between status reads while the queue is full, ms (default 1)");
+    add_feed_options(*stream, stream_args.feed);
+    stream->add_option("--step-len", stream_args.card.step_len, "step pulse length, card clocks (one value, or one per axis)")
+        ->delimiter(',');
+    stream->add_option("--step-space", stream_args.card.step_space, "least card clocks between step pulses")->delimiter(',');
+    stream->add_option("--dir-setup", stream_args.card.dir_setup, "dir stable before a step pulse, card clocks")->delimiter(',');
+    stream->add_option("--dir-hold", stream_args.card.dir_hold, "dir stable after a step pulse, card clocks")->delimiter(',');
+    add_output_option(*stream, "--report", stream_args.report, "JSON report to write (decas-stream-report/1; - for stdout)");
+    stream->add_flag("--quiet", stream_args.quiet, "print nothing on success");
+    decas::app::add_import_options(*stream, stream_args.import);
+
     CheckArgs check_args;
     CLI::App* check = app.add_subcommand("check", "measure a step file made anywhere against its toolpath");
     check->add_option("path", check_args.input, "toolpath the steps should follow")->required();
@@ -854,6 +1071,7 @@ int main(int argc, char** argv) {
         exit_status = decas::app::run_guarded([&] { return do_run(run_args); });
     });
     check->callback([&] { exit_status = decas::app::run_guarded([&] { return do_check(check_args); }); });
+    stream->callback([&] { exit_status = decas::app::run_guarded([&] { return do_stream(stream_args); }); });
     decas::app::register_import_commands(app, exit_status);
 
     try {

@@ -33,6 +33,41 @@ CardStatus decode_status(const std::vector<std::uint8_t>& payload, int axes) {
     return s;
 }
 
+card::CardConfig read_card_config(LinkClient& client) {
+    const card::Reply reply = client.exchange(Command::ReadInfo, {}, card::kInfoBytes);
+    if (reply.status != static_cast<std::uint8_t>(Status::Ok)) {
+        throw card::LinkError("READ_INFO: the card answered " + card::status_name(reply.status));
+    }
+    card::CardInfo info;
+    try {
+        info = card::decode_info_reply(reply.payload);
+    } catch (const std::invalid_argument& error) {
+        throw card::LinkError(error.what());
+    }
+    card::CardConfig config;
+    config.degree = info.degree;
+    config.axes = info.axes;
+    config.m_max = info.m_max;
+    config.frac_bits = info.frac_bits;
+    config.queue_depth_log2 = info.queue_depth_log2;
+    config.timing_bits = info.timing_bits;
+    config.max_payload = info.max_payload;
+    try {
+        config.validate();
+    } catch (const std::invalid_argument& error) {
+        throw card::LinkError("READ_INFO: the card reports " + describe(config) + ", which this host library cannot drive (" +
+                              error.what() + ")");
+    }
+    return config;
+}
+
+std::string describe(const card::CardConfig& card) {
+    return "degree " + std::to_string(card.degree) + ", " + std::to_string(card.axes) + " axes, M_MAX " +
+           std::to_string(card.m_max) + ", FRAC_BITS " + std::to_string(card.frac_bits) + ", " +
+           std::to_string(1UL << std::min(card.queue_depth_log2, 30)) + " queue entries, " + std::to_string(card.timing_bits) +
+           " timing bits, payload " + std::to_string(card.max_payload);
+}
+
 CardSession::CardSession(LinkClient& client, Transport& transport, const card::CardConfig& card)
     : client_(client), transport_(transport), card_(card) {}
 
@@ -68,6 +103,11 @@ CardStatus CardSession::status() {
 }
 
 void CardSession::prepare(const std::vector<card::AxisTiming>& timing) {
+    const card::CardConfig built = read_card_config(client_);
+    if (built.info() != card_.info()) {
+        throw std::runtime_error("the card is built as " + describe(built) + ", the program was planned for " +
+                                 describe(card_));
+    }
     command(Command::Rearm);
     if (!timing.empty() && static_cast<int>(timing.size()) != card_.axes) {
         throw std::invalid_argument("CardSession::prepare: one timing per axis of the card");

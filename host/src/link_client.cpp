@@ -16,7 +16,8 @@ LinkClient::LinkClient(Transport& transport, int max_attempts) : transport_(tran
 }
 
 bool LinkClient::safe_to_repeat(Command command) {
-    return command == Command::Nop || command == Command::ReadStatus || command == Command::WriteConfig;
+    return command == Command::Nop || command == Command::ReadStatus || command == Command::ReadInfo ||
+           command == Command::WriteConfig;
 }
 
 card::Reply LinkClient::exchange(Command command, std::span<const std::uint8_t> payload, std::size_t reply_payload) {

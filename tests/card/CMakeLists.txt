@@ -64,7 +64,7 @@ decas_card_verilate(TARGET decas_queue_lockstep_tests TOP decas_position_counter
 # The command unit (docs/card.md, "Command unit"), fed by the link model driven at its pins.
 decas_card_lockstep(TARGET decas_card_cmd_tests SOURCE test_card_cmd_lockstep.cpp)
 decas_card_verilate(TARGET decas_card_cmd_tests TOP decas_card_cmd SOURCES ${rtl}/decas_card_cmd.v
-  PARAMS AXES=3 TIMING_BITS=8 QUEUE_DEPTH_LOG2=4 DEFINE_PREFIX DECAS_CARD_CMD_)
+  PARAMS AXES=3 TIMING_BITS=8 QUEUE_DEPTH_LOG2=4 DEGREE=5 M_MAX=13 FRAC_BITS=4 MAX_PAYLOAD=64 DEFINE_PREFIX DECAS_CARD_CMD_)
 
 # The whole card (docs/card.md, "Card top") against the card model at the pins, driven by the
 # host library's link client.

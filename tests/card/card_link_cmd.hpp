@@ -26,7 +26,9 @@ struct QueueWrite {
 class LinkAndUnit {
 public:
     LinkAndUnit(int axes, int timing_bits, int queue_depth_log2, int max_payload = 255)
-        : link_(max_payload), unit_(axes, timing_bits, queue_depth_log2) {}
+        : LinkAndUnit(CardInfo{3, axes, 20, 0, queue_depth_log2, timing_bits, max_payload}) {}
+    // The unit reporting `info` in READ_INFO, behind a link of info.max_payload.
+    explicit LinkAndUnit(const CardInfo& info) : link_(info.max_payload), unit_(info) {}
 
     // The card's side of the command unit's inputs (the rx fields are filled in from the link).
     CommandInput card;

@@ -204,8 +204,12 @@ public:
         }
         return s;
     }
-    // REARM and the step timing (2-clock pulse, space, setup and hold on every axis).
+    // READ_INFO (the card's parameters), REARM and the step timing (2-clock pulse, space, setup
+    // and hold on every axis).
     void prepare() {
+        const Reply info = client_.exchange(Command::ReadInfo, {}, kInfoBytes);
+        ASSERT_EQ(info.status, static_cast<std::uint8_t>(Status::Ok));
+        ASSERT_EQ(decode_info_reply(info.payload), card_config().info()) << "READ_INFO";
         ASSERT_EQ(command(Command::Rearm), static_cast<std::uint8_t>(Status::Ok));
         for (int a = 0; a < kCardAxes; ++a) {
             for (ConfigField f : {ConfigField::StepLen, ConfigField::StepSpace, ConfigField::DirSetup, ConfigField::DirHold}) {

@@ -23,6 +23,10 @@ namespace {
 constexpr int kAxes = DECAS_CARD_CMD_AXES;
 constexpr int kTimingBits = DECAS_CARD_CMD_TIMING_BITS;
 constexpr int kDepthLog2 = DECAS_CARD_CMD_QUEUE_DEPTH_LOG2;
+// What READ_INFO reports: the bench's parameters, the link's MAX_PAYLOAD 64
+constexpr CardInfo kInfo{DECAS_CARD_CMD_DEGREE, kAxes, DECAS_CARD_CMD_M_MAX, DECAS_CARD_CMD_FRAC_BITS, kDepthLog2, kTimingBits,
+                         DECAS_CARD_CMD_MAX_PAYLOAD};
+static_assert(kInfo.max_payload == 64, "the bench's link is built with MAX_PAYLOAD 64");
 
 class CmdBench {
 public:
@@ -133,7 +137,7 @@ TEST(CardCommandUnit, MatchesTheModelEveryClock) {
     int bad_commands = 0, queue_full = 0, not_now = 0;
     for (int trial = 0; trial < 4; ++trial) {
         CmdBench bench("card_cmd_trial" + std::to_string(trial) + ".vcd");
-        test::LinkAndUnit card(kAxes, kTimingBits, kDepthLog2, 64);
+        test::LinkAndUnit card(kInfo);
         card.card.positions.assign(kAxes, 0);
         bool ok = true;
         card.on_clock = [&](const CommandInput& in, const CommandOutputs& want) {
@@ -153,7 +157,7 @@ TEST(CardCommandUnit, MatchesTheModelEveryClock) {
             c.estop_latched = rng() % 12 == 0;
             c.state = static_cast<std::uint8_t>(rng());
             c.tag = static_cast<std::uint16_t>(rng());
-            std::uint8_t cmd = static_cast<std::uint8_t>(rng() % 16 == 0 ? rng() : rng() % 10);
+            std::uint8_t cmd = static_cast<std::uint8_t>(rng() % 16 == 0 ? rng() : rng() % 11);
             if (rng() % 3 == 0) cmd = static_cast<std::uint8_t>(Command::Push);
             const std::vector<std::uint8_t> payload = random_payload(rng, cmd);
             std::vector<std::uint8_t> request = encode_request(cmd, static_cast<std::uint8_t>(f), payload);

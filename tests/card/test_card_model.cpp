@@ -10,6 +10,7 @@
 #include "card_link_cmd.hpp"
 #include "decas/card/card.hpp"
 #include "decas/card/core_model.hpp"
+#include "decas/host/card_session.hpp"
 #include "decas/host/link_client.hpp"
 #include "decas/kernel/core_config.hpp"
 #include "decas/kernel/setup.hpp"
@@ -167,6 +168,36 @@ TEST(CardModel, RunsTwoSegmentsToTheirEndUnderTheLinkClient) {
         EXPECT_EQ(card.counters().position(a), want[static_cast<std::size_t>(a)]);
     }
     EXPECT_GT(card.core().iterations(), 0U);
+}
+
+TEST(CardModel, ReadInfoNamesTheCardAndASessionPlannedForAnotherIsRefusedBeforeItMoves) {
+    CardConfig config;
+    config.m_max = 12;
+    config.frac_bits = 4;
+    config.queue_depth_log2 = 7;
+    config.max_payload = 300;
+    Card card(config);
+    ModelTransport transport(card);
+    host::LinkClient client(transport);
+    const CardConfig read = host::read_card_config(client);
+    EXPECT_EQ(read.info(), config.info());
+    EXPECT_EQ(host::describe(read), "degree 3, 3 axes, M_MAX 12, FRAC_BITS 4, 128 queue entries, 16 timing bits, payload 300");
+    CardConfig other = config;
+    other.m_max = 20;
+    host::CardSession session(client, transport, other);
+    try {
+        session.prepare({});
+        ADD_FAILURE() << "a card of another M_MAX was taken";
+    } catch (const std::runtime_error& error) {
+        EXPECT_NE(std::string(error.what()).find("the card is built as degree 3, 3 axes, M_MAX 12"), std::string::npos)
+            << error.what();
+        EXPECT_NE(std::string(error.what()).find("planned for degree 3, 3 axes, M_MAX 20"), std::string::npos) << error.what();
+    }
+    // nothing was sent after READ_INFO: the card is still latched as after reset
+    EXPECT_TRUE(card.outputs().state & kStateEstopLatched);
+    host::CardSession right(client, transport, config);
+    right.prepare({});
+    EXPECT_FALSE(card.outputs().state & kStateEstopLatched);
 }
 
 TEST(CardModel, ParametersTheRtlRejectsAreRefused) {

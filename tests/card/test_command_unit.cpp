@@ -132,7 +132,8 @@ TEST(CardCommandUnitModel, BadLengthsAndUnknownCommandsAreBadCommand) {
     EXPECT_EQ(card.request(code(Command::WriteConfig), 3, std::vector<std::uint8_t>(4, 0)).status, code(Status::BadCommand));
     EXPECT_EQ(card.request(code(Command::Start), 4, {0}).status, code(Status::BadCommand));
     EXPECT_EQ(card.request(code(Command::ReadStatus), 5, {0}).status, code(Status::BadCommand));
-    EXPECT_EQ(card.request(10, 6, {}).status, code(Status::BadCommand));
+    EXPECT_EQ(card.request(11, 6, {}).status, code(Status::BadCommand));
+    EXPECT_EQ(card.request(code(Command::ReadInfo), 6, {0}).status, code(Status::BadCommand));
     EXPECT_EQ(card.request(0xFF, 7, {}).status, code(Status::BadCommand));
     EXPECT_EQ(card.commits, 0);
     EXPECT_EQ(card.pulses, 0);
@@ -142,7 +143,7 @@ TEST(CardCommandUnitModel, BadLengthsAndUnknownCommandsAreBadCommand) {
     EXPECT_EQ(card.pulses, 1);
 }
 
-TEST(CardCommandUnitModel, WhileTheEstopIsLatchedOnlyStatusNopAbortAndRearmAreDone) {
+TEST(CardCommandUnitModel, WhileTheEstopIsLatchedOnlyStatusInfoNopAbortAndRearmAreDone) {
     LinkAndUnit card = make_card();
     card.card.estop_latched = true;
     for (Command c : {Command::Start, Command::Hold, Command::Resume})
@@ -155,7 +156,31 @@ TEST(CardCommandUnitModel, WhileTheEstopIsLatchedOnlyStatusNopAbortAndRearmAreDo
     EXPECT_EQ(card.request(code(Command::Abort), 4, {}).status, code(Status::Ok));
     EXPECT_EQ(card.request(code(Command::Rearm), 5, {}).status, code(Status::Ok));
     EXPECT_EQ(card.request(code(Command::Nop), 6, {}).status, code(Status::Ok));
+    EXPECT_EQ(card.request(code(Command::ReadInfo), 7, {}, kInfoBytes).status, code(Status::Ok));
     EXPECT_EQ(card.pulses, 2);
+}
+
+TEST(CardCommandUnitModel, ReadInfoReportsTheParametersAndDecodesBack) {
+    const CardInfo info{7, 2, 13, 8, 5, 12, 300};
+    LinkAndUnit card(info);
+    card.card.queue_free = 16;
+    const Reply reply = card.request(code(Command::ReadInfo), 1, {}, kInfoBytes);
+    ASSERT_EQ(reply.status, code(Status::Ok));
+    const std::vector<std::uint8_t> want{'D', 'C', 'A', 'S', kInfoVersion, 7, 2, 13, 8, 5, 12, 300 >> 8, 300 & 0xFF};
+    EXPECT_EQ(reply.payload, want);
+    EXPECT_EQ(decode_info_reply(reply.payload), info);
+    EXPECT_EQ(card.pulses, 0);
+    // a READ_STATUS after it reads the status again, not the info
+    EXPECT_EQ(card.request(code(Command::ReadStatus), 2, {}, status_reply_bytes(2)).payload.size(), status_reply_bytes(2));
+    std::vector<std::uint8_t> bad = want;
+    bad[0] = 'X';
+    EXPECT_THROW(decode_info_reply(bad), std::invalid_argument);
+    bad = want;
+    bad[4] = kInfoVersion + 1;
+    EXPECT_THROW(decode_info_reply(bad), std::invalid_argument);
+    bad = want;
+    bad.pop_back();
+    EXPECT_THROW(decode_info_reply(bad), std::invalid_argument);
 }
 
 TEST(CardCommandUnitModel, ReadStatusBytesDecodeToTheInputs) {

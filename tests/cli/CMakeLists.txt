@@ -26,6 +26,10 @@ target_link_libraries(decas_cli_card_tests PRIVATE decas_card)  # its pin timing
 # GoogleTest or of the test support library), and no kernel header includes a higher layer.
 add_test(NAME layering.command_links_no_test_code
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_test_symbols $<TARGET_FILE:decas>)
+if(TARGET decas-systemc)
+  add_test(NAME layering.systemc_command_links_no_test_code
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_no_test_symbols $<TARGET_FILE:decas-systemc>)
+endif()
 add_test(NAME layering.includes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layer_includes ${PROJECT_SOURCE_DIR})
 

@@ -222,4 +222,82 @@ TEST_F(CliCard, AnEstopEndsTheRunWhereTheCardStoppedAndTheCountersAgree) {
     EXPECT_LT(std::stoull(last), 100000U + 3U) << last;  // synchronizer and stage: 3 clocks
 }
 
+// --- decas stream (docs/card.md, "decas stream")
+
+class CliStream : public decas::test::CommandFolder {};
+
+TEST_F(CliStream, BadStreamOptionsAreStatusTwoAndReachNoDevice) {
+    const fs::path loop = write("loop.json", kLoop);
+    const std::string l = loop.string();
+    const std::string report = " --report " + (dir_ / "bad.json").string();
+    struct Case {
+        std::string arguments, message;
+    };
+    // a device that does not exist: an input error must be found before it is opened
+    const std::string absent = " --device " + (dir_ / "spidev9.9").string();
+    const std::vector<Case> cases = {
+        {l + " --feed 400000 --accel 4e9", "--device is required"},
+        {l + " --device model --feed 400000", "stream needs --accel A"},
+        {l + " --device model", "stream needs --accel A"},
+        {l + absent + " --feed 400000 --accel 4e9", "give --clock-hz, the card's clock"},
+        {l + " --device model --feed 400000 --accel 4e9 --speed-hz 0", "--speed-hz must be > 0"},
+        {l + " --device model --feed 400000 --accel 4e9 --poll-ms 0", "--poll-ms 0: must be > 0"},
+        {l + " --device model --feed -3 --accel 4e9", "--feed -3: must be a number > 0"},
+        {l + " --device model --feed 400000 --accel 4e9 --step-len 70000", "--step-len 70000: the card's settings are 16 bits"},
+        {kExamples + "/paths/helix3d.json --device model --feed 400000 --accel 4e9", "segment 5: degree 5, the card's DEGREE is 3"},
+        {(dir_ / "missing.json").string() + absent + " --feed 400000 --accel 4e9 --clock-hz 48e6", "missing.json"},
+    };
+    for (const Case& c : cases) {
+        const Result r = run("stream " + c.arguments + report);
+        EXPECT_EQ(r.status, 2) << c.arguments << ": " << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << ": " << r.output;
+        EXPECT_EQ(entries(), (std::vector<std::string>{"loop.json"})) << c.arguments;
+    }
+}
+
+TEST_F(CliStream, ADeviceThatIsNotASpiCardIsACardErrorNamingItAndWritesNothing) {
+    const fs::path loop = write("loop.json", kLoop);
+    const std::string args = " --feed 400000 --accel 4e9 --clock-hz 48e6 --report " + (dir_ / "r.json").string();
+    const std::string absent = (dir_ / "spidev9.9").string();
+    Result r = run("stream " + loop.string() + " --device " + absent + args);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("decas: card: " + absent), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("No such file or directory"), std::string::npos) << r.output;
+    // /dev/null opens, but is not a spidev: the first SPI setting fails
+    r = run("stream " + loop.string() + " --device /dev/null" + args);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("decas: card: /dev/null"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("SPI_IOC_WR_MODE"), std::string::npos) << r.output;
+    EXPECT_EQ(entries(), (std::vector<std::string>{"loop.json"}));
+}
+
+TEST_F(CliStream, TheModelDeviceTakesThePathToItsEndAsRunCardDoes) {
+    const fs::path loop = write("loop.json", kLoop);
+    // polled as often as run --card polls its simulated card (every 100 us)
+    const Result r = run("stream " + loop.string() + " --device model --feed 400000 --accel 4e9 --step-len 2 --poll-ms 0.1 --report " +
+                         (dir_ / "stream.json").string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("stream: 3 segments as 3 pieces to the card model (--device model) (degree 3, 3 axes, M_MAX 20, "
+                            "FRAC_BITS 8, 512 queue entries, 16 timing bits, payload 255)"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("done: the card stands at (40, -30, 0)"), std::string::npos) << r.output;
+    const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / "stream.json"));
+    EXPECT_EQ(report["format"], "decas-stream-report/1");
+    EXPECT_EQ(report["device"], "model");
+    EXPECT_EQ(report["card"]["m_max"], 20);
+    EXPECT_EQ(report["card"]["queue_entries"], 512);
+    EXPECT_EQ(report["final_positions"], (std::vector<std::int64_t>{40, -30, 0}));  // the path's end (and the unused axis)
+    EXPECT_EQ(report["estopped"], false);
+    EXPECT_EQ(report["pieces"], 3);
+    // the same host library and card as run --card: the same pushes on the link, and two frames
+    // more before them (READ_INFO to plan, READ_STATUS for the counters at the start)
+    ASSERT_EQ(run("run " + loop.string() + kFeed + " --step-len 2" + outputs("card")).status, 0);
+    const nlohmann::json card = nlohmann::json::parse(slurp(dir_ / "card.json"));
+    for (const char* field : {"pushes", "push_bytes", "refused_pushes", "crc_errors", "retries"})
+        EXPECT_EQ(report["link"][field], card["link"][field]) << field;
+    EXPECT_EQ(report["link"]["frames"].get<int>(), card["link"]["frames"].get<int>() + 2);
+    EXPECT_GT(report["link"]["frames"].get<int>(), 0);
+}
+
 }  // namespace

@@ -25,6 +25,13 @@ target_link_libraries(decas_cli_backend_tests PRIVATE decas_kernel decas_formats
 target_compile_options(decas_cli_backend_tests PRIVATE -Wall -Wextra)
 # With the default DECAS_VCORE_SETS every random path must fit a core; a reduced build may skip some.
 target_compile_definitions(decas_cli_backend_tests PRIVATE DECAS_VCORE_SETS_ARE_DEFAULT=${DECAS_VCORE_SETS_ARE_DEFAULT})
+# With decas-systemc built, `--card --backend systemc` runs are compared too.
+if(TARGET decas-systemc)
+  target_compile_definitions(decas_cli_backend_tests PRIVATE DECAS_HAVE_SYSTEMC_COMMAND=1)
+  add_dependencies(decas_cli_backend_tests decas-systemc)
+else()
+  target_compile_definitions(decas_cli_backend_tests PRIVATE DECAS_HAVE_SYSTEMC_COMMAND=0)
+endif()
 add_test(NAME lockstep.cli_backend
          COMMAND decas_cli_backend_tests --decas $<TARGET_FILE:decas> --examples ${DECAS_EXAMPLES_DIR}
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/cli_backend_work)

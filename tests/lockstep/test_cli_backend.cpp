@@ -170,9 +170,10 @@ TEST(CliBackend, RandomPathsDegrees1To7) {
 // decas_card, each driven by the host library at its pins; the step files (ticks from the card's
 // start, segments from its o_tag) must be identical byte for byte, with and without frames
 // corrupted on the link, with per-axis step timing, a feed hold and resume, and an e-stop.
-TEST(CliBackend, TheCardModelAndTheVerilatedCardMakeTheSameSteps) {
+TEST(CliBackend, TheCardModelTheVerilatedAndTheSystemcCardMakeTheSameSteps) {
     std::mt19937_64 rng(2026);
     int compared = 0;
+    const int backends = DECAS_HAVE_SYSTEMC_COMMAND ? 3 : 2;
     for (int axes = 2; axes <= 3; ++axes) {
         const decas::Path path = decas::tb::test::random_path(rng, 3, axes, 6, decas::Mode::Exact, 8);
         const std::string tag = "card_random_a" + std::to_string(axes);
@@ -186,11 +187,19 @@ TEST(CliBackend, TheCardModelAndTheVerilatedCardMakeTheSameSteps) {
             {"_estop", " --estop-at 100000"}};
         for (const auto& [suffix, extra] : runs) {
             const std::string safe = tag + suffix;
-            compare_backends(file, "exact", safe, true, "--card --feed 400000 --accel 4000000000" + extra);
+            const std::string options = "--card --feed 400000 --accel 4000000000" + extra;
+            compare_backends(file, "exact", safe, true, options);
+            if (DECAS_HAVE_SYSTEMC_COMMAND) {  // decas hands the run to decas-systemc
+                const Outcome systemc = run_decas(file, "systemc", "exact", safe, options);
+                EXPECT_EQ(systemc.status, 0) << safe << ": " << systemc.log;
+                EXPECT_FALSE(systemc.steps.empty()) << safe;
+                EXPECT_TRUE(systemc.steps == slurp(g_workdir / (safe + ".model.steps.txt")))
+                    << safe << ": the systemc card's step file differs; see " << (g_workdir / (safe + ".*.steps.txt")).string();
+            }
             ++compared;
         }
     }
-    std::printf("card: %d runs compared byte for byte\n", compared);
+    std::printf("card: %d runs compared byte for byte on %d backends\n", compared, backends);
 }
 
 TEST(CliBackend, ModeRationalRunsOnTheRationalCore) {

@@ -18,6 +18,10 @@ CoreConfig CardConfig::core() const {
     return core;
 }
 
+CardInfo CardConfig::info() const {
+    return CardInfo{degree, axes, m_max, frac_bits, queue_depth_log2, timing_bits, max_payload};
+}
+
 void CardConfig::validate() const {
     core().validate();
     if (queue_depth_log2 < 2 || queue_depth_log2 > 14) throw std::invalid_argument("card: queue depth log2 must be 2 .. 14");
@@ -35,7 +39,7 @@ const CardConfig& validated(const CardConfig& config) {
 }  // namespace
 
 Card::Card(const CardConfig& config)
-    : config_(validated(config)), link_(config.max_payload), cmd_(config.axes, config.timing_bits, config.queue_depth_log2),
+    : config_(validated(config)), link_(config.max_payload), cmd_(config.info()),
       queue_(config.queue_depth_log2), core_(config.core()),
       stage_(config.axes, config.timing_bits, std::vector<AxisTiming>(static_cast<std::size_t>(config.axes))),
       counters_(config.axes, 32) {

@@ -3,6 +3,7 @@
 #include "decas/card/command_unit.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "decas/card/frame.hpp"
 
@@ -14,12 +15,57 @@ constexpr std::uint8_t st(Status s) { return static_cast<std::uint8_t>(s); }
 
 }  // namespace
 
+std::vector<std::uint8_t> info_reply(const CardInfo& info) {
+    auto byte = [](int v) { return static_cast<std::uint8_t>(v & 0xFF); };
+    return {byte(static_cast<int>(kInfoMagic >> 24)), byte(static_cast<int>(kInfoMagic >> 16)),
+            byte(static_cast<int>(kInfoMagic >> 8)), byte(static_cast<int>(kInfoMagic)), kInfoVersion,
+            byte(info.degree), byte(info.axes), byte(info.m_max), byte(info.frac_bits), byte(info.queue_depth_log2),
+            byte(info.timing_bits), byte(info.max_payload >> 8), byte(info.max_payload)};
+}
+
+CardInfo decode_info_reply(const std::vector<std::uint8_t>& payload) {
+    if (payload.size() != kInfoBytes) {
+        throw std::invalid_argument("READ_INFO reply of " + std::to_string(payload.size()) + " bytes, expected " +
+                                    std::to_string(kInfoBytes));
+    }
+    const std::uint32_t magic = (std::uint32_t{payload[0]} << 24) | (std::uint32_t{payload[1]} << 16) |
+                                (std::uint32_t{payload[2]} << 8) | payload[3];
+    if (magic != kInfoMagic) throw std::invalid_argument("READ_INFO reply without the decas card's magic \"DCAS\"");
+    if (payload[4] != kInfoVersion) {
+        throw std::invalid_argument("READ_INFO: the card's version is " + std::to_string(payload[4]) +
+                                    ", this host library knows version " + std::to_string(kInfoVersion));
+    }
+    CardInfo info;
+    info.degree = payload[5];
+    info.axes = payload[6];
+    info.m_max = payload[7];
+    info.frac_bits = payload[8];
+    info.queue_depth_log2 = payload[9];
+    info.timing_bits = payload[10];
+    info.max_payload = (payload[11] << 8) | payload[12];
+    return info;
+}
+
 CommandUnit::CommandUnit(int axes, int timing_bits, int queue_depth_log2)
-    : axes_(axes), timing_bits_(timing_bits), queue_depth_log2_(queue_depth_log2) {
-    if (axes < 1 || axes > DECAS_MAX_AXES) throw std::invalid_argument("CommandUnit: axes must be 1..DECAS_MAX_AXES");
-    if (timing_bits < 2 || timing_bits > 16) throw std::invalid_argument("CommandUnit: timing_bits must be 2..16");
-    if (queue_depth_log2 < 2 || queue_depth_log2 > 14)
+    : CommandUnit([&] {
+          CardInfo info;
+          info.axes = axes;
+          info.timing_bits = timing_bits;
+          info.queue_depth_log2 = queue_depth_log2;
+          return info;
+      }()) {}
+
+CommandUnit::CommandUnit(const CardInfo& info)
+    : info_(info), axes_(info.axes), timing_bits_(info.timing_bits), queue_depth_log2_(info.queue_depth_log2) {
+    if (axes_ < 1 || axes_ > DECAS_MAX_AXES) throw std::invalid_argument("CommandUnit: axes must be 1..DECAS_MAX_AXES");
+    if (timing_bits_ < 2 || timing_bits_ > 16) throw std::invalid_argument("CommandUnit: timing_bits must be 2..16");
+    if (queue_depth_log2_ < 2 || queue_depth_log2_ > 14)
         throw std::invalid_argument("CommandUnit: queue_depth_log2 must be 2..14");
+    for (int v : {info.degree, info.m_max, info.frac_bits}) {
+        if (v < 0 || v > 255) throw std::invalid_argument("CommandUnit: degree, m_max and frac_bits must fit a byte");
+    }
+    if (info.max_payload < 0 || info.max_payload > 65535)
+        throw std::invalid_argument("CommandUnit: max_payload must fit 16 bits");
     reset();
 }
 
@@ -69,7 +115,8 @@ std::uint8_t CommandUnit::verdict(const CommandInput& in) const {
     const bool is_push = in.rx_cmd == cmd(Command::Push);
     const bool is_config = in.rx_cmd == cmd(Command::WriteConfig) || in.rx_cmd == cmd(Command::Override);
     const bool bad = bad_len_ || (is_push && (bad_flags_ || entry_pos_ != 0)) || (is_config && !config_ok(in));
-    const bool exempt = in.rx_cmd == cmd(Command::ReadStatus) || in.rx_cmd == cmd(Command::Nop) ||
+    const bool exempt = in.rx_cmd == cmd(Command::ReadStatus) || in.rx_cmd == cmd(Command::ReadInfo) ||
+                        in.rx_cmd == cmd(Command::Nop) ||
                         in.rx_cmd == cmd(Command::Abort) || in.rx_cmd == cmd(Command::Rearm);
     const bool not_now = (in.estop_latched && !exempt) || (is_config && config_is_axis(in) && !in.idle);
     if (bad) return st(Status::BadCommand);
@@ -135,7 +182,7 @@ void CommandUnit::clock(const CommandInput& in) {
         std::uint16_t right_len = 0;
         if (in.rx_cmd == cmd(Command::WriteConfig)) right_len = static_cast<std::uint16_t>(kConfigBytes);
         if (in.rx_cmd == cmd(Command::Override)) right_len = static_cast<std::uint16_t>(kOverrideBytes);
-        bad_len = in.rx_cmd > cmd(Command::Rearm) || (is_push ? in.rx_len == 0 : in.rx_len != right_len);
+        bad_len = in.rx_cmd > cmd(Command::ReadInfo) || (is_push ? in.rx_len == 0 : in.rx_len != right_len);
         full = !push_fits;
         staging = is_push && in.rx_len != 0 && push_fits;
         bad_flags = false;
@@ -160,11 +207,18 @@ void CommandUnit::clock(const CommandInput& in) {
     }
     if (in.rx_good) {
         next.tx_status = the_verdict;
-        next.tx_len = done && in.rx_cmd == cmd(Command::ReadStatus) ? static_cast<std::uint16_t>(snapshot_.size()) : 0;
+        next.tx_len = 0;
+        if (done && in.rx_cmd == cmd(Command::ReadStatus)) next.tx_len = static_cast<std::uint16_t>(snapshot_.size());
+        if (done && in.rx_cmd == cmd(Command::ReadInfo)) next.tx_len = static_cast<std::uint16_t>(kInfoBytes);
         if (is_push && the_verdict == st(Status::QueueFull) && out_.refused_pushes != 0xFFFF) ++next.refused_pushes;
     }
     if (done) {
         if (in.rx_cmd == cmd(Command::ReadStatus)) snapshot_ = status_bytes(in);
+        if (in.rx_cmd == cmd(Command::ReadInfo)) {  // the same register: the info, then zeros
+            std::vector<std::uint8_t> info = info_reply(info_);
+            info.resize(status_reply_bytes(axes_), 0);
+            snapshot_ = std::move(info);
+        }
         next.start = in.rx_cmd == cmd(Command::Start);
         next.hold = in.rx_cmd == cmd(Command::Hold);
         next.resume = in.rx_cmd == cmd(Command::Resume);

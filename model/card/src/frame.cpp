@@ -58,6 +58,7 @@ std::string command_name(std::uint8_t code) {
         case DECAS_CARD_CMD_OVERRIDE: return "OVERRIDE";
         case DECAS_CARD_CMD_ABORT: return "ABORT";
         case DECAS_CARD_CMD_REARM: return "REARM";
+        case DECAS_CARD_CMD_READ_INFO: return "READ_INFO";
         default: return "unknown command " + std::to_string(code);
     }
 }

@@ -7,6 +7,40 @@
 
 namespace decas {
 
+std::string stream_report_to_json(const StreamReport& r) {
+    using nlohmann::ordered_json;
+    ordered_json j;
+    j["format"] = "decas-stream-report/1";
+    j["command"] = "stream";
+    j["input"] = r.input;
+    j["device"] = r.device;
+    j["card"] = {{"degree", r.degree},           {"axes", r.axes},
+                 {"m_max", r.m_max},             {"frac_bits", r.frac_bits},
+                 {"queue_entries", r.queue_entries}, {"timing_bits", r.timing_bits},
+                 {"max_payload", r.max_payload}};
+    j["clock_hz"] = r.clock_hz;
+    j["feed"] = r.feed;
+    j["accel"] = r.accel;
+    j["segments"] = r.segments_read;
+    j["pieces"] = r.pieces;
+    j["entries"] = r.entries;
+    const CardReport& c = r.card;
+    j["link"] = {{"frames", c.frames},
+                 {"bytes", c.bytes},
+                 {"crc_errors", c.crc_errors},
+                 {"retries", c.retries},
+                 {"refused_pushes", c.refused_pushes},
+                 {"pushes", c.pushes},
+                 {"push_bytes", c.push_bytes},
+                 {"polls", r.polls}};
+    j["underruns"] = c.underruns;
+    j["start"] = r.start;
+    j["final_positions"] = c.final_positions;
+    j["final_state"] = r.final_state;
+    j["estopped"] = c.estopped;
+    return j.dump(2) + "\n";
+}
+
 std::string report_to_json(const Report& report) {
     using nlohmann::ordered_json;
     ordered_json j;

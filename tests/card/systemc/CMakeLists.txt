@@ -3,13 +3,9 @@
 # pins from an SC_THREAD, a checker comparing every output every clock. The scenarios are the
 # C++ lockstep's (../card_scenarios.hpp); decas_card_rtl and decas_card_params come from ../.
 # SYSTEMC_INCLUDE and SYSTEMC_LIBDIR are set by the top-level CMakeLists.txt when unset.
-find_path(DECAS_SYSTEMC_H systemc.h HINTS $ENV{SYSTEMC_INCLUDE})
-find_library(DECAS_SYSTEMC_LIB systemc HINTS $ENV{SYSTEMC_LIBDIR})
-if(NOT DECAS_SYSTEMC_H OR NOT DECAS_SYSTEMC_LIB)
-  message(STATUS "decas: SystemC not found (set SYSTEMC_INCLUDE / SYSTEMC_LIBDIR): skipping the SystemC card bench")
+if(NOT DECAS_HAVE_SYSTEMC)  # the top CMakeLists.txt looked for it
   return()
 endif()
-set(DECAS_SYSTEMC_CPLUSPLUS 201703L CACHE STRING "C++ standard libsystemc was built with (its sc_api_version symbol)")
 
 add_executable(decas_sc_card sc_card.cpp)
 target_include_directories(decas_sc_card PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -2,14 +2,10 @@
 # rational with its default WEIGHT_BITS), in one sc_main
 # beside the model wrapped as sc_modules (loader, i_ce driver, model core, checker).
 # SYSTEMC_INCLUDE and SYSTEMC_LIBDIR are set by the top-level CMakeLists.txt when unset.
-find_path(DECAS_SYSTEMC_H systemc.h HINTS $ENV{SYSTEMC_INCLUDE})
-find_library(DECAS_SYSTEMC_LIB systemc HINTS $ENV{SYSTEMC_LIBDIR})
-if(NOT DECAS_SYSTEMC_H OR NOT DECAS_SYSTEMC_LIB)
-  message(STATUS "decas: SystemC not found (set SYSTEMC_INCLUDE / SYSTEMC_LIBDIR): skipping the SystemC bench")
+if(NOT DECAS_HAVE_SYSTEMC)  # the top CMakeLists.txt looked for it
   return()
 endif()
 
-set(DECAS_SYSTEMC_CPLUSPLUS 201703L CACHE STRING "C++ standard libsystemc was built with (its sc_api_version symbol)")
 
 add_executable(decas_sc_lockstep sc_lockstep.cpp)
 foreach(mode_name IN ITEMS exact paper rational)

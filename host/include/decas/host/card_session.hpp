@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "decas/card/card.hpp"
@@ -35,6 +36,12 @@ struct CardStatus {
 };
 // Throws decas::card::LinkError when the payload is not a status of `axes` axes.
 CardStatus decode_status(const std::vector<std::uint8_t>& payload, int axes);
+
+// READ_INFO: what the card at the other end of `client` was built as. Throws
+// decas::card::LinkError when it does not answer OK or its reply is not a decas card's.
+card::CardConfig read_card_config(LinkClient& client);
+// "degree 3, 3 axes, M_MAX 20, FRAC_BITS 8, 512 queue entries, 16 timing bits, payload 255"
+std::string describe(const card::CardConfig& card);
 
 struct StreamOptions {
     std::vector<card::AxisTiming> timing;  // per axis (all axes of the card); empty: reset values
@@ -56,7 +63,8 @@ class CardSession {
 public:
     CardSession(LinkClient& client, Transport& transport, const card::CardConfig& card);
     CardStatus status();
-    // REARM, then the step timing and polarity of every axis.
+    // READ_INFO (std::runtime_error when the card is not built as the program was planned for),
+    // then REARM, then the step timing and polarity of every axis.
     void prepare(const std::vector<card::AxisTiming>& timing);
     StreamResult stream(const CardProgram& program, const StreamOptions& options);
     // HOLD and RESUME, for StreamOptions::before_transaction (an e-stop latched meanwhile ends

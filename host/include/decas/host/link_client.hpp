@@ -9,7 +9,7 @@
 //   * MISO stayed 0 after the request (the card answers every frame that passed its header; a
 //     corrupted LEN or a cut transaction gives silence, and nothing ran): sent again too;
 //   * the reply cannot be read (its CRC fails, or its SEQ is not the request's), for a command
-//     that is safe to repeat (NOP, READ_STATUS, WRITE_CONFIG). Any
+//     that is safe to repeat (NOP, READ_STATUS, READ_INFO, WRITE_CONFIG). Any
 //     other command may have run; exchange() throws decas::card::LinkError saying so instead
 //     of running it twice.
 // After `max_attempts` transactions it throws LinkError naming the command and the last

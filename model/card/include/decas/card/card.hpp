@@ -33,6 +33,7 @@ struct CardConfig {
     int timing_bits = 16;      // TIMING_BITS
     int max_payload = 255;     // MAX_PAYLOAD
     CoreConfig core() const;   // the governed core's (exact mode)
+    CardInfo info() const;     // what its READ_INFO reports
     void validate() const;     // std::invalid_argument outside what the RTL elaborates
 };
 

@@ -4,13 +4,13 @@
 // It sits between the host link (SpiLink's rx outputs, its tx inputs) and the card: PUSH writes
 // entries staged into the segment queue and commits them on a good frame, WRITE_CONFIG and
 // OVERRIDE set the step/dir stage's settings and the feed override, START ... REARM pulse,
-// READ_STATUS serves a snapshot of CommandInput's status fields. Every decision is taken at the
+// READ_STATUS serves a snapshot of CommandInput's status fields, READ_INFO what the card was built as. Every decision is taken at the
 // link's outcome pulses, so a bad frame changes nothing.
 //
 // Use: each clock, set the inputs (CommandInput), read outputs() (what the RTL shows before the
 // edge; every output is a register), then clock(). Errors: the constructor throws
 // std::invalid_argument for axes outside 1..DECAS_MAX_AXES, timing_bits outside 2..16 or
-// queue_depth_log2 outside 2..14.
+// queue_depth_log2 outside 2..14, or a READ_INFO field that does not fit its byte(s).
 #pragma once
 
 #include <cstddef>
@@ -47,6 +47,22 @@ constexpr std::size_t kStatusPositionBytes = DECAS_CARD_STATUS_POSITION_BYTES;
 constexpr std::uint8_t config_address(int axis, ConfigField field) {
     return static_cast<std::uint8_t>((axis << kRegAxisShift) + static_cast<int>(field));
 }
+constexpr std::size_t kInfoBytes = DECAS_CARD_INFO_BYTES;
+constexpr std::uint32_t kInfoMagic = DECAS_CARD_INFO_MAGIC;
+constexpr std::uint8_t kInfoVersion = DECAS_CARD_INFO_VERSION;
+
+// What READ_INFO reports (docs/card.md, "Command unit"): the card's parameters. The defaults are
+// decas_card_cmd's.
+struct CardInfo {
+    int degree = 3, axes = 3, m_max = 20, frac_bits = 0, queue_depth_log2 = 9, timing_bits = 16, max_payload = 255;
+    bool operator==(const CardInfo& other) const = default;
+};
+// The READ_INFO reply (kInfoBytes) of a card with these parameters.
+std::vector<std::uint8_t> info_reply(const CardInfo& info);
+// A READ_INFO reply decoded; std::invalid_argument naming what is wrong when `payload` is not
+// one (its length, the magic, a version this library does not know).
+CardInfo decode_info_reply(const std::vector<std::uint8_t>& payload);
+
 // READ_STATUS reply length for `axes` axes.
 constexpr std::size_t status_reply_bytes(int axes) {
     return kStatusHeadBytes + static_cast<std::size_t>(axes) * kStatusPositionBytes;
@@ -97,6 +113,8 @@ struct CommandOutputs {
 class CommandUnit {
 public:
     CommandUnit(int axes, int timing_bits, int queue_depth_log2);
+    // With the fields READ_INFO reports (its axes, timing_bits and queue_depth_log2 are the unit's).
+    explicit CommandUnit(const CardInfo& info);
 
     void reset();
     const CommandOutputs& outputs() const { return out_; }
@@ -112,6 +130,7 @@ private:
     std::uint32_t config_value_of(const CommandInput& in) const;
     bool config_ok(const CommandInput& in) const;
 
+    CardInfo info_;
     int axes_, timing_bits_, queue_depth_log2_;
     bool bad_len_ = false, full_ = false, staging_ = false, bad_flags_ = false;
     unsigned entry_pos_ = 0;

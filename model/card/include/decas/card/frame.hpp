@@ -39,6 +39,7 @@ enum class Command : std::uint8_t {
     Override = DECAS_CARD_CMD_OVERRIDE,
     Abort = DECAS_CARD_CMD_ABORT,
     Rearm = DECAS_CARD_CMD_REARM,
+    ReadInfo = DECAS_CARD_CMD_READ_INFO,
 };
 
 enum class Status : std::uint8_t {

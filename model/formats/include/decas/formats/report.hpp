@@ -101,4 +101,19 @@ struct Report {
 
 std::string report_to_json(const Report& report);
 
+// What `decas stream` did (docs/card.md, "decas stream"): the card it found, the program it
+// sent, the link's figures and the card's status at the end.
+struct StreamReport {
+    std::string input, device;
+    int degree = 0, axes = 0, m_max = 0, frac_bits = 0, queue_entries = 0, timing_bits = 0, max_payload = 0;  // READ_INFO
+    double clock_hz = 0, feed = 0, accel = 0;
+    std::size_t segments_read = 0, pieces = 0, entries = 0;  // the path's segments, the pieces sent, their queue entries
+    std::vector<std::int64_t> start;                      // the path's start, where the card is taken to stand
+    CardReport card;                                      // link figures, underruns, final positions, estopped
+    std::uint64_t polls = 0;                              // status reads while waiting for the card
+    std::uint8_t final_state = 0;                         // the card's state byte at the end
+};
+// The decas-stream-report/1 JSON document.
+std::string stream_report_to_json(const StreamReport& report);
+
 }  // namespace decas

@@ -6,6 +6,7 @@
 //                  Nothing is left half written. The command exits with status 1.
 //   InternalError  decas itself failed (a backend disagreed with the model, a library could not
 //                  start). The command exits with status 1.
+//   DeviceError    a motion card cannot be used (its device, its link, its answers). Exit 1.
 //   std::logic_error and its subclasses (std::invalid_argument, std::out_of_range): a caller
 //                  broke a documented precondition, i.e. a bug. Exit status 1.
 // Each header says which of these its functions throw. No decas function uses an exception to
@@ -30,6 +31,14 @@ public:
 class InternalError : public std::runtime_error {
 public:
     explicit InternalError(const std::string& message) : std::runtime_error(message) {}
+};
+
+// A motion card cannot be used (decas stream): its device does not open or take the SPI
+// settings, the link fails, the card answers a command with an error or is built otherwise
+// than the program needs.
+class DeviceError : public std::runtime_error {
+public:
+    explicit DeviceError(const std::string& message) : std::runtime_error(message) {}
 };
 
 }  // namespace decas
