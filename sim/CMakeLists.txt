@@ -126,7 +126,7 @@ foreach(pair IN LISTS DECAS_VCORE_SETS)
       PREFIX ${VPREFIX}
       SOURCES ${DECAS_RTL_DIR}/decas_core.v
       VERILATOR_ARGS ${DECAS_VERILATOR_ARGS} ${gparams}
-      OPT_SLOW -O1)  # construction and trace set-up: run once, compile fast
+      OPT_SLOW -O0)  # construction and trace set-up: run once, compile fast
     target_link_libraries(decas_vcore_${name} PUBLIC decas_sim_config decas_verilated_runtime decas_kernel)
     set_target_properties(decas_vcore_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
     list(APPEND decas_vcore_names ${name})
@@ -181,7 +181,7 @@ foreach(governed_set IN LISTS DECAS_GOVERNED_SETS)
     PREFIX ${VPREFIX}
     SOURCES ${DECAS_RTL_DIR}/decas_governed_core.v
     VERILATOR_ARGS ${governed_args} ${gparams}
-    OPT_SLOW -O1)
+    OPT_SLOW -O0)
   target_link_libraries(decas_vgoverned_${name} PUBLIC decas_sim_config decas_verilated_runtime decas_kernel)
   set_target_properties(decas_vgoverned_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   list(APPEND decas_governed_names ${name})
@@ -270,7 +270,7 @@ verilate(decas_vcard
   SOURCES ${DECAS_RTL_DIR}/decas_card.v
   VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR} --top-module decas_card
                  ${DECAS_RUN_CARD_GPARAMS}
-  OPT_SLOW -O1)
+  OPT_SLOW -O0)
 target_compile_definitions(decas_vcard PRIVATE DECAS_RUN_CARD_AXES=${DECAS_RUN_CARD_AXES})
 target_link_libraries(decas_vcard PUBLIC decas_sim_config decas_verilated_runtime decas_card)
 set_target_properties(decas_vcard PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -44,14 +44,7 @@ card::CardConfig read_card_config(LinkClient& client) {
     } catch (const std::invalid_argument& error) {
         throw card::LinkError(error.what());
     }
-    card::CardConfig config;
-    config.degree = info.degree;
-    config.axes = info.axes;
-    config.m_max = info.m_max;
-    config.frac_bits = info.frac_bits;
-    config.queue_depth_log2 = info.queue_depth_log2;
-    config.timing_bits = info.timing_bits;
-    config.max_payload = info.max_payload;
+    const card::CardConfig config = card::CardConfig::from_info(info);
     try {
         config.validate();
     } catch (const std::invalid_argument& error) {

@@ -10,7 +10,7 @@ verilate(decas_sccard SYSTEMC
   SOURCES ${DECAS_RTL_DIR}/decas_card.v
   VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR} --top-module decas_card
                  ${DECAS_RUN_CARD_GPARAMS}
-  OPT_SLOW -O1)
+  OPT_SLOW -O0)
 verilator_link_systemc(decas_sccard)
 target_link_libraries(decas_sccard PUBLIC decas_card)
 # libsystemc's C++ standard (the top CMakeLists.txt)

@@ -38,7 +38,7 @@ function(decas_card_verilate)
     SOURCES ${arg_SOURCES}
     VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${PROJECT_SOURCE_DIR}/rtl --top-module ${arg_TOP}
                    ${arg_PARAMS}
-    OPT_SLOW -O1)
+    OPT_SLOW -O0)
   decas_use_shared_verilator_runtime(${arg_TARGET})
 endfunction()
 

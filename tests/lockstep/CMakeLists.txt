@@ -57,7 +57,7 @@ verilate(decas_synth_top_tests TRACE
   SOURCES ${DECAS_RTL_DIR}/decas_core_synth_top.v
   VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
                  --top-module decas_core_synth_top ${DECAS_SYNTH_TOP_GPARAMS}
-  OPT_SLOW -O1)
+  OPT_SLOW -O0)
 decas_use_shared_verilator_runtime(decas_synth_top_tests)
 target_link_libraries(decas_synth_top_tests PRIVATE decas_lockstep GTest::gtest GTest::gtest_main)
 target_compile_definitions(decas_synth_top_tests PRIVATE DECAS_SYNTH_TOP_DEGREE=3 DECAS_SYNTH_TOP_AXES=3

@@ -22,6 +22,18 @@ CardInfo CardConfig::info() const {
     return CardInfo{degree, axes, m_max, frac_bits, queue_depth_log2, timing_bits, max_payload};
 }
 
+CardConfig CardConfig::from_info(const CardInfo& info) {
+    CardConfig c;
+    c.degree = info.degree;
+    c.axes = info.axes;
+    c.m_max = info.m_max;
+    c.frac_bits = info.frac_bits;
+    c.queue_depth_log2 = info.queue_depth_log2;
+    c.timing_bits = info.timing_bits;
+    c.max_payload = info.max_payload;
+    return c;
+}
+
 void CardConfig::validate() const {
     core().validate();
     if (queue_depth_log2 < 2 || queue_depth_log2 > 14) throw std::invalid_argument("card: queue depth log2 must be 2 .. 14");

@@ -16,7 +16,7 @@ verilate(decas_sc_card SYSTEMC
   SOURCES ${decas_card_rtl}
   VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${PROJECT_SOURCE_DIR}/rtl --top-module decas_card
                  ${gparams}
-  OPT_SLOW -O1)
+  OPT_SLOW -O0)
 verilator_link_systemc(decas_sc_card)
 # The --sc runtime only: no decas_sim (its --cc runtime must not meet this one in one binary).
 target_link_libraries(decas_sc_card PRIVATE decas_card decas_host decas_governor GTest::gtest)

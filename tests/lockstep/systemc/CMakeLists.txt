@@ -14,7 +14,7 @@ foreach(mode_name IN ITEMS exact paper rational)
     PREFIX Vsc_decas_core_d3_a3_${mode_name}
     SOURCES ${DECAS_RTL_DIR}/decas_core.v
     VERILATOR_ARGS ${DECAS_VERILATOR_ARGS} -GDEGREE=3 -GAXES=3 -GM_MAX=${DECAS_VCORE_M_MAX} -GMODE=${mode_value}
-    OPT_SLOW -O1)
+    OPT_SLOW -O0)
 endforeach()
 verilator_link_systemc(decas_sc_lockstep)
 # decas_lockstep holds the interface model and the comparisons, no core: the --cc cores and
@@ -38,7 +38,7 @@ verilate(decas_sc_governed SYSTEMC
   VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
                  --top-module decas_governed_core -GDEGREE=3 -GAXES=3 -GM_MAX=${DECAS_SC_GOV_M_MAX}
                  -GFRAC_BITS=${DECAS_SC_GOV_FRAC_BITS}
-  OPT_SLOW -O1)
+  OPT_SLOW -O0)
 verilator_link_systemc(decas_sc_governed)
 target_link_libraries(decas_sc_governed PRIVATE decas_lockstep decas_kernel decas_governor)
 target_compile_definitions(decas_sc_governed PRIVATE DECAS_SC_GOV_M_MAX=${DECAS_SC_GOV_M_MAX}

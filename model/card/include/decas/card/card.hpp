@@ -34,6 +34,7 @@ struct CardConfig {
     int max_payload = 255;     // MAX_PAYLOAD
     CoreConfig core() const;   // the governed core's (exact mode)
     CardInfo info() const;     // what its READ_INFO reports
+    static CardConfig from_info(const CardInfo& info);  // the card a READ_INFO reply describes
     void validate() const;     // std::invalid_argument outside what the RTL elaborates
 };
 
