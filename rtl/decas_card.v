@@ -87,8 +87,8 @@ module decas_card #(
     // ---------------------------------------------------------------- link and command unit
     wire        rx_header, rx_byte_valid, rx_good, rx_crc_error, rx_abort;
     wire [7:0]  rx_cmd, rx_byte;
-    /* verilator lint_off UNUSEDSIGNAL */ // SEQ, the byte index and the good-frame count are the link's own (not used by the card)
     wire [7:0]  rx_seq;
+    /* verilator lint_off UNUSEDSIGNAL */ // the byte index and the good-frame count are the link's own (not used by the card)
     wire [15:0] rx_index, frames_good;
     wire        link_busy;
     /* verilator lint_on UNUSEDSIGNAL */
@@ -143,6 +143,7 @@ module decas_card #(
         .i_reset         (i_reset),
         .i_rx_header     (rx_header),
         .i_rx_cmd        (rx_cmd),
+        .i_rx_seq        (rx_seq),
         .i_rx_len        (rx_len),
         .i_rx_byte_valid (rx_byte_valid),
         .i_rx_byte       (rx_byte),

@@ -15,6 +15,9 @@
 //   READ_STATUS   a snapshot of the card's state at o_rx_good, read out through o_tx_byte.
 //   READ_INFO     what the card was built as (DECAS_CARD_INFO_*), through the same register.
 //   NOP           OK.
+// A repeat (PUSH, START, HOLD, RESUME, OVERRIDE, ABORT or REARM with the SEQ, CMD and LEN of the
+// last request answered after a good CRC) is not run again: it gets that request's status (the
+// host resends a request whose reply it could not read; docs/card.md, "Repeats").
 // While i_estop_latched every command but READ_STATUS, READ_INFO, NOP, ABORT and REARM is NOT_NOW. The
 // reply status and length are registered in the clock after o_rx_good (the link's deadline is
 // 8 SCLK periods later). Every output is a register.
@@ -42,6 +45,7 @@ module decas_card_cmd #(
     // From the link (decas_spi_link o_rx_*)
     input  wire                        i_rx_header,
     input  wire [7:0]                  i_rx_cmd,         // held from i_rx_header to the next header
+    input  wire [7:0]                  i_rx_seq,         // likewise
     input  wire [15:0]                 i_rx_len,         // likewise
     input  wire                        i_rx_byte_valid,
     input  wire [7:0]                  i_rx_byte,
@@ -163,8 +167,18 @@ module decas_card_cmd #(
     reg [2:0]  r_entry_pos; // payload bytes modulo the entry size
     reg [31:0] r_payload;   // the last four payload bytes (the value of WRITE_CONFIG, OVERRIDE)
     reg [7:0]  r_address;   // the fifth last (WRITE_CONFIG's address)
+    // The last request answered after a good CRC, for repeats
+    reg        r_last_valid;
+    reg [7:0]  r_last_seq, r_last_cmd, r_last_status;
+    reg [15:0] r_last_len;
+    reg        r_repeat;    // at the header: this request repeats it (and may not run twice)
 
     wire is_push     = i_rx_cmd == CMD_PUSH;
+    // the commands that must not run twice (LinkClient resends the others without asking)
+    wire once_only   = is_push || i_rx_cmd == CMD_START || i_rx_cmd == CMD_HOLD || i_rx_cmd == CMD_RESUME
+                       || i_rx_cmd == CMD_OVERRIDE || i_rx_cmd == CMD_ABORT || i_rx_cmd == CMD_REARM;
+    wire is_repeat   = once_only && r_last_valid && i_rx_seq == r_last_seq && i_rx_cmd == r_last_cmd
+                       && i_rx_len == r_last_len;
     wire known_cmd   = i_rx_cmd <= CMD_READ_INFO;
     wire [15:0] right_len = i_rx_cmd == CMD_WRITE_CONFIG ? CONFIG_LEN : (i_rx_cmd == CMD_OVERRIDE ? OVERRIDE_LEN : 16'd0);
     // N entries fit when L <= 5 * free (L is a multiple of 5 or answered BAD_COMMAND anyway)
@@ -190,8 +204,9 @@ module decas_card_cmd #(
     wire estop_exempt = i_rx_cmd == CMD_READ_STATUS || i_rx_cmd == CMD_READ_INFO || i_rx_cmd == CMD_NOP
                         || i_rx_cmd == CMD_ABORT || i_rx_cmd == CMD_REARM;
     wire not_now = (i_estop_latched && !estop_exempt) || (is_config && cfg_is_axis && !i_idle);
-    wire [7:0] verdict = bad ? ST_BAD_COMMAND : (not_now ? ST_NOT_NOW : (is_push && r_full ? ST_QUEUE_FULL : ST_OK));
-    wire done = i_rx_good && verdict == ST_OK;  // the command takes effect
+    wire [7:0] verdict = r_repeat ? r_last_status
+                       : (bad ? ST_BAD_COMMAND : (not_now ? ST_NOT_NOW : (is_push && r_full ? ST_QUEUE_FULL : ST_OK)));
+    wire done = i_rx_good && verdict == ST_OK && !r_repeat;  // the command takes effect
 
     // ---- READ_STATUS: the snapshot, big-endian, axis 0 first ----
     reg [SNAP_BITS-1:0] status_now;
@@ -218,6 +233,8 @@ module decas_card_cmd #(
             r_bad_len <= 1'b0; r_full <= 1'b0; r_staging <= 1'b0; r_bad_flags <= 1'b0;
             r_entry_pos <= 3'd0; r_payload <= 32'd0; r_address <= 8'd0;
             r_snapshot <= {SNAP_BITS{1'b0}};
+            r_last_valid <= 1'b0; r_last_seq <= 8'd0; r_last_cmd <= 8'd0; r_last_status <= 8'd0; r_last_len <= 16'd0;
+            r_repeat <= 1'b0;
             o_tx_status <= ST_OK; o_tx_len <= 16'd0; o_tx_byte <= 8'h00;
             o_wr_valid <= 1'b0; o_wr_word <= 32'd0; o_wr_port <= 1'b0; o_wr_last <= 1'b0;
             o_commit <= 1'b0; o_discard <= 1'b0; o_refused_pushes <= 16'd0;
@@ -234,7 +251,8 @@ module decas_card_cmd #(
             if (i_rx_header) begin
                 r_bad_len   <= !known_cmd || (i_rx_cmd == CMD_PUSH ? i_rx_len == 16'd0 : i_rx_len != right_len);
                 r_full      <= !push_fits;
-                r_staging   <= i_rx_cmd == CMD_PUSH && i_rx_len != 16'd0 && push_fits;
+                r_repeat    <= is_repeat;
+                r_staging   <= i_rx_cmd == CMD_PUSH && i_rx_len != 16'd0 && push_fits && !is_repeat;
                 r_bad_flags <= 1'b0;
                 r_entry_pos <= 3'd0;
             end
@@ -258,9 +276,13 @@ module decas_card_cmd #(
             end
             if (i_rx_good) begin
                 o_tx_status <= verdict;
+                if (!r_repeat) begin  // the request answered; a repeat keeps the one it repeats
+                    r_last_valid <= 1'b1; r_last_seq <= i_rx_seq; r_last_cmd <= i_rx_cmd; r_last_len <= i_rx_len;
+                    r_last_status <= verdict;
+                end
                 o_tx_len    <= !done ? 16'd0 : (i_rx_cmd == CMD_READ_STATUS ? STATUS_LEN
                                                  : (i_rx_cmd == CMD_READ_INFO ? INFO_LEN : 16'd0));
-                if (is_push && verdict == ST_QUEUE_FULL && o_refused_pushes != COUNT_MAX)
+                if (is_push && verdict == ST_QUEUE_FULL && !r_repeat && o_refused_pushes != COUNT_MAX)
                     o_refused_pushes <= o_refused_pushes + 16'd1;
             end
             if (done) begin
@@ -304,27 +326,43 @@ module decas_card_cmd #(
     reg [15:0] f_writes;     // writes staged in this frame
     reg [15:0] f_free;       // i_queue_free at the header
     reg [15:0] f_bytes;      // payload bytes of this frame so far
+    reg [7:0]  f_seq;
+    // the shadow's own record of the last request answered after a good CRC, and whether this
+    // frame repeats it (a repeat is never run)
+    reg        f_last_valid, f_repeat;
+    reg [7:0]  f_last_seq, f_last_cmd;
+    reg [15:0] f_last_len;
+    wire f_once_only = i_rx_cmd == CMD_PUSH || i_rx_cmd == CMD_START || i_rx_cmd == CMD_HOLD || i_rx_cmd == CMD_RESUME
+                       || i_rx_cmd == CMD_OVERRIDE || i_rx_cmd == CMD_ABORT || i_rx_cmd == CMD_REARM;
+    wire f_repeat_now = f_once_only && f_last_valid && i_rx_seq == f_last_seq && i_rx_cmd == f_last_cmd
+                        && i_rx_len == f_last_len;
     wire f_outcome = i_rx_good || i_rx_crc_error || i_rx_abort;
     always @(*) begin
         assume({2'b0, i_rx_header} + {2'b0, i_rx_byte_valid} + {2'b0, i_rx_good} + {2'b0, i_rx_crc_error}
                + {2'b0, i_rx_abort} <= 3'd1);
         if (!f_open) assume(!i_rx_byte_valid && !i_rx_good && !i_rx_crc_error);
-        if (f_open) assume(i_rx_cmd == f_cmd && i_rx_len == f_len && !i_rx_header);
+        if (f_open) assume(i_rx_cmd == f_cmd && i_rx_len == f_len && i_rx_seq == f_seq && !i_rx_header);
         if (i_rx_byte_valid) assume(f_bytes < f_len);
         if (i_rx_good || i_rx_crc_error) assume(f_bytes == f_len);
     end
     always @(posedge i_clk) begin
         if (i_reset) begin
             f_open <= 1'b0; f_writes <= 16'd0; f_refused <= 1'b0; f_accepted <= 1'b0;
+            f_last_valid <= 1'b0; f_repeat <= 1'b0;
         end else begin
+            if (i_rx_good && !f_repeat) begin
+                f_last_valid <= 1'b1; f_last_seq <= i_rx_seq; f_last_cmd <= i_rx_cmd; f_last_len <= i_rx_len;
+            end
             if (i_rx_header) begin
-                f_open <= 1'b1; f_cmd <= i_rx_cmd; f_len <= i_rx_len; f_writes <= 16'd0; f_bytes <= 16'd0;
+                f_open <= 1'b1; f_cmd <= i_rx_cmd; f_len <= i_rx_len; f_seq <= i_rx_seq; f_writes <= 16'd0; f_bytes <= 16'd0;
+                f_repeat <= f_repeat_now;
                 f_free <= {{(15 - QUEUE_DEPTH_LOG2){1'b0}}, i_queue_free};
                 f_refused  <= i_rx_cmd == CMD_PUSH && {16'd0, i_rx_len} > 32'd5 * {{(31 - QUEUE_DEPTH_LOG2){1'b0}}, i_queue_free};
-                f_accepted <= i_rx_cmd == CMD_PUSH && i_rx_len != 16'd0 && {16'd0, i_rx_len} <= 32'd5 * {{(31 - QUEUE_DEPTH_LOG2){1'b0}}, i_queue_free};
+                f_accepted <= i_rx_cmd == CMD_PUSH && i_rx_len != 16'd0 && !f_repeat_now
+                              && {16'd0, i_rx_len} <= 32'd5 * {{(31 - QUEUE_DEPTH_LOG2){1'b0}}, i_queue_free};
             end
             if (f_outcome) begin
-                f_open <= 1'b0; f_refused <= 1'b0; f_accepted <= 1'b0;
+                f_open <= 1'b0; f_refused <= 1'b0; f_accepted <= 1'b0; f_repeat <= 1'b0;
             end
             if (o_wr_valid) f_writes <= f_writes + 16'd1;
             if (i_rx_byte_valid) f_bytes <= f_bytes + 16'd1;
@@ -334,6 +372,9 @@ module decas_card_cmd #(
     always @(*) if (f_past_valid && !i_reset) begin
         assert(r_staging == (f_open && f_accepted));
         if (f_open && f_cmd == CMD_PUSH) assert(r_full == f_refused);
+        if (f_open) assert(r_repeat == f_repeat);
+        assert(r_last_valid == f_last_valid);
+        if (f_last_valid) assert(r_last_seq == f_last_seq && r_last_cmd == f_last_cmd && r_last_len == f_last_len);
         if (f_open) assert(r_entry_pos < 3'd5 && f_bytes <= f_len);
         if (f_accepted) assert(f_open && f_cmd == CMD_PUSH && f_len != 16'd0 && {16'd0, f_len} <= 32'd5 * {16'd0, f_free}
                                && 32'd5 * ({16'd0, f_writes} + {31'd0, o_wr_valid}) + {29'd0, r_entry_pos} == {16'd0, f_bytes});
@@ -342,6 +383,7 @@ module decas_card_cmd #(
     end
     reg f_live = 1'b0;
     reg f_good_before, f_crc_before, f_abort_before, f_staging_before, f_push_before, f_config_before, f_done_before;
+    reg f_repeat_before;
     reg [15:0] f_writes_before, f_len_before;
     reg [4*AXES*TIMING_BITS-1:0] f_timing_before;
     reg [2*AXES-1:0] f_invert_before;
@@ -356,6 +398,7 @@ module decas_card_cmd #(
         f_push_before    <= f_open && f_cmd == CMD_PUSH;
         f_config_before  <= f_open && (f_cmd == CMD_WRITE_CONFIG || f_cmd == CMD_OVERRIDE);
         f_done_before    <= done;
+        f_repeat_before  <= f_open && f_repeat;
         f_writes_before  <= f_writes + {15'd0, o_wr_valid};
         f_len_before     <= f_len;
         f_timing_before  <= {o_step_len, o_step_space, o_dir_setup, o_dir_hold};
@@ -375,6 +418,9 @@ module decas_card_cmd #(
         if ({o_step_len, o_step_space, o_dir_setup, o_dir_hold} != f_timing_before
             || {o_step_invert, o_dir_invert} != f_invert_before || o_override != f_override_before)
             assert(f_good_before && f_config_before && f_done_before);
+        // a repeat is answered, never run: no pulse, no commit
+        if (f_good_before && f_repeat_before)
+            assert(!o_start && !o_hold && !o_resume && !o_abort && !o_rearm && !o_commit && !f_done_before);
         // at most one command pulse per clock
         assert({1'b0, o_start} + {1'b0, o_hold} + {1'b0, o_resume} + {1'b0, o_abort} + {1'b0, o_rearm} <= 3'd1);
         // the override stays in its range
@@ -387,6 +433,7 @@ module decas_card_cmd #(
         cover(o_discard && f_crc_before);
         cover(o_refused_pushes == 16'd1);
         cover(o_override != OVERRIDE_RESET && f_live);
+        cover(f_live && f_good_before && f_repeat_before);  // a repeat answered
     end
 `endif
 endmodule

@@ -755,6 +755,12 @@ int do_stream(const StreamArgs& args) {
                                 "the feed is planned in its clocks)");
     }
     if (args.speed_hz == 0) throw decas::InputError("--speed-hz must be > 0");
+    const double card_clock = args.feed.clock_hz.value_or(kDefaultClockHz);
+    if (!dry_run && args.speed_hz > card_clock / 4) {
+        throw decas::InputError("--speed-hz " + std::to_string(args.speed_hz) + ": above a quarter of the card's clock (" +
+                                decas::format_number(card_clock / 4, 9) + " Hz at --clock-hz " +
+                                decas::format_number(card_clock, 9) + "): the card's link would miss bits");
+    }
     if (!std::isfinite(args.poll_ms) || args.poll_ms <= 0 || args.poll_ms > 1000) {
         throw decas::InputError("--poll-ms " + decas::format_number(args.poll_ms, 6) + ": must be > 0 and at most 1000");
     }

@@ -15,7 +15,7 @@ LinkClient::LinkClient(Transport& transport, int max_attempts) : transport_(tran
     if (max_attempts < 1) throw std::invalid_argument("LinkClient: max_attempts must be at least 1");
 }
 
-bool LinkClient::safe_to_repeat(Command command) {
+bool LinkClient::runs_again(Command command) {
     return command == Command::Nop || command == Command::ReadStatus || command == Command::ReadInfo ||
            command == Command::WriteConfig;
 }
@@ -23,9 +23,10 @@ bool LinkClient::safe_to_repeat(Command command) {
 card::Reply LinkClient::exchange(Command command, std::span<const std::uint8_t> payload, std::size_t reply_payload) {
     const std::string name = card::command_name(static_cast<std::uint8_t>(command));
     std::string problem;
+    // one SEQ for every attempt: the card knows a request sent again (docs/card.md, "Repeats")
+    const std::uint8_t seq = next_seq_++;
     for (int attempt = 0; attempt < max_attempts_; ++attempt) {
         if (attempt > 0) ++stats_.retries;
-        const std::uint8_t seq = next_seq_++;
         std::vector<std::uint8_t> mosi = card::encode_request(command, seq, payload);
         const std::size_t request_bytes = mosi.size();
         mosi.resize(card::transaction_bytes(request_bytes, reply_payload), 0);
@@ -37,7 +38,7 @@ card::Reply LinkClient::exchange(Command command, std::span<const std::uint8_t> 
         ++stats_.frames;
         stats_.bytes += mosi.size();
         // Silence (MISO 0 after the request): the link took no frame (a corrupted LEN, or a cut
-        // transaction), so nothing ran and any command may be sent again.
+        // transaction), or the reply was lost whole; either way the request may be sent again.
         bool silent = true;
         for (std::size_t i = request_bytes; i < miso.size(); ++i) silent = silent && miso[i] == 0;
         if (silent) {
@@ -50,11 +51,7 @@ card::Reply LinkClient::exchange(Command command, std::span<const std::uint8_t> 
         } catch (const LinkError& e) {
             ++stats_.crc_errors;
             problem = e.what();
-            if (!safe_to_repeat(command)) {
-                throw LinkError(name + " (seq " + std::to_string(seq) + "): the reply was lost (" + problem +
-                                "); the command may have run, so it is not sent again");
-            }
-            continue;
+            continue;  // it may have run: the card answers the repeat from its record
         }
         // CRC_ERROR first: the card rejected the request, which did not run. Its SEQ is the one the
         // card received, so a bit flipped in the request's SEQ byte shows here as another SEQ.
@@ -65,7 +62,6 @@ card::Reply LinkClient::exchange(Command command, std::span<const std::uint8_t> 
         }
         if (reply.seq != seq) {
             problem = "the reply is for seq " + std::to_string(reply.seq) + ", not " + std::to_string(seq);
-            if (!safe_to_repeat(command)) throw LinkError(name + ": " + problem + "; the command may have run, so it is not sent again");
             continue;
         }
         if (command == Command::Push && reply.status == static_cast<std::uint8_t>(Status::QueueFull)) ++stats_.refused_pushes;

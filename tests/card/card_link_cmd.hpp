@@ -59,6 +59,7 @@ public:
             CommandInput in = card;
             in.rx_header = link_out.rx_header;
             in.rx_cmd = link_out.rx_cmd;
+            in.rx_seq = link_out.rx_seq;
             in.rx_len = link_out.rx_len;
             in.rx_byte_valid = link_out.rx_byte_valid;
             in.rx_byte = link_out.rx_byte;

@@ -7,7 +7,7 @@
 // clocks, the e-stop pin, the clock and step counts and the model (its positions and pins).
 //
 // Scenarios: plain streaming through a small queue (refused pushes retried), a feed hold and
-// resume, an e-stop and re-arm, a burst of corrupted frames, a host that stops streaming
+// resume, an e-stop and re-arm, a burst of corrupted frames, lost PUSH replies, a host that stops streaming
 // (underrun) and goes on, an ABORT. Each prints what it matched; the final positions read back
 // from the card equal the model's counters and the path's end minus its start.
 //
@@ -81,7 +81,9 @@ public:
 
 // The host library's transport to a bench: each transaction clocked out at the pins.
 // corrupt_budget requests, each picked with probability corrupt_probability, get one bit
-// flipped (not in LEN, which would change the frame's length rather than its CRC).
+// flipped (not in LEN, which would change the frame's length rather than its CRC);
+// lost_push_replies PUSH transactions get a bit of their reply flipped on the way back (the card
+// ran the push; the host cannot read its answer).
 class PinTransport : public host::Transport {
 public:
     explicit PinTransport(CardBench& bench) : bench_(bench) {}
@@ -108,16 +110,31 @@ public:
         ++bench_.frame;
         std::vector<std::uint8_t> out = master.miso_bytes();
         out.resize(bytes.size(), 0);
+        // the first attempt of a push loses its reply, the one sent again gets it
+        const bool lose = lost_push_replies > 0 && !lost_last_ && bytes[0] == static_cast<std::uint8_t>(Command::Push);
+        lost_last_ = false;
+        if (lose) {
+            const std::size_t reply = kHeaderBytes + ((std::size_t{bytes[2]} << 8) | bytes[3]) + kCrcBytes + kTurnaroundBytes;
+            if (reply + kHeaderBytes + 1 < out.size()) {
+                --lost_push_replies;
+                ++lost_replies;
+                lost_last_ = true;
+                out[reply + kHeaderBytes + 1] ^= 0x01;  // the reply CRC low byte: the reply does not check
+            }
+        }
         return out;
     }
     std::size_t max_transaction_bytes() const override { return 4096; }
     int corrupt_budget = 0;
     double corrupt_probability = 0.0;
     int corrupted = 0;
+    int lost_push_replies = 0;
+    int lost_replies = 0;
 
 private:
     CardBench& bench_;
     std::mt19937_64 rng_{7};
+    bool lost_last_ = false;  // the last transaction's reply was lost on purpose
 };
 
 // A continuous chain of random cubic segments with integer points and the m each runs with.
@@ -424,6 +441,24 @@ inline void scenario_corrupted_frames(CardBench& bench) {
     expect_positions(bench, s, program.travel);
 }
 
+// PUSH replies lost on the way back: the host sends each push again with its SEQ, and the card
+// answers it from its record without queueing it twice (docs/card.md, "Repeats").
+inline void scenario_lost_replies(CardBench& bench) {
+    const Program program = make_program(10, 7);
+    Host host(bench);
+    host.program = &program;
+    host.prepare();
+    host.transport().lost_push_replies = 12;
+    host.stream();
+    const CardStatus s = host.status();
+    report(bench, host, "lost replies", ", " + std::to_string(host.transport().lost_replies) + " PUSH replies lost");
+    EXPECT_EQ(host.transport().lost_replies, 12);
+    EXPECT_EQ(host.stats().retries, 12U);  // each push sent once more and answered from the card's record
+    EXPECT_FALSE(bench.failed());
+    EXPECT_FALSE(s.state & kStateFault);
+    expect_positions(bench, s, program.travel);  // every segment ran once
+}
+
 inline void scenario_underrun(CardBench& bench) {
     const Program program = make_program(12, 5);
     Host host(bench);
@@ -487,7 +522,8 @@ struct CardScenario {
 inline const std::vector<CardScenario>& card_scenarios() {
     static const std::vector<CardScenario> list = {
         {"stream", scenario_streaming},  {"hold", scenario_hold},         {"estop", scenario_estop},
-        {"corrupt", scenario_corrupted_frames}, {"underrun", scenario_underrun}, {"abort", scenario_abort},
+        {"corrupt", scenario_corrupted_frames}, {"lost", scenario_lost_replies}, {"underrun", scenario_underrun},
+        {"abort", scenario_abort},
     };
     return list;
 }

@@ -43,6 +43,7 @@ public:
         Vdecas_card_cmd& r = harness_.rtl();
         r.i_rx_header = in.rx_header;
         r.i_rx_cmd = in.rx_cmd;
+        r.i_rx_seq = in.rx_seq;
         r.i_rx_len = in.rx_len;
         r.i_rx_byte_valid = in.rx_byte_valid;
         r.i_rx_byte = in.rx_byte;
@@ -134,11 +135,12 @@ TEST(CardCommandUnit, MatchesTheModelEveryClock) {
     std::mt19937_64 rng(88);
     std::uint64_t clocks = 0;
     int frames = 0, corrupted = 0, truncated = 0, commits = 0, discards = 0, pulses = 0, oks = 0;
-    int bad_commands = 0, queue_full = 0, not_now = 0;
+    int bad_commands = 0, queue_full = 0, not_now = 0, resent = 0;
     for (int trial = 0; trial < 4; ++trial) {
         CmdBench bench("card_cmd_trial" + std::to_string(trial) + ".vcd");
         test::LinkAndUnit card(kInfo);
         card.card.positions.assign(kAxes, 0);
+        std::vector<std::uint8_t> last_request;
         bool ok = true;
         card.on_clock = [&](const CommandInput& in, const CommandOutputs& want) {
             if (ok) ok = bench.cycle(in, want, frames);
@@ -161,6 +163,12 @@ TEST(CardCommandUnit, MatchesTheModelEveryClock) {
             if (rng() % 3 == 0) cmd = static_cast<std::uint8_t>(Command::Push);
             const std::vector<std::uint8_t> payload = random_payload(rng, cmd);
             std::vector<std::uint8_t> request = encode_request(cmd, static_cast<std::uint8_t>(f), payload);
+            if (!last_request.empty() && rng() % 6 == 0) {  // the last request again, as a host resends it
+                request = last_request;
+                cmd = request[0];
+                ++resent;
+            }
+            last_request = request;
             const std::size_t reply_len = status_reply_bytes(kAxes);
             std::size_t bits = 0;
             const int kind = static_cast<int>(rng() % 8);
@@ -190,10 +198,10 @@ TEST(CardCommandUnit, MatchesTheModelEveryClock) {
         }
         clocks += bench.clocks();
     }
-    std::printf("matched %llu clocks, %d frames (%d corrupted, %d truncated; answered %d OK, %d BAD_COMMAND, %d QUEUE_FULL, "
-                "%d NOT_NOW; %d commits, %d discards, %d command pulses)\n",
-                static_cast<unsigned long long>(clocks), frames, corrupted, truncated, oks, bad_commands, queue_full, not_now,
-                commits, discards, pulses);
+    std::printf("matched %llu clocks, %d frames (%d corrupted, %d truncated, %d sent again; answered %d OK, %d BAD_COMMAND, "
+                "%d QUEUE_FULL, %d NOT_NOW; %d commits, %d discards, %d command pulses)\n",
+                static_cast<unsigned long long>(clocks), frames, corrupted, truncated, resent, oks, bad_commands, queue_full,
+                not_now, commits, discards, pulses);
     EXPECT_GT(clocks, 0U);
     EXPECT_GT(frames, 0);
     EXPECT_GT(commits, 0);
@@ -202,6 +210,7 @@ TEST(CardCommandUnit, MatchesTheModelEveryClock) {
     EXPECT_GT(bad_commands, 0);
     EXPECT_GT(queue_full, 0);
     EXPECT_GT(not_now, 0);
+    EXPECT_GT(resent, 0);
 }
 
 }  // namespace

@@ -107,6 +107,7 @@ TEST(CardLockstep, StreamsAPathThroughAFullQueueToItsEnd) { run("stream"); }
 TEST(CardLockstep, FeedHoldStopsOnThePathAndResumeFinishesIt) { run("hold"); }
 TEST(CardLockstep, EstopStopsEveryStepPinAndKeepsThePositions) { run("estop"); }
 TEST(CardLockstep, CorruptedFramesAreRetriedAndChangeNothing) { run("corrupt"); }
+TEST(CardLockstep, LostPushRepliesAreSentAgainAndQueuedOnce) { run("lost"); }
 TEST(CardLockstep, AnUnderrunStopsAndStreamingGoesOn) { run("underrun"); }
 TEST(CardLockstep, AbortFlushesTheQueueAndLatches) { run("abort"); }
 

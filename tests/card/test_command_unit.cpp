@@ -160,6 +160,46 @@ TEST(CardCommandUnitModel, WhileTheEstopIsLatchedOnlyStatusInfoNopAbortAndRearmA
     EXPECT_EQ(card.pulses, 2);
 }
 
+TEST(CardCommandUnitModel, ARepeatedRequestIsAnsweredWithItsStatusAndDoesNotRunTwice) {
+    LinkAndUnit card = make_card();
+    const std::vector<std::uint8_t> push = test::push_payload({{7, false, true}});
+    EXPECT_EQ(card.request(code(Command::Push), 1, push).status, code(Status::Ok));
+    EXPECT_EQ(card.commits, 1);
+    // the same SEQ, CMD and LEN again (a host that could not read the reply): OK, nothing staged
+    const std::size_t writes = card.writes.size();
+    EXPECT_EQ(card.request(code(Command::Push), 1, push).status, code(Status::Ok));
+    EXPECT_EQ(card.commits, 1);
+    EXPECT_EQ(card.writes.size(), writes);
+    // a new SEQ runs
+    EXPECT_EQ(card.request(code(Command::Push), 2, push).status, code(Status::Ok));
+    EXPECT_EQ(card.commits, 2);
+    // a START repeated pulses once; a repeat is answered even when the card would say NOT_NOW now
+    EXPECT_EQ(card.request(code(Command::Start), 3, {}).status, code(Status::Ok));
+    card.card.estop_latched = true;
+    EXPECT_EQ(card.request(code(Command::Start), 3, {}).status, code(Status::Ok));
+    EXPECT_EQ(card.starts, 1);
+    EXPECT_EQ(card.request(code(Command::Start), 4, {}).status, code(Status::NotNow));
+    card.card.estop_latched = false;
+    // a refused push repeated is answered QUEUE_FULL again and counted once
+    card.card.queue_free = 0;
+    EXPECT_EQ(card.request(code(Command::Push), 5, push).status, code(Status::QueueFull));
+    EXPECT_EQ(card.request(code(Command::Push), 5, push).status, code(Status::QueueFull));
+    EXPECT_EQ(card.outputs().refused_pushes, 1U);
+    // status reads are never repeats: each is a fresh snapshot
+    card.card.queue_free = 16;
+    card.card.tag = 11;
+    EXPECT_EQ(card.request(code(Command::ReadStatus), 6, {}, status_reply_bytes(kAxes)).payload.at(12), 11);
+    card.card.tag = 12;
+    EXPECT_EQ(card.request(code(Command::ReadStatus), 6, {}, status_reply_bytes(kAxes)).payload.at(12), 12);
+    // a request with a CRC error in between is not "the last answered": the repeat is still one
+    EXPECT_EQ(card.request(code(Command::Hold), 7, {}).status, code(Status::Ok));
+    std::vector<std::uint8_t> bad = encode_request(code(Command::Hold), 7, {});
+    bad[2] ^= 1;  // LEN_HI: the link drops the frame at its header
+    card.transact(bad, 0);
+    EXPECT_EQ(card.request(code(Command::Hold), 7, {}).status, code(Status::Ok));
+    EXPECT_EQ(card.pulses, 2);  // the START and the HOLD
+}
+
 TEST(CardCommandUnitModel, ReadInfoReportsTheParametersAndDecodesBack) {
     const CardInfo info{7, 2, 13, 8, 5, 12, 300};
     LinkAndUnit card(info);

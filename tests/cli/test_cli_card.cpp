@@ -240,6 +240,8 @@ TEST_F(CliStream, BadStreamOptionsAreStatusTwoAndReachNoDevice) {
         {l + " --device model --feed 400000", "stream needs --accel A"},
         {l + " --device model", "stream needs --accel A"},
         {l + absent + " --feed 400000 --accel 4e9", "give --clock-hz, the card's clock"},
+        {l + absent + " --feed 400000 --accel 4e9 --clock-hz 12e6 --speed-hz 4000000",
+         "--speed-hz 4000000: above a quarter of the card's clock (3000000 Hz at --clock-hz 12000000)"},
         {l + " --device model --feed 400000 --accel 4e9 --speed-hz 0", "--speed-hz must be > 0"},
         {l + " --device model --feed 400000 --accel 4e9 --poll-ms 0", "--poll-ms 0: must be > 0"},
         {l + " --device model --feed -3 --accel 4e9", "--feed -3: must be a number > 0"},

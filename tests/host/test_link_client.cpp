@@ -4,6 +4,7 @@
 // (decas::card::SpiLink) at the SPI pins with bits flipped on MOSI.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <random>
 #include <span>
 #include <string>
@@ -30,7 +31,9 @@ struct Executed {
 };
 
 // A card in software: checks the request's CRC as the link does, runs it (records it) and
-// answers; the counters make the next transactions go wrong in one way or another.
+// answers, and answers a repeat of the last request it answered from its record as the card's
+// command unit does (docs/card.md, "Repeats"); the counters make the next transactions go wrong
+// in one way or another.
 class ScriptedCard final : public Transport {
 public:
     int corrupt_requests = 0;  // the request arrives with a bad CRC: CRC_ERROR, nothing runs
@@ -42,6 +45,11 @@ public:
     std::uint8_t status = DECAS_CARD_STATUS_OK;
     std::size_t max_bytes = 4096;
     std::vector<Executed> executed;
+    int repeats = 0;  // requests answered from the record, not run
+
+    static bool once_only(std::uint8_t cmd) {
+        return !LinkClient::runs_again(static_cast<Command>(cmd));
+    }
 
     std::vector<std::uint8_t> transfer(std::span<const std::uint8_t> mosi) override {
         std::vector<std::uint8_t> miso(mosi.size(), 0);
@@ -64,7 +72,14 @@ public:
             }
             reply = card::encode_reply(DECAS_CARD_STATUS_CRC_ERROR, seq, {});
         } else {
-            executed.push_back({mosi[0], mosi[1], std::vector<std::uint8_t>(mosi.begin() + 4, mosi.begin() + 4 + len)});
+            const bool repeat = last_ && once_only(mosi[0]) && last_->cmd == mosi[0] && last_->seq == mosi[1] &&
+                                last_->payload.size() == len;
+            if (repeat) {
+                ++repeats;
+            } else {
+                executed.push_back({mosi[0], mosi[1], std::vector<std::uint8_t>(mosi.begin() + 4, mosi.begin() + 4 + len)});
+                last_ = executed.back();
+            }
             const std::size_t reply_payload = mosi.size() - card::transaction_bytes(request_bytes, 0);
             std::vector<std::uint8_t> payload(reply_payload);
             for (std::size_t i = 0; i < payload.size(); ++i) payload[i] = static_cast<std::uint8_t>(0x30 + i);
@@ -87,6 +102,9 @@ public:
         return miso;
     }
     std::size_t max_transaction_bytes() const override { return max_bytes; }
+
+private:
+    std::optional<Executed> last_;  // the last request answered after a good CRC
 };
 
 const std::vector<std::uint8_t> kEntry = {0x01, 0xDE, 0xAD, 0xBE, 0xEF};
@@ -139,19 +157,21 @@ TEST(LinkClient, ACrcErrorReplyWithACorruptedSeqIsSentAgainEvenForAPush) {
     EXPECT_EQ(client.stats().crc_errors, 1U);
 }
 
-TEST(LinkClient, ALostReplyOfAPushIsNotSentAgain) {
+TEST(LinkClient, ALostReplyOfAPushIsSentAgainWithItsSeqAndTheCardAnswersItFromItsRecord) {
     ScriptedCard card;
     card.corrupt_replies = 1;
+    card.wrong_seq = 1;
     LinkClient client(card);
-    try {
-        client.exchange(Command::Push, kEntry);
-        FAIL() << "a push whose reply was lost was taken as done";
-    } catch (const LinkError& e) {
-        EXPECT_NE(std::string(e.what()).find("PUSH"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("may have run"), std::string::npos) << e.what();
-    }
+    const Reply reply = client.exchange(Command::Push, kEntry);
+    EXPECT_EQ(reply.status, DECAS_CARD_STATUS_OK);
     EXPECT_EQ(card.executed.size(), 1U) << "the push ran twice";
-    EXPECT_EQ(client.stats().retries, 0U);
+    EXPECT_EQ(card.repeats, 2);
+    EXPECT_EQ(client.stats().retries, 2U);
+    EXPECT_EQ(client.stats().crc_errors, 1U);
+    // the next push is a new request
+    client.exchange(Command::Push, kEntry);
+    EXPECT_EQ(card.executed.size(), 2U);
+    EXPECT_EQ(card.executed[1].seq, 1);
 }
 
 TEST(LinkClient, ALostReplyOfACommandSafeToRepeatIsRetried) {
@@ -164,8 +184,8 @@ TEST(LinkClient, ALostReplyOfACommandSafeToRepeatIsRetried) {
     EXPECT_EQ(card.executed.size(), 4U);
     EXPECT_EQ(client.stats().retries, 3U);
     EXPECT_EQ(client.stats().crc_errors, 2U);
-    EXPECT_TRUE(LinkClient::safe_to_repeat(Command::WriteConfig));
-    EXPECT_FALSE(LinkClient::safe_to_repeat(Command::Start));
+    EXPECT_TRUE(LinkClient::runs_again(Command::WriteConfig));
+    EXPECT_FALSE(LinkClient::runs_again(Command::Start));
 }
 
 TEST(LinkClient, ASilentCardIsAnErrorAfterTheLastAttempt) {
@@ -183,17 +203,17 @@ TEST(LinkClient, ASilentCardIsAnErrorAfterTheLastAttempt) {
     EXPECT_TRUE(card.executed.empty());
 }
 
-TEST(LinkClient, SilenceIsTakenAsARequestTheCardDidNotTake) {
-    // The documented limit of the rule: a reply lost whole on the wire looks like silence.
+TEST(LinkClient, SilenceIsSentAgainAndAReplyLostWholeDoesNotRunThePushTwice) {
     ScriptedCard card;
-    card.silent = 2;
+    card.silent = 2;  // the frame not taken: the push runs at the third attempt
     LinkClient client(card);
     EXPECT_EQ(client.exchange(Command::Push, kEntry).status, DECAS_CARD_STATUS_OK);
     EXPECT_EQ(card.executed.size(), 1U);
     EXPECT_EQ(client.stats().retries, 2U);
-    card.silent_after_running = 1;
-    client.exchange(Command::Push, kEntry);
-    EXPECT_EQ(card.executed.size(), 3U) << "a push whose whole reply was lost ran twice (the known limit)";
+    card.silent_after_running = 1;  // it runs, and its reply is lost whole
+    EXPECT_EQ(client.exchange(Command::Push, kEntry).status, DECAS_CARD_STATUS_OK);
+    EXPECT_EQ(card.executed.size(), 2U) << "a push whose whole reply was lost ran twice";
+    EXPECT_EQ(card.repeats, 1);
 }
 
 TEST(LinkClient, QueueFullIsReturnedAndCounted) {

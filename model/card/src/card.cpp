@@ -153,6 +153,7 @@ void Card::clock(const CardPins& pins) {
     CommandInput kin;
     kin.rx_header = link.rx_header;
     kin.rx_cmd = link.rx_cmd;
+    kin.rx_seq = link.rx_seq;
     kin.rx_len = link.rx_len;
     kin.rx_byte_valid = link.rx_byte_valid;
     kin.rx_byte = link.rx_byte;

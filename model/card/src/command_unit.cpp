@@ -71,6 +71,9 @@ CommandUnit::CommandUnit(const CardInfo& info)
 
 void CommandUnit::reset() {
     bad_len_ = full_ = staging_ = bad_flags_ = false;
+    last_valid_ = repeat_ = false;
+    last_seq_ = last_cmd_ = last_status_ = 0;
+    last_len_ = 0;
     entry_pos_ = 0;
     payload_ = 0;
     address_ = 0;
@@ -112,6 +115,7 @@ bool CommandUnit::config_ok(const CommandInput& in) const {
 }
 
 std::uint8_t CommandUnit::verdict(const CommandInput& in) const {
+    if (repeat_) return last_status_;
     const bool is_push = in.rx_cmd == cmd(Command::Push);
     const bool is_config = in.rx_cmd == cmd(Command::WriteConfig) || in.rx_cmd == cmd(Command::Override);
     const bool bad = bad_len_ || (is_push && (bad_flags_ || entry_pos_ != 0)) || (is_config && !config_ok(in));
@@ -162,7 +166,12 @@ void CommandUnit::clock(const CommandInput& in) {
     const bool entry_done = in.rx_byte_valid && entry_pos_ == last_pos;
     const auto entry_flags = static_cast<std::uint8_t>(payload_ >> 24);
     const std::uint8_t the_verdict = verdict(in);
-    const bool done = in.rx_good && the_verdict == st(Status::Ok);
+    const bool done = in.rx_good && the_verdict == st(Status::Ok) && !repeat_;
+    const bool once_only = is_push || in.rx_cmd == cmd(Command::Start) || in.rx_cmd == cmd(Command::Hold) ||
+                           in.rx_cmd == cmd(Command::Resume) || in.rx_cmd == cmd(Command::Override) ||
+                           in.rx_cmd == cmd(Command::Abort) || in.rx_cmd == cmd(Command::Rearm);
+    const bool is_repeat = once_only && last_valid_ && in.rx_seq == last_seq_ && in.rx_cmd == last_cmd_ &&
+                           in.rx_len == last_len_;
     const std::uint8_t address = config_address_of(in);
     const std::uint32_t value = config_value_of(in);
     const bool axis_register = config_is_axis(in);
@@ -173,7 +182,10 @@ void CommandUnit::clock(const CommandInput& in) {
     next.wr_valid = false;
     next.commit = next.discard = false;
     next.start = next.hold = next.resume = next.abort = next.rearm = false;
-    bool bad_len = bad_len_, full = full_, staging = staging_, bad_flags = bad_flags_;
+    bool bad_len = bad_len_, full = full_, staging = staging_, bad_flags = bad_flags_, repeat = repeat_;
+    bool last_valid = last_valid_;
+    std::uint8_t last_seq = last_seq_, last_cmd = last_cmd_, last_status = last_status_;
+    std::uint16_t last_len = last_len_;
     unsigned entry_pos = entry_pos_;
     std::uint32_t payload = payload_;
     std::uint8_t address_reg = address_;
@@ -184,7 +196,8 @@ void CommandUnit::clock(const CommandInput& in) {
         if (in.rx_cmd == cmd(Command::Override)) right_len = static_cast<std::uint16_t>(kOverrideBytes);
         bad_len = in.rx_cmd > cmd(Command::ReadInfo) || (is_push ? in.rx_len == 0 : in.rx_len != right_len);
         full = !push_fits;
-        staging = is_push && in.rx_len != 0 && push_fits;
+        repeat = is_repeat;
+        staging = is_push && in.rx_len != 0 && push_fits && !is_repeat;
         bad_flags = false;
         entry_pos = 0;
     }
@@ -207,10 +220,17 @@ void CommandUnit::clock(const CommandInput& in) {
     }
     if (in.rx_good) {
         next.tx_status = the_verdict;
+        if (!repeat_) {  // the request answered; a repeat keeps the one it repeats
+            last_valid = true;
+            last_seq = in.rx_seq;
+            last_cmd = in.rx_cmd;
+            last_len = in.rx_len;
+            last_status = the_verdict;
+        }
         next.tx_len = 0;
         if (done && in.rx_cmd == cmd(Command::ReadStatus)) next.tx_len = static_cast<std::uint16_t>(snapshot_.size());
         if (done && in.rx_cmd == cmd(Command::ReadInfo)) next.tx_len = static_cast<std::uint16_t>(kInfoBytes);
-        if (is_push && the_verdict == st(Status::QueueFull) && out_.refused_pushes != 0xFFFF) ++next.refused_pushes;
+        if (is_push && the_verdict == st(Status::QueueFull) && !repeat_ && out_.refused_pushes != 0xFFFF) ++next.refused_pushes;
     }
     if (done) {
         if (in.rx_cmd == cmd(Command::ReadStatus)) snapshot_ = status_bytes(in);
@@ -245,6 +265,12 @@ void CommandUnit::clock(const CommandInput& in) {
     full_ = full;
     staging_ = staging;
     bad_flags_ = bad_flags;
+    repeat_ = repeat;
+    last_valid_ = last_valid;
+    last_seq_ = last_seq;
+    last_cmd_ = last_cmd;
+    last_status_ = last_status;
+    last_len_ = last_len;
     entry_pos_ = entry_pos;
     payload_ = payload;
     address_ = address_reg;

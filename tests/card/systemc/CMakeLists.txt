@@ -32,6 +32,6 @@ set_source_files_properties(sc_card.cpp PROPERTIES COMPILE_OPTIONS "-Wall")
 # process per scenario would verilate nothing less but repeat the elaboration and lose the check
 # that a reset of a used card (positions, counters, settings left by the previous scenario), not
 # only of a powered-up one, brings RTL and model to the same state.
-# `decas_sc_card --scenario NAME` runs one (the names: stream hold estop corrupt underrun abort).
+# `decas_sc_card --scenario NAME` runs one (the names: stream hold estop corrupt lost underrun abort).
 add_test(NAME card.systemc.scenarios COMMAND decas_sc_card)
 set_tests_properties(card.systemc.scenarios PROPERTIES TIMEOUT 300 LABELS card COST 20)

@@ -2,16 +2,19 @@
 // library"): one command per transaction, sequence numbers, replies checked, retries, and the
 // figures the report's `link` object gives.
 //
-// exchange() sends a request and returns the card's reply. It retries, in a new transaction
-// with a new sequence number, when
-//   * the reply says CRC_ERROR: the request was corrupted on the way and did nothing, so any
-//     command is sent again (whatever SEQ the reply carries: the card echoes the SEQ it got);
-//   * MISO stayed 0 after the request (the card answers every frame that passed its header; a
-//     corrupted LEN or a cut transaction gives silence, and nothing ran): sent again too;
-//   * the reply cannot be read (its CRC fails, or its SEQ is not the request's), for a command
-//     that is safe to repeat (NOP, READ_STATUS, READ_INFO, WRITE_CONFIG). Any
-//     other command may have run; exchange() throws decas::card::LinkError saying so instead
-//     of running it twice.
+// exchange() sends a request and returns the card's reply. It sends the same request again (a
+// new transaction, the same sequence number) when
+//   * the reply says CRC_ERROR: the request was corrupted on the way and did nothing (whatever
+//     SEQ the reply carries: the card echoes the SEQ it got);
+//   * MISO stayed 0 after the request: the card answers every frame that passed its header, so
+//     the frame was not taken (a corrupted LEN, a cut transaction), or its reply was lost whole;
+//   * the reply cannot be read (its CRC fails, or its SEQ is not the request's).
+// In the last two cases the request may have run. That is safe because the card does not run a
+// repeat: a command that must not run twice (PUSH, START, HOLD, RESUME, OVERRIDE, ABORT, REARM)
+// with the SEQ, CMD and LEN of the last request it answered gets that request's status again
+// (docs/card.md, "Repeats"); the others (NOP, READ_STATUS, READ_INFO, WRITE_CONFIG) simply run
+// again. A client's first request should be one of those (the session's is READ_INFO), so that
+// it never matches the last request of an earlier client.
 // After `max_attempts` transactions it throws LinkError naming the command and the last
 // problem. A reply with another status (OK, BAD_COMMAND, QUEUE_FULL, NOT_NOW) is returned: what
 // it means is the caller's business (QUEUE_FULL is counted in refused_pushes).
@@ -44,8 +47,9 @@ public:
     card::Reply exchange(card::Command command, std::span<const std::uint8_t> payload, std::size_t reply_payload = 0);
 
     const LinkStats& stats() const { return stats_; }
-    // Whether exchange() repeats `command` after an unreadable reply.
-    static bool safe_to_repeat(card::Command command);
+    // Whether the card runs `command` again when it is sent again with the same SEQ (true), or
+    // answers it from its record of the last request (false: the commands that must not run twice).
+    static bool runs_again(card::Command command);
 
 private:
     Transport& transport_;

@@ -4,7 +4,9 @@
 // It sits between the host link (SpiLink's rx outputs, its tx inputs) and the card: PUSH writes
 // entries staged into the segment queue and commits them on a good frame, WRITE_CONFIG and
 // OVERRIDE set the step/dir stage's settings and the feed override, START ... REARM pulse,
-// READ_STATUS serves a snapshot of CommandInput's status fields, READ_INFO what the card was built as. Every decision is taken at the
+// READ_STATUS serves a snapshot of CommandInput's status fields, READ_INFO what the card was built as.
+// A repeat of the last request answered (a command that must not run twice, with its SEQ, CMD and
+// LEN) gets that request's status and does not run. Every decision is taken at the
 // link's outcome pulses, so a bad frame changes nothing.
 //
 // Use: each clock, set the inputs (CommandInput), read outputs() (what the RTL shows before the
@@ -73,6 +75,7 @@ struct CommandInput {
     // the link's request outputs (LinkOutputs)
     bool rx_header = false;
     std::uint8_t rx_cmd = 0;
+    std::uint8_t rx_seq = 0;
     std::uint16_t rx_len = 0;
     bool rx_byte_valid = false;
     std::uint8_t rx_byte = 0;
@@ -133,6 +136,10 @@ private:
     CardInfo info_;
     int axes_, timing_bits_, queue_depth_log2_;
     bool bad_len_ = false, full_ = false, staging_ = false, bad_flags_ = false;
+    // the last request answered after a good CRC, and whether this frame repeats it
+    bool last_valid_ = false, repeat_ = false;
+    std::uint8_t last_seq_ = 0, last_cmd_ = 0, last_status_ = 0;
+    std::uint16_t last_len_ = 0;
     unsigned entry_pos_ = 0;
     std::uint32_t payload_ = 0;
     std::uint8_t address_ = 0;
