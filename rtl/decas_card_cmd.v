@@ -120,6 +120,7 @@ module decas_card_cmd #(
     localparam [7:0] CMD_OVERRIDE     = `DECAS_CARD_CMD_OVERRIDE;
     localparam [7:0] CMD_ABORT        = `DECAS_CARD_CMD_ABORT;
     localparam [7:0] CMD_REARM        = `DECAS_CARD_CMD_REARM;
+    localparam [15:0] ONCE_ONLY_MASK  = `DECAS_CARD_ONCE_ONLY_MASK;
     localparam [7:0] CMD_READ_INFO    = `DECAS_CARD_CMD_READ_INFO;
     localparam [7:0] ST_OK            = `DECAS_CARD_STATUS_OK;
     localparam [7:0] ST_BAD_COMMAND   = `DECAS_CARD_STATUS_BAD_COMMAND;
@@ -175,8 +176,7 @@ module decas_card_cmd #(
 
     wire is_push     = i_rx_cmd == CMD_PUSH;
     // the commands that must not run twice (LinkClient resends the others without asking)
-    wire once_only   = is_push || i_rx_cmd == CMD_START || i_rx_cmd == CMD_HOLD || i_rx_cmd == CMD_RESUME
-                       || i_rx_cmd == CMD_OVERRIDE || i_rx_cmd == CMD_ABORT || i_rx_cmd == CMD_REARM;
+    wire once_only   = i_rx_cmd[7:4] == 4'd0 && ONCE_ONLY_MASK[i_rx_cmd[3:0]];
     wire is_repeat   = once_only && r_last_valid && i_rx_seq == r_last_seq && i_rx_cmd == r_last_cmd
                        && i_rx_len == r_last_len;
     wire known_cmd   = i_rx_cmd <= CMD_READ_INFO;

@@ -96,6 +96,9 @@
 `define DECAS_CARD_CMD_ABORT 8
 `define DECAS_CARD_CMD_REARM 9
 `define DECAS_CARD_CMD_READ_INFO 10
+// Bit c set: command c must not run twice (PUSH, START, HOLD, RESUME, OVERRIDE, ABORT, REARM);
+// a repeat of the last request answered is answered from the card's record (docs/card.md, "Repeats").
+`define DECAS_CARD_ONCE_ONLY_MASK 1016
 // The frame CRC: CRC-16/CCITT-FALSE, polynomial 0x1021, initial value 0xFFFF (decimal here)
 `define DECAS_CARD_CRC_POLY 4129
 `define DECAS_CARD_CRC_INIT 65535

@@ -15,10 +15,7 @@ LinkClient::LinkClient(Transport& transport, int max_attempts) : transport_(tran
     if (max_attempts < 1) throw std::invalid_argument("LinkClient: max_attempts must be at least 1");
 }
 
-bool LinkClient::runs_again(Command command) {
-    return command == Command::Nop || command == Command::ReadStatus || command == Command::ReadInfo ||
-           command == Command::WriteConfig;
-}
+bool LinkClient::runs_again(Command command) { return !card::once_only(command); }
 
 card::Reply LinkClient::exchange(Command command, std::span<const std::uint8_t> payload, std::size_t reply_payload) {
     const std::string name = card::command_name(static_cast<std::uint8_t>(command));

@@ -270,8 +270,15 @@ public:
     // refusal), STARTs once the queue first refused or everything is in, and calls `during`
     // after every push attempt (a scenario's events). Then waits until the card is idle.
     void stream(const std::function<void()>& during = {}, std::uint64_t backoff = 3000) {
+        StallWatch watch;
         while (!all_pushed() && !bench_.failed()) {
             const bool taken = push_next();
+            if (taken) watch = StallWatch{};
+            if (!taken && watch.stalled(bench_)) {
+                ADD_FAILURE() << "the queue stays full and the card makes no step for " << watch.clocks(bench_)
+                              << " clocks (state byte " << int{status().state} << ")";
+                return;
+            }
             if (!taken || all_pushed()) {
                 if (!started_) {
                     ASSERT_EQ(command(Command::Start), static_cast<std::uint8_t>(Status::Ok));
@@ -284,18 +291,41 @@ public:
         finish();
     }
     void finish() {
-        for (int polls = 0; polls < 10000 && !bench_.failed(); ++polls) {
+        StallWatch watch;
+        while (!bench_.failed()) {
             const CardStatus s = status();
             if (!(s.state & kStateBusy) && s.level == 0) return;
+            if (watch.stalled(bench_)) {
+                ADD_FAILURE() << "the card did not finish: no step for " << watch.clocks(bench_) << " clocks (state byte "
+                              << int{s.state} << ", queue level " << s.level << ", tag " << s.tag << ")";
+                return;
+            }
             bench_.idle(5000);
         }
-        ADD_FAILURE() << "the card did not finish";
     }
     const Program* program = nullptr;
     PinTransport& transport() { return transport_; }
     const host::LinkStats& stats() const { return client_.stats(); }
 
 private:
+    // A card that makes no step for kStallClocks while it should move has stopped for good
+    // (a scenario's longest standstill, a hold, is 20 000 clocks): the scenario fails there
+    // instead of waiting on.
+    struct StallWatch {
+        static constexpr std::uint64_t kStallClocks = 2'000'000;
+        std::uint64_t steps = 0, since = 0;
+        bool armed = false;
+        bool stalled(const CardBench& bench) {
+            if (!armed || bench.steps() != steps) {
+                armed = true;
+                steps = bench.steps();
+                since = bench.clocks();
+            }
+            return bench.clocks() - since > kStallClocks;
+        }
+        std::uint64_t clocks(const CardBench& bench) const { return bench.clocks() - since; }
+    };
+
     CardBench& bench_;
     PinTransport transport_;
     host::LinkClient client_;

@@ -47,9 +47,7 @@ public:
     std::vector<Executed> executed;
     int repeats = 0;  // requests answered from the record, not run
 
-    static bool once_only(std::uint8_t cmd) {
-        return !LinkClient::runs_again(static_cast<Command>(cmd));
-    }
+    static bool once_only(std::uint8_t cmd) { return decas::card::once_only(cmd); }
 
     std::vector<std::uint8_t> transfer(std::span<const std::uint8_t> mosi) override {
         std::vector<std::uint8_t> miso(mosi.size(), 0);
@@ -184,8 +182,14 @@ TEST(LinkClient, ALostReplyOfACommandSafeToRepeatIsRetried) {
     EXPECT_EQ(card.executed.size(), 4U);
     EXPECT_EQ(client.stats().retries, 3U);
     EXPECT_EQ(client.stats().crc_errors, 2U);
-    EXPECT_TRUE(LinkClient::runs_again(Command::WriteConfig));
-    EXPECT_FALSE(LinkClient::runs_again(Command::Start));
+    // the reads, NOP and WRITE_CONFIG run again; the commands that move or change state do not
+    for (Command c : {Command::Nop, Command::ReadStatus, Command::ReadInfo, Command::WriteConfig}) {
+        EXPECT_TRUE(LinkClient::runs_again(c)) << decas::card::command_name(static_cast<std::uint8_t>(c));
+    }
+    for (Command c : {Command::Push, Command::Start, Command::Hold, Command::Resume, Command::Override, Command::Abort,
+                      Command::Rearm}) {
+        EXPECT_FALSE(LinkClient::runs_again(c)) << decas::card::command_name(static_cast<std::uint8_t>(c));
+    }
 }
 
 TEST(LinkClient, ASilentCardIsAnErrorAfterTheLastAttempt) {

@@ -18,22 +18,6 @@ CoreConfig CardConfig::core() const {
     return core;
 }
 
-CardInfo CardConfig::info() const {
-    return CardInfo{degree, axes, m_max, frac_bits, queue_depth_log2, timing_bits, max_payload};
-}
-
-CardConfig CardConfig::from_info(const CardInfo& info) {
-    CardConfig c;
-    c.degree = info.degree;
-    c.axes = info.axes;
-    c.m_max = info.m_max;
-    c.frac_bits = info.frac_bits;
-    c.queue_depth_log2 = info.queue_depth_log2;
-    c.timing_bits = info.timing_bits;
-    c.max_payload = info.max_payload;
-    return c;
-}
-
 void CardConfig::validate() const {
     core().validate();
     if (queue_depth_log2 < 2 || queue_depth_log2 > 14) throw std::invalid_argument("card: queue depth log2 must be 2 .. 14");
@@ -142,32 +126,15 @@ void Card::clock(const CardPins& pins) {
     qin.ld_ready = core_.ld_ready(cin);
     qin.gv_ready = core_.gv_ready(cin);
 
-    LinkInput lin;
-    lin.sclk = pins.sclk;
-    lin.cs_n = pins.cs_n;
-    lin.mosi = pins.mosi;
-    lin.tx_status = cmd.tx_status;
-    lin.tx_len = cmd.tx_len;
-    lin.tx_byte = cmd.tx_byte;
+    const LinkInput lin = link_input(pins.sclk, pins.cs_n, pins.mosi, cmd);
 
     CommandInput kin;
-    kin.rx_header = link.rx_header;
-    kin.rx_cmd = link.rx_cmd;
-    kin.rx_seq = link.rx_seq;
-    kin.rx_len = link.rx_len;
-    kin.rx_byte_valid = link.rx_byte_valid;
-    kin.rx_byte = link.rx_byte;
-    kin.rx_good = link.rx_good;
-    kin.rx_crc_error = link.rx_crc_error;
-    kin.rx_abort = link.rx_abort;
-    kin.tx_index = link.tx_index;
+    take_link_outputs(kin, link);
     kin.queue_free = queue.free;
     kin.queue_level = queue.level;
     kin.idle = !started_;
     kin.estop_latched = latched_;
     kin.state = state_;
-    kin.crc_errors = link.crc_errors;
-    kin.frame_errors = link.frame_errors;
     kin.tag = static_cast<std::uint16_t>(core.tag);
     kin.positions = counters_.outputs();
 

@@ -167,10 +167,7 @@ void CommandUnit::clock(const CommandInput& in) {
     const auto entry_flags = static_cast<std::uint8_t>(payload_ >> 24);
     const std::uint8_t the_verdict = verdict(in);
     const bool done = in.rx_good && the_verdict == st(Status::Ok) && !repeat_;
-    const bool once_only = is_push || in.rx_cmd == cmd(Command::Start) || in.rx_cmd == cmd(Command::Hold) ||
-                           in.rx_cmd == cmd(Command::Resume) || in.rx_cmd == cmd(Command::Override) ||
-                           in.rx_cmd == cmd(Command::Abort) || in.rx_cmd == cmd(Command::Rearm);
-    const bool is_repeat = once_only && last_valid_ && in.rx_seq == last_seq_ && in.rx_cmd == last_cmd_ &&
+    const bool is_repeat = once_only(in.rx_cmd) && last_valid_ && in.rx_seq == last_seq_ && in.rx_cmd == last_cmd_ &&
                            in.rx_len == last_len_;
     const std::uint8_t address = config_address_of(in);
     const std::uint32_t value = config_value_of(in);
@@ -275,6 +272,32 @@ void CommandUnit::clock(const CommandInput& in) {
     payload_ = payload;
     address_ = address_reg;
     out_ = std::move(next);
+}
+
+void take_link_outputs(CommandInput& in, const LinkOutputs& link) {
+    in.rx_header = link.rx_header;
+    in.rx_cmd = link.rx_cmd;
+    in.rx_seq = link.rx_seq;
+    in.rx_len = link.rx_len;
+    in.rx_byte_valid = link.rx_byte_valid;
+    in.rx_byte = link.rx_byte;
+    in.rx_good = link.rx_good;
+    in.rx_crc_error = link.rx_crc_error;
+    in.rx_abort = link.rx_abort;
+    in.tx_index = link.tx_index;
+    in.crc_errors = link.crc_errors;
+    in.frame_errors = link.frame_errors;
+}
+
+LinkInput link_input(bool sclk, bool cs_n, bool mosi, const CommandOutputs& unit) {
+    LinkInput lin;
+    lin.sclk = sclk;
+    lin.cs_n = cs_n;
+    lin.mosi = mosi;
+    lin.tx_status = unit.tx_status;
+    lin.tx_len = unit.tx_len;
+    lin.tx_byte = unit.tx_byte;
+    return lin;
 }
 
 }  // namespace decas::card

@@ -6,6 +6,16 @@
 #include <nlohmann/json.hpp>
 
 namespace decas {
+namespace {
+
+// The `link` object both reports carry: what went over the host link.
+nlohmann::ordered_json link_json(const CardReport& c) {
+    return {{"frames", c.frames},           {"bytes", c.bytes},   {"crc_errors", c.crc_errors},
+            {"retries", c.retries},         {"refused_pushes", c.refused_pushes},
+            {"corrupted_frames", c.corrupted_frames}, {"pushes", c.pushes}, {"push_bytes", c.push_bytes}};
+}
+
+}  // namespace
 
 std::string stream_report_to_json(const StreamReport& r) {
     using nlohmann::ordered_json;
@@ -25,14 +35,8 @@ std::string stream_report_to_json(const StreamReport& r) {
     j["pieces"] = r.pieces;
     j["entries"] = r.entries;
     const CardReport& c = r.card;
-    j["link"] = {{"frames", c.frames},
-                 {"bytes", c.bytes},
-                 {"crc_errors", c.crc_errors},
-                 {"retries", c.retries},
-                 {"refused_pushes", c.refused_pushes},
-                 {"pushes", c.pushes},
-                 {"push_bytes", c.push_bytes},
-                 {"polls", r.polls}};
+    j["link"] = link_json(c);
+    j["link"]["polls"] = r.polls;
     j["underruns"] = c.underruns;
     j["start"] = r.start;
     j["final_positions"] = c.final_positions;
@@ -89,14 +93,7 @@ std::string report_to_json(const Report& report) {
     }
     if (report.card) {
         const CardReport& c = *report.card;
-        j["link"] = {{"frames", c.frames},
-                     {"bytes", c.bytes},
-                     {"crc_errors", c.crc_errors},
-                     {"retries", c.retries},
-                     {"refused_pushes", c.refused_pushes},
-                     {"corrupted_frames", c.corrupted_frames},
-                     {"pushes", c.pushes},
-                     {"push_bytes", c.push_bytes}};
+        j["link"] = link_json(c);
         j["underruns"] = c.underruns;
         j["final_positions"] = c.final_positions;
         j["card_clocks"] = c.clocks;

@@ -23,18 +23,12 @@
 
 namespace decas::card {
 
-// decas_card's parameters.
-struct CardConfig {
-    int degree = 3;            // DEGREE
-    int axes = 3;              // AXES
-    int m_max = 20;            // M_MAX
-    int frac_bits = 0;         // FRAC_BITS
-    int queue_depth_log2 = 9;  // QUEUE_DEPTH_LOG2
-    int timing_bits = 16;      // TIMING_BITS
-    int max_payload = 255;     // MAX_PAYLOAD
+// decas_card's parameters: exactly what its READ_INFO reports (CardInfo), with what follows
+// from them.
+struct CardConfig : CardInfo {
     CoreConfig core() const;   // the governed core's (exact mode)
-    CardInfo info() const;     // what its READ_INFO reports
-    static CardConfig from_info(const CardInfo& info);  // the card a READ_INFO reply describes
+    CardInfo info() const { return *this; }  // what its READ_INFO reports
+    static CardConfig from_info(const CardInfo& info) { return CardConfig{info}; }  // the card a READ_INFO reply describes
     void validate() const;     // std::invalid_argument outside what the RTL elaborates
 };
 

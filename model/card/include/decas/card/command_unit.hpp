@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "decas/card/spi_link.hpp"
 #include "decas/kernel/defs_generated.hpp"
 
 namespace decas::card {
@@ -56,7 +57,13 @@ constexpr std::uint8_t kInfoVersion = DECAS_CARD_INFO_VERSION;
 // What READ_INFO reports (docs/card.md, "Command unit"): the card's parameters. The defaults are
 // decas_card_cmd's.
 struct CardInfo {
-    int degree = 3, axes = 3, m_max = 20, frac_bits = 0, queue_depth_log2 = 9, timing_bits = 16, max_payload = 255;
+    int degree = 3;            // DEGREE
+    int axes = 3;              // AXES
+    int m_max = 20;            // M_MAX
+    int frac_bits = 0;         // FRAC_BITS
+    int queue_depth_log2 = 9;  // QUEUE_DEPTH_LOG2
+    int timing_bits = 16;      // TIMING_BITS
+    int max_payload = 255;     // MAX_PAYLOAD
     bool operator==(const CardInfo& other) const = default;
 };
 // The READ_INFO reply (kInfoBytes) of a card with these parameters.
@@ -112,6 +119,12 @@ struct CommandOutputs {
     std::uint8_t override_percent = kOverrideReset;
     bool operator==(const CommandOutputs& other) const = default;
 };
+
+// How decas_card wires the link to the unit (every bench that joins them does the same): the
+// unit takes the link's request outputs, o_tx_index and its error counters ...
+void take_link_outputs(CommandInput& in, const LinkOutputs& link);
+// ... and the link takes the unit's reply (tx_status, tx_len, tx_byte) beside the SPI pins.
+LinkInput link_input(bool sclk, bool cs_n, bool mosi, const CommandOutputs& unit);
 
 class CommandUnit {
 public:

@@ -50,6 +50,12 @@ enum class Status : std::uint8_t {
     NotNow = DECAS_CARD_STATUS_NOT_NOW,
 };
 
+// Whether a request with command code `code` must not run twice: a repeat of it (the SEQ, CMD
+// and LEN of the last request answered) is answered from the card's record (docs/card.md,
+// "Repeats"). The others run again when sent again.
+constexpr bool once_only(std::uint8_t code) { return code < 16 && ((DECAS_CARD_ONCE_ONLY_MASK >> code) & 1U) != 0; }
+constexpr bool once_only(Command command) { return once_only(static_cast<std::uint8_t>(command)); }
+
 // "NOP", "PUSH", ...; "unknown command N" otherwise.
 std::string command_name(std::uint8_t code);
 // "OK", "CRC_ERROR", ...; "unknown status N" otherwise.
