@@ -484,8 +484,12 @@ module decas_core #(
                 wire [EXACT_INIT_WIDTH-1:0] init;
                 assign init[X_WIDTH-1:0] = image[WB * (1 + a * EXACT_WORDS_PER_AXIS) +: X_WIDTH];
                 for (t = 1; t <= DEGREE; t = t + 1) begin : g_reg
-                    assign init[exact_init_lsb(t) +: exact_width(t)] =
-                        image[WB * (1 + a * EXACT_WORDS_PER_AXIS + exact_reg_word_offset(t)) +: exact_width(t)];
+                    // localparams, so that the layout is computed at elaboration (Verilator
+                    // evaluates a function call in a part-select every clock)
+                    localparam integer INIT_LSB = exact_init_lsb(t);
+                    localparam integer WIDTH = exact_width(t);
+                    localparam integer IMAGE_LSB = WB * (1 + a * EXACT_WORDS_PER_AXIS + exact_reg_word_offset(t));
+                    assign init[INIT_LSB +: WIDTH] = image[IMAGE_LSB +: WIDTH];
                 end
                 decas_exact_axis #(.N(DEGREE), .M_MAX(M_MAX), .F(FRAC_BITS), .XW(X_WIDTH), .DW(DIFF_WIDTH),
                                    .DWS(EXACT_DIFF_WIDTHS), .IW(EXACT_INIT_WIDTH)) u_axis (

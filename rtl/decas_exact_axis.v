@@ -95,12 +95,16 @@ module decas_exact_axis #(
     generate
         for (t = 1; t <= N; t = t + 1) begin : g_d
             localparam integer W = width_of(t);
+            // the layout as localparams: computed at elaboration (Verilator evaluates a
+            // function call in a part-select every clock)
+            localparam integer LSB = init_lsb(t);
             reg [W-1:0] r;
-            assign regs[init_lsb(t) +: W] = r;
+            assign regs[LSB +: W] = r;
             if (t < N) begin : g_add
                 // D_{t+1}, sign-extended from its W_{t+1} bits to the W bits of D_t
                 localparam integer WN = width_of(t + 1);
-                wire [WN-1:0] next_d = regs[init_lsb(t + 1) +: WN];
+                localparam integer LSB_N = init_lsb(t + 1);
+                wire [WN-1:0] next_d = regs[LSB_N +: WN];
                 wire [W-1:0]  next_ext;
                 if (WN == W) begin : g_same
                     assign next_ext = next_d;
@@ -109,13 +113,13 @@ module decas_exact_axis #(
                 end
                 always @(posedge i_clk) begin
                     if (i_reset)     r <= {W{1'b0}};
-                    else if (i_load) r <= i_init[init_lsb(t) +: W];
+                    else if (i_load) r <= i_init[LSB +: W];
                     else if (i_iter) r <= r + next_ext;
                 end
             end else begin : g_const
                 always @(posedge i_clk) begin
                     if (i_reset)     r <= {W{1'b0}};
-                    else if (i_load) r <= i_init[init_lsb(t) +: W];
+                    else if (i_load) r <= i_init[LSB +: W];
                 end
             end
         end
