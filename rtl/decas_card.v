@@ -132,9 +132,8 @@ module decas_card #(
     wire          cmd_start, cmd_hold, cmd_resume, cmd_abort, cmd_rearm;
     wire [TW-1:0] step_len, step_space, dir_setup, dir_hold;
     wire [AXES-1:0] step_invert, dir_invert;
-    /* verilator lint_off UNUSEDSIGNAL */ // the override is reported, not yet applied (docs/card.md, "Card top")
-    wire [7:0]    override_percent;
-    /* verilator lint_on UNUSEDSIGNAL */
+    wire [7:0]    override_percent, override_full;
+    wire [15:0]   override_ramp;
     wire [15:0]   tag16;
 
     decas_card_cmd #(.AXES(AXES), .TIMING_BITS(TIMING_BITS), .QUEUE_DEPTH_LOG2(QUEUE_DEPTH_LOG2),
@@ -177,6 +176,8 @@ module decas_card #(
         .o_step_invert   (step_invert),
         .o_dir_invert    (dir_invert),
         .o_override      (override_percent),
+        .o_override_full (override_full),
+        .o_override_ramp (override_ramp),
         .i_state         (r_state),
         .i_crc_errors    (crc_errors),
         .i_frame_errors  (frame_errors),
@@ -246,11 +247,50 @@ module decas_card #(
     wire [NW-1:0]   gov_norm;
     /* verilator lint_on UNUSEDSIGNAL */
     wire [SW-1:0]   gov_feed;
+    wire            gov_at_target;
+
+    // ---------------------------------------------------------------- feed override
+    // (docs/card.md, "Feed override") The governor is enabled on E of every FULL clocks it could
+    // run (a DDA): the planned motion with its time stretched by FULL / E. E goes to G =
+    // min(OVERRIDE, FULL): at once while V = 0, one percent per RAMP clocks while V = T (a
+    // cruise), not while V ramps, so that the two ramps never change the speed at one edge.
+    localparam [7:0] OVERRIDE_RESET = `DECAS_CARD_OVERRIDE_RESET;
+    wire [7:0]  override_goal = override_percent < override_full ? override_percent : override_full;
+    reg  [7:0]  r_override;    // E, <= FULL while started (FULL changes only while not started, V = 0)
+    reg  [15:0] r_ramp_count;  // cruising clocks towards E's next step
+    reg  [7:0]  r_dda;         // < FULL
+    wire [8:0]  dda_sum  = {1'b0, r_dda} + {1'b0, r_override};
+    wire        dda_tick = dda_sum >= {1'b0, override_full};
+    wire        may_run  = r_started & ~stop & stage_ready;  // the governor could run in this clock
+    wire [16:0] ramp_next = {1'b0, r_ramp_count} + 17'd1;
+    always @(posedge i_clk) begin
+        if (i_reset) begin
+            r_override   <= OVERRIDE_RESET;
+            r_ramp_count <= 16'd0;
+            r_dda        <= 8'd0;
+        end else begin
+            if (gov_feed == {SW{1'b0}}) begin
+                r_override   <= override_goal;
+                r_ramp_count <= 16'd0;
+            end else if (gov_at_target && r_override != override_goal) begin
+                if (ramp_next >= {1'b0, override_ramp}) begin
+                    r_ramp_count <= 16'd0;
+                    r_override   <= r_override < override_goal ? r_override + 8'd1 : r_override - 8'd1;
+                end else begin
+                    r_ramp_count <= ramp_next[15:0];
+                end
+            end else begin
+                r_ramp_count <= 16'd0;
+            end
+            if (core_reset)   r_dda <= 8'd0;
+            else if (may_run) r_dda <= dda_tick ? dda_sum[7:0] - override_full : dda_sum[7:0];
+        end
+    end
 
     decas_governed_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS)) u_core (
         .i_clk          (i_clk),
         .i_reset        (core_reset),
-        .i_enable       (r_started & ~stop & stage_ready),
+        .i_enable       (may_run & dda_tick),
         .i_feed_hold    (r_feed_hold),
         .i_ld_valid     (ld_valid),
         .o_ld_ready     (ld_ready),
@@ -277,6 +317,7 @@ module decas_card #(
         .o_gv_fault_code(gv_fault_code),
         .o_gv_ld_errors (gv_ld_errors),
         .o_feed         (gov_feed),
+        .o_at_target    (gov_at_target),
         .o_budget       (gov_budget),
         .o_norm         (gov_norm)
     );

@@ -9,7 +9,8 @@
 //                 on o_rx_good, discarded on any other outcome. Refused at the header (nothing
 //                 staged) when the entries exceed i_queue_free: QUEUE_FULL, counted.
 //   WRITE_CONFIG  address byte + 32-bit value: the step/dir stage's settings per axis (only
-//                 while i_idle) and the feed override (1..200 %), written on o_rx_good.
+//                 while i_idle), the feed override (1..200 %, any time) and the override's
+//                 FULL and RAMP (only while i_idle), written on o_rx_good.
 //   OVERRIDE      one byte: the feed override, as WRITE_CONFIG to its register.
 //   START, HOLD, RESUME, ABORT, REARM   a one-clock pulse each on o_rx_good.
 //   READ_STATUS   a snapshot of the card's state at o_rx_good, read out through o_tx_byte.
@@ -83,6 +84,8 @@ module decas_card_cmd #(
     output reg  [AXES-1:0]             o_step_invert,
     output reg  [AXES-1:0]             o_dir_invert,
     output reg  [7:0]                  o_override,       // feed override in percent
+    output reg  [7:0]                  o_override_full,  // the override at which the profiles run as planned, percent
+    output reg  [15:0]                 o_override_ramp,  // clocks per percent step of the effective override
     // What READ_STATUS reports
     input  wire [7:0]                  i_state,          // card state byte (bits defined by the card top)
     input  wire [15:0]                 i_crc_errors,     // decas_spi_link o_crc_errors
@@ -145,6 +148,14 @@ module decas_card_cmd #(
     localparam [31:0] OVERRIDE_MIN    = `DECAS_CARD_OVERRIDE_MIN;
     localparam [31:0] OVERRIDE_MAX    = `DECAS_CARD_OVERRIDE_MAX;
     localparam [7:0] OVERRIDE_RESET   = `DECAS_CARD_OVERRIDE_RESET;
+    localparam [7:0] REG_FULL         = `DECAS_CARD_REG_OVERRIDE_FULL;
+    localparam [31:0] FULL_MIN        = `DECAS_CARD_OVERRIDE_FULL_MIN;
+    localparam [31:0] FULL_MAX        = `DECAS_CARD_OVERRIDE_FULL_MAX;
+    localparam [7:0] FULL_RESET       = `DECAS_CARD_OVERRIDE_FULL_RESET;
+    localparam [7:0] REG_RAMP         = `DECAS_CARD_REG_OVERRIDE_RAMP;
+    localparam [31:0] RAMP_MIN        = `DECAS_CARD_OVERRIDE_RAMP_MIN;
+    localparam [31:0] RAMP_MAX        = `DECAS_CARD_OVERRIDE_RAMP_MAX;
+    localparam [15:0] RAMP_RESET      = `DECAS_CARD_OVERRIDE_RAMP_RESET;
     localparam integer STATUS_BYTES   = `DECAS_CARD_STATUS_HEAD_BYTES + AXES * `DECAS_CARD_STATUS_POSITION_BYTES;
     localparam [15:0] STATUS_LEN      = STATUS_BYTES[15:0];
     localparam integer SNAP_BITS      = 8 * STATUS_BYTES;
@@ -197,13 +208,18 @@ module decas_card_cmd #(
     wire        cfg_is_override = cfg_address == REG_OVERRIDE;
     wire        cfg_is_axis = !cfg_is_override && {24'd0, cfg_axis} < AXES && cfg_field <= REG_POLARITY;
     wire        cfg_fits    = cfg_field == REG_POLARITY ? cfg_value <= (POL_STEP | POL_DIR) : (cfg_value >> TIMING_BITS) == 32'd0;
-    wire        cfg_ok      = cfg_is_override ? cfg_value >= OVERRIDE_MIN && cfg_value <= OVERRIDE_MAX : cfg_is_axis && cfg_fits;
+    wire        cfg_is_full = cfg_address == REG_FULL;
+    wire        cfg_is_ramp = cfg_address == REG_RAMP;
+    wire        cfg_ok      = cfg_is_override ? cfg_value >= OVERRIDE_MIN && cfg_value <= OVERRIDE_MAX
+                            : cfg_is_full ? cfg_value >= FULL_MIN && cfg_value <= FULL_MAX
+                            : cfg_is_ramp ? cfg_value >= RAMP_MIN && cfg_value <= RAMP_MAX
+                            : cfg_is_axis && cfg_fits;
     wire        is_config   = i_rx_cmd == CMD_WRITE_CONFIG || i_rx_cmd == CMD_OVERRIDE;
 
     wire bad = r_bad_len || (is_push && (r_bad_flags || r_entry_pos != 3'd0)) || (is_config && !cfg_ok);
     wire estop_exempt = i_rx_cmd == CMD_READ_STATUS || i_rx_cmd == CMD_READ_INFO || i_rx_cmd == CMD_NOP
                         || i_rx_cmd == CMD_ABORT || i_rx_cmd == CMD_REARM;
-    wire not_now = (i_estop_latched && !estop_exempt) || (is_config && cfg_is_axis && !i_idle);
+    wire not_now = (i_estop_latched && !estop_exempt) || (is_config && (cfg_is_axis || cfg_is_full || cfg_is_ramp) && !i_idle);
     wire [7:0] verdict = r_repeat ? r_last_status
                        : (bad ? ST_BAD_COMMAND : (not_now ? ST_NOT_NOW : (is_push && r_full ? ST_QUEUE_FULL : ST_OK)));
     wire done = i_rx_good && verdict == ST_OK && !r_repeat;  // the command takes effect
@@ -243,6 +259,8 @@ module decas_card_cmd #(
             o_dir_setup <= {AXES*TIMING_BITS{1'b0}}; o_dir_hold <= {AXES*TIMING_BITS{1'b0}};
             o_step_invert <= {AXES{1'b0}}; o_dir_invert <= {AXES{1'b0}};
             o_override <= OVERRIDE_RESET;
+            o_override_full <= FULL_RESET;
+            o_override_ramp <= RAMP_RESET;
         end else begin
             o_tx_byte <= snapshot_byte;
             o_wr_valid <= 1'b0;
@@ -294,6 +312,8 @@ module decas_card_cmd #(
                 o_abort  <= i_rx_cmd == CMD_ABORT;
                 o_rearm  <= i_rx_cmd == CMD_REARM;
                 if (is_config && cfg_is_override) o_override <= cfg_value[7:0];
+                if (is_config && cfg_is_full) o_override_full <= cfg_value[7:0];
+                if (is_config && cfg_is_ramp) o_override_ramp <= cfg_value[15:0];
                 for (a = 0; a < AXES; a = a + 1)
                     if (is_config && cfg_is_axis && {24'd0, cfg_axis} == a) begin
                         if (cfg_field == REG_STEP_LEN)   o_step_len[a * TIMING_BITS +: TIMING_BITS]   <= cfg_value[TIMING_BITS-1:0];
@@ -387,8 +407,9 @@ module decas_card_cmd #(
     reg [15:0] f_writes_before, f_len_before;
     reg [4*AXES*TIMING_BITS-1:0] f_timing_before;
     reg [2*AXES-1:0] f_invert_before;
-    reg [7:0]  f_override_before;
-    reg        f_estop_before;
+    reg [7:0]  f_override_before, f_full_before;
+    reg [15:0] f_ramp_before;
+    reg        f_estop_before, f_idle_before;
     always @(posedge i_clk) begin
         f_live           <= f_past_valid && !i_reset;
         f_good_before    <= i_rx_good;
@@ -404,7 +425,10 @@ module decas_card_cmd #(
         f_timing_before  <= {o_step_len, o_step_space, o_dir_setup, o_dir_hold};
         f_invert_before  <= {o_step_invert, o_dir_invert};
         f_override_before <= o_override;
+        f_full_before    <= o_override_full;
+        f_ramp_before    <= o_override_ramp;
         f_estop_before   <= i_estop_latched;
+        f_idle_before    <= i_idle;
     end
     always @(*) if (f_live && !i_reset) begin
         // a commit only after o_rx_good of an accepted push whose entries all were staged
@@ -416,8 +440,11 @@ module decas_card_cmd #(
         if (o_discard) assert(f_staging_before && (f_good_before || f_crc_before || f_abort_before));
         // the settings change only on a good WRITE_CONFIG / OVERRIDE that was done
         if ({o_step_len, o_step_space, o_dir_setup, o_dir_hold} != f_timing_before
-            || {o_step_invert, o_dir_invert} != f_invert_before || o_override != f_override_before)
+            || {o_step_invert, o_dir_invert} != f_invert_before || o_override != f_override_before
+            || o_override_full != f_full_before || o_override_ramp != f_ramp_before)
             assert(f_good_before && f_config_before && f_done_before);
+        // FULL and RAMP, like the step timing, change only while idle
+        if (o_override_full != f_full_before || o_override_ramp != f_ramp_before) assert(f_idle_before);
         // a repeat is answered, never run: no pulse, no commit
         if (f_good_before && f_repeat_before)
             assert(!o_start && !o_hold && !o_resume && !o_abort && !o_rearm && !o_commit && !f_done_before);
@@ -425,6 +452,8 @@ module decas_card_cmd #(
         assert({1'b0, o_start} + {1'b0, o_hold} + {1'b0, o_resume} + {1'b0, o_abort} + {1'b0, o_rearm} <= 3'd1);
         // the override stays in its range
         assert(o_override >= OVERRIDE_MIN[7:0] && o_override <= OVERRIDE_MAX[7:0]);
+        assert(o_override_full >= FULL_MIN[7:0] && o_override_full <= FULL_MAX[7:0]);
+        assert(o_override_ramp != 16'd0);
     end
     // no staged write when the push was refused, and never more than the free entries
     always @(*) if (f_past_valid && !i_reset) begin
@@ -433,6 +462,7 @@ module decas_card_cmd #(
         cover(o_discard && f_crc_before);
         cover(o_refused_pushes == 16'd1);
         cover(o_override != OVERRIDE_RESET && f_live);
+        cover(o_override_full != FULL_RESET && f_live);
         cover(f_live && f_good_before && f_repeat_before);  // a repeat answered
     end
 `endif

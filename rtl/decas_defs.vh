@@ -122,6 +122,14 @@
 `define DECAS_CARD_OVERRIDE_MIN 1  // feed override range, percent
 `define DECAS_CARD_OVERRIDE_MAX 200
 `define DECAS_CARD_OVERRIDE_RESET 100
+`define DECAS_CARD_REG_OVERRIDE_FULL 129  // the override at which the profiles run as planned (only while idle)
+`define DECAS_CARD_OVERRIDE_FULL_MIN 100  // its range, percent
+`define DECAS_CARD_OVERRIDE_FULL_MAX 200
+`define DECAS_CARD_OVERRIDE_FULL_RESET 100
+`define DECAS_CARD_REG_OVERRIDE_RAMP 130  // clocks per percent of the effective override's ramp (only while idle)
+`define DECAS_CARD_OVERRIDE_RAMP_MIN 1
+`define DECAS_CARD_OVERRIDE_RAMP_MAX 65535
+`define DECAS_CARD_OVERRIDE_RAMP_RESET 1
 `define DECAS_CARD_STATUS_HEAD_BYTES 13  // READ_STATUS reply: state, 6 16-bit fields, ...
 `define DECAS_CARD_STATUS_POSITION_BYTES 4  // ... then a 32-bit position per axis
 // READ_INFO reply: what the card was built as, so that a host plans for it (docs/card.md)

@@ -62,6 +62,7 @@ module decas_governed_core #(
     output wire [`DECAS_FAULT_CODE_BITS-1:0] o_gv_fault_code,  // DECAS_GOV_FAULT_*
     output wire [`DECAS_LD_ERROR_COUNT_BITS-1:0] o_gv_ld_errors, // rejected profile frames
     output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+`DECAS_GOV_BUDGET_SHIFT-1:0] o_feed,   // V
+    output wire              o_at_target,  // V equals the governor's target T (no ramp at this edge)
     output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+`DECAS_GOV_BUDGET_SHIFT
                  + $clog2(1 + (AXES-1)*`DECAS_GOV_CORDIC_STAGES + 2):0] o_budget,        // B (signed)
     output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+1:0] o_norm     // c
@@ -120,6 +121,7 @@ module decas_governed_core #(
         .o_fault     (o_gv_fault),
         .o_fault_code(o_gv_fault_code),
         .o_feed      (o_feed),
+        .o_at_target (o_at_target),
         .o_budget    (o_budget),
         .o_norm      (o_norm),
         .o_ld_errors (o_gv_ld_errors)

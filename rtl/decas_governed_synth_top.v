@@ -126,6 +126,7 @@ module decas_governed_synth_top #(
     wire          activate;
     wire          gv_pending;
     wire [VW-1:0]  feed;
+    wire           at_target;
     wire [GBW-1:0] budget;
     wire [NW-1:0]  norm;
     wire          unused_uart_rx = i_uart_rx;
@@ -161,6 +162,7 @@ module decas_governed_synth_top #(
         .o_gv_fault_code(gv_fault_code),
         .o_gv_ld_errors (gv_ld_errors),
         .o_feed         (feed),
+        .o_at_target    (at_target),
         .o_budget       (budget),
         .o_norm         (norm)
     );

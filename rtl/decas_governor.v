@@ -62,6 +62,7 @@ module decas_governor #(
     output reg               o_fault,      // sticky: a segment was activated with no profile pending
     output reg  [`DECAS_FAULT_CODE_BITS-1:0] o_fault_code,  // DECAS_GOV_FAULT_*
     output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+`DECAS_GOV_BUDGET_SHIFT-1:0] o_feed,  // V (VW bits)
+    output wire              o_at_target,  // V = T (combinational): V does not ramp at this edge
     output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+`DECAS_GOV_BUDGET_SHIFT
                  + $clog2(1 + (AXES-1)*`DECAS_GOV_CORDIC_STAGES + 2):0] o_budget,       // B (BW bits, signed)
     output wire [`DECAS_GOV_NORM_FRAC_BITS+AXES+1:0] o_norm,  // c, the norm register (NW bits, >= 0)
@@ -321,6 +322,7 @@ module decas_governor #(
         end
     end
     assign o_feed   = r_v;
+    assign o_at_target = target == r_v;
     assign o_budget = r_b;
 
 `ifdef FORMAL

@@ -95,6 +95,8 @@ struct CardArgs {
     std::uint64_t seed = 1;
     OutputName pins;  // --pins FILE.vcd
     std::optional<std::uint64_t> hold_at, resume_at, estop_at;  // clocks after the card's start
+    std::optional<int> override_percent;  // --override P
+    std::optional<int> max_override;      // --max-override FULL (default 100)
     // The first card option given without --card, for messages.
     std::string given_without_card() const {
         if (card) return "";
@@ -108,6 +110,8 @@ struct CardArgs {
         if (hold_at) return "--hold-at";
         if (resume_at) return "--resume-at";
         if (estop_at) return "--estop-at";
+        if (override_percent) return "--override";
+        if (max_override) return "--max-override";
         return "";
     }
 };
@@ -554,6 +558,32 @@ std::vector<std::uint32_t> per_axis(const char* option, const std::vector<std::u
     return values.size() == 1 ? std::vector<std::uint32_t>(static_cast<std::size_t>(axes), values[0]) : values;
 }
 
+// --override P and --max-override FULL (docs/card.md, "Feed override"). Throws InputError.
+void check_override_args(const CardArgs& c) {
+    const int full = c.max_override.value_or(100);
+    if (full < 100 || full > 200) {
+        throw decas::InputError("--max-override " + std::to_string(full) + ": must be 100 .. 200 (percent)");
+    }
+    const int percent = c.override_percent.value_or(100);
+    if (percent < 1 || percent > 200) throw decas::InputError("--override " + std::to_string(percent) + ": must be 1 .. 200 (percent)");
+    if (percent > full) {
+        throw decas::InputError("--override " + std::to_string(percent) + " is above --max-override " + std::to_string(full) +
+                                ": the card runs a program at most as fast as it was planned (plan for more with --max-override)");
+    }
+}
+// The program planned for FULL (its feeds times FULL / 100), and FULL, RAMP and OVERRIDE for
+// the card, when either option is given.
+void apply_override_args(const CardArgs& c, decas::Path& path, decas::governor::FeedRequest& request,
+                         decas::host::StreamOptions& options) {
+    if (!c.override_percent && !c.max_override) return;
+    const int full = c.max_override.value_or(100);
+    decas::host::plan_for_override(path, request, full);
+    const double fastest = std::max(request.feed, request.rapid_feed.value_or(0));
+    options.override_full = full;
+    options.override_ramp = decas::host::override_ramp_clocks(fastest, request.clock_hz, full, request.accel);
+    options.override_percent = c.override_percent.value_or(100);
+}
+
 // The step timing of every axis from --step-len, --step-space, --dir-setup, --dir-hold.
 std::vector<decas::card::AxisTiming> card_timing(const CardArgs& c, const decas::card::CardConfig& config) {
     std::vector<decas::card::AxisTiming> timing(static_cast<std::size_t>(config.axes));
@@ -621,6 +651,7 @@ int do_run_card(const RunArgs& args) {
     if (c.resume_at && !c.hold_at) throw decas::InputError("--resume-at needs --hold-at");
     if (c.hold_at && !c.resume_at) throw decas::InputError("--hold-at needs --resume-at (a card held never ends the path)");
     if (c.resume_at && *c.resume_at <= *c.hold_at) throw decas::InputError("--resume-at must come after --hold-at");
+    check_override_args(c);
     decas::card::CardConfig config = card_config(c);
     if (args.backend != "model" && config.queue_depth_log2 != DECAS_RUN_CARD_QUEUE_DEPTH_LOG2) {
         throw decas::InputError("--queue-depth: the verilated card is built with " +
@@ -636,7 +667,9 @@ int do_run_card(const RunArgs& args) {
 
     const std::string who = "the card (--card)";
     decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, polynomial_import(args.import, who));
-    const decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
+    decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
+    decas::host::StreamOptions stream_options;
+    apply_override_args(c, loaded.path, request, stream_options);
     const decas::host::CardProgram program = card_program(loaded, config, request, args.input, who);
     std::unique_ptr<decas::card::CardDevice> card;
 #ifdef DECAS_HAVE_VERILATOR_BACKEND
@@ -652,7 +685,6 @@ int do_run_card(const RunArgs& args) {
     if (c.estop_at) transport.estop_at(*c.estop_at);
     decas::host::LinkClient client(transport);
     decas::host::CardSession session(client, transport, config);
-    decas::host::StreamOptions stream_options;
     stream_options.timing = timing;
     bool hold_sent = false, resume_sent = false;
     stream_options.before_transaction = [&] {
@@ -764,11 +796,14 @@ int do_stream(const StreamArgs& args) {
     if (!std::isfinite(args.poll_ms) || args.poll_ms <= 0 || args.poll_ms > 1000) {
         throw decas::InputError("--poll-ms " + decas::format_number(args.poll_ms, 6) + ": must be > 0 and at most 1000");
     }
+    check_override_args(args.card);
     decas::OutputSet outputs({args.input});
     if (args.report.given) outputs.add("--report", args.report.value);
     const std::string who = "the card (stream)";
     decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, polynomial_import(args.import, who));
-    const decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
+    decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
+    decas::host::StreamOptions options;
+    apply_override_args(args.card, loaded.path, request, options);
     const std::size_t segments_read = loaded.path.segments.size();
 
     const std::string where = dry_run ? std::string("the card model (--device model)") : args.device;
@@ -795,7 +830,6 @@ int do_stream(const StreamArgs& args) {
     const decas::host::CardProgram program = card_program(loaded, config, request, args.input, who);
 
     decas::host::CardSession session(client, *transport, config);
-    decas::host::StreamOptions options;
     options.timing = timing;
     options.poll_seconds = args.poll_ms / 1000;
     decas::host::StreamResult streamed;
@@ -935,6 +969,14 @@ void add_interpolator_options(CLI::App& run, InterpolatorArgs& args) {
 }
 
 // The feed options of `run` (docs/feed.md): with any of them the run is governed.
+void add_override_options(CLI::App& command, CardArgs& card, const std::string& prefix) {
+    command.add_option_function<int>("--override", [&card](int v) { card.override_percent = v; },
+                                     prefix + "feed override, percent (1 .. 200; above 100 needs --max-override)");
+    command.add_option_function<int>("--max-override", [&card](int v) { card.max_override = v; },
+                                     prefix + "plan for overrides up to FULL percent (100 .. 200): the feeds times FULL / 100, "
+                                              "which the card runs at override / FULL of their speed");
+}
+
 void add_feed_options(CLI::App& run, FeedArgs& args) {
     run.add_option_function<double>("--feed", [&args](double v) { args.feed = v; },
                                     "feed along the path, BLU/s: a governed run (tick = clock); needs --accel");
@@ -1044,6 +1086,7 @@ int main(int argc, char** argv) {
                                             "--card: send HOLD at this clock after the card's start (the steps' tick)");
     run->add_option_function<std::uint64_t>("--resume-at", [&](std::uint64_t v) { run_args.card.resume_at = v; },
                                             "--card: send RESUME at this clock (after --hold-at)");
+    add_override_options(*run, run_args.card, "--card: ");
     run->add_option_function<std::uint64_t>("--estop-at", [&](std::uint64_t v) { run_args.card.estop_at = v; },
                                             "--card: raise the e-stop pin at this clock; the run ends where the card stops");
 
@@ -1056,6 +1099,7 @@ int main(int argc, char** argv) {
     stream->add_option("--speed-hz", stream_args.speed_hz, "SPI clock, Hz (default 1000000; at most a quarter of the card's clock)");
     stream->add_option("--poll-ms", stream_args.poll_ms, "wait between status reads while the queue is full, ms (default 1)");
     add_feed_options(*stream, stream_args.feed);
+    add_override_options(*stream, stream_args.card, "");
     stream->add_option("--step-len", stream_args.card.step_len, "step pulse length, card clocks (one value, or one per axis)")
         ->delimiter(',');
     stream->add_option("--step-space", stream_args.card.step_space, "least card clocks between step pulses")->delimiter(',');

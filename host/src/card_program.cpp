@@ -2,6 +2,7 @@
 #include "decas/host/card_program.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "decas/kernel/core_config.hpp"
@@ -79,6 +80,38 @@ CardProgram plan_card_program(const Path& path, const card::CardConfig& card, co
         program.entries.push_back(std::move(e));
     }
     return program;
+}
+
+namespace {
+void check_full(int full, const char* who) {
+    if (full < static_cast<int>(card::kOverrideFullMin) || full > static_cast<int>(card::kOverrideFullMax)) {
+        throw InputError(std::string(who) + ": FULL must be " + std::to_string(card::kOverrideFullMin) + " .. " +
+                         std::to_string(card::kOverrideFullMax) + " %");
+    }
+}
+}  // namespace
+
+void plan_for_override(Path& path, governor::FeedRequest& request, int full) {
+    check_full(full, "override");
+    const double scale = full / 100.0;
+    request.feed *= scale;
+    if (request.rapid_feed) *request.rapid_feed *= scale;
+    for (Segment& segment : path.segments) {
+        if (segment.feed) *segment.feed *= scale;
+    }
+}
+
+std::uint16_t override_ramp_clocks(double planned_feed, double clock_hz, int full, double accel) {
+    for (const double v : {planned_feed, clock_hz, accel}) {
+        if (!std::isfinite(v) || v <= 0) throw InputError("override ramp: the feed, clock and acceleration must be positive");
+    }
+    check_full(full, "override ramp");
+    const double clocks = std::ceil(planned_feed * clock_hz / (static_cast<double>(full) * accel));
+    if (clocks > static_cast<double>(card::kOverrideRampMax)) {
+        throw InputError("override ramp: " + std::to_string(static_cast<long long>(clocks)) +
+                         " clocks per percent needed, the card's RAMP holds at most " + std::to_string(card::kOverrideRampMax));
+    }
+    return static_cast<std::uint16_t>(std::max(1.0, clocks));
 }
 
 }  // namespace decas::host

@@ -119,8 +119,22 @@ void CardSession::prepare(const std::vector<card::AxisTiming>& timing) {
 }
 
 
+void CardSession::set_override(int percent) {
+    if (percent < static_cast<int>(card::kOverrideMin) || percent > static_cast<int>(card::kOverrideMax)) {
+        throw std::invalid_argument("CardSession::set_override: the override is 1 .. 200 %");
+    }
+    command(Command::Override, {static_cast<std::uint8_t>(percent)});
+}
+
 StreamResult CardSession::stream(const CardProgram& program, const StreamOptions& options) {
     prepare(options.timing);
+    if (options.override_full) {
+        command(Command::WriteConfig, config_payload(card::kRegOverrideFull, static_cast<std::uint32_t>(*options.override_full)));
+    }
+    if (options.override_ramp) {
+        command(Command::WriteConfig, config_payload(card::kRegOverrideRamp, static_cast<std::uint32_t>(*options.override_ramp)));
+    }
+    if (options.override_percent) set_override(*options.override_percent);
     StreamResult result;
     // The entries in order, pushed in frames of at most max_payload / 5 entries.
     std::vector<PushEntry> all;

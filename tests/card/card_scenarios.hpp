@@ -543,6 +543,72 @@ inline void scenario_abort(CardBench& bench) {
     for (int a = 0; a < kCardAxes; ++a) EXPECT_EQ(s.positions[static_cast<std::size_t>(a)], bench.position(a));
 }
 
+// The feed override (docs/card.md, "Feed override"): 50 % from the start, 100 % from the 700th
+// step on. The card runs the governor on E of every FULL clocks, so the steps come at about half
+// the rate while E is 50; E climbs one percent per RAMP clocks while the feed cruises; the
+// lattice path is the planned one.
+inline void scenario_override(CardBench& bench) {
+    const Program program = make_program(12, 8);
+    Host host(bench);
+    host.program = &program;
+    host.prepare();
+    const auto ok = static_cast<std::uint8_t>(Status::Ok);
+    ASSERT_EQ(host.command(Command::WriteConfig, config_payload(kRegOverrideRamp, 40)), ok);
+    ASSERT_EQ(host.command(Command::WriteConfig, config_payload(kRegOverrideFull, 250)),
+              static_cast<std::uint8_t>(Status::BadCommand));  // FULL is 100 .. 200
+    ASSERT_EQ(host.command(Command::Override, {50}), ok);
+    // phases: E = 50 (from the first step to the raise), and E = 100 (after it got there)
+    std::uint64_t slow_steps = 0, slow_clocks = 0, fast_steps = 0, fast_clocks = 0;
+    std::uint64_t mark_steps = 0, mark_clocks = 0;
+    bool raised = false, at_full = false;
+    int lowest = 1000, highest = 0;
+    host.stream([&] {
+        const int e = bench.model().effective_override();
+        if (bench.steps() > 0) {
+            lowest = std::min(lowest, e);
+            highest = std::max(highest, e);
+        }
+        if (!raised && bench.steps() > 0 && mark_steps == 0) {
+            mark_steps = bench.steps();
+            mark_clocks = bench.clocks();
+        }
+        if (!raised && bench.steps() >= 700) {
+            raised = true;
+            slow_steps = bench.steps() - mark_steps;
+            slow_clocks = bench.clocks() - mark_clocks;
+            EXPECT_EQ(e, 50);
+            ASSERT_EQ(host.command(Command::Override, {100}), ok);
+            EXPECT_EQ(host.command(Command::WriteConfig, config_payload(kRegOverrideFull, 150)),
+                      static_cast<std::uint8_t>(Status::NotNow));  // only while idle
+        }
+        if (raised && !at_full && e == 100 && bench.model().core().busy()) {
+            at_full = true;
+            mark_steps = bench.steps();
+            mark_clocks = bench.clocks();
+        }
+    });
+    if (at_full) {
+        fast_steps = bench.steps() - mark_steps;
+        fast_clocks = bench.clocks() - mark_clocks;
+    }
+    const CardStatus s = host.status();
+    const double slow_rate = slow_clocks ? static_cast<double>(slow_steps) / static_cast<double>(slow_clocks) : 0;
+    const double fast_rate = fast_clocks ? static_cast<double>(fast_steps) / static_cast<double>(fast_clocks) : 0;
+    char extra[160];
+    std::snprintf(extra, sizeof extra, ", E from %d to %d %%, steps per 1000 clocks %.2f at 50 %%, %.2f at 100 %%", lowest,
+                  highest, 1000 * slow_rate, 1000 * fast_rate);
+    report(bench, host, "override", extra);
+    EXPECT_TRUE(raised);
+    EXPECT_TRUE(at_full) << "E did not reach 100 % while the card moved";
+    EXPECT_EQ(lowest, 50);
+    EXPECT_EQ(highest, 100);
+    EXPECT_GT(fast_steps, 100U);
+    EXPECT_LT(slow_rate, 0.7 * fast_rate) << "the steps did not slow down at 50 %";
+    EXPECT_FALSE(bench.failed());
+    EXPECT_FALSE(s.state & kStateFault);
+    expect_positions(bench, s, program.travel);
+}
+
 struct CardScenario {
     const char* name;  // for the command line and the trace's file name
     void (*run)(CardBench&);
@@ -553,7 +619,7 @@ inline const std::vector<CardScenario>& card_scenarios() {
     static const std::vector<CardScenario> list = {
         {"stream", scenario_streaming},  {"hold", scenario_hold},         {"estop", scenario_estop},
         {"corrupt", scenario_corrupted_frames}, {"lost", scenario_lost_replies}, {"underrun", scenario_underrun},
-        {"abort", scenario_abort},
+        {"abort", scenario_abort},       {"override", scenario_override},
     };
     return list;
 }

@@ -110,6 +110,7 @@ TEST(CardLockstep, CorruptedFramesAreRetriedAndChangeNothing) { run("corrupt"); 
 TEST(CardLockstep, LostPushRepliesAreSentAgainAndQueuedOnce) { run("lost"); }
 TEST(CardLockstep, AnUnderrunStopsAndStreamingGoesOn) { run("underrun"); }
 TEST(CardLockstep, AbortFlushesTheQueueAndLatches) { run("abort"); }
+TEST(CardLockstep, TheFeedOverrideStretchesTimeAndKeepsThePath) { run("override"); }
 
 }  // namespace
 }  // namespace decas::card::test

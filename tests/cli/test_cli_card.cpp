@@ -57,6 +57,10 @@ TEST_F(CliCard, BadCardOptionsAreStatusTwoWithAMessageAndWriteNothing) {
         {l + kFeed + " --hold-at 100", "--hold-at needs --resume-at"},
         {l + kFeed + " --resume-at 100", "--resume-at needs --hold-at"},
         {l + kFeed + " --hold-at 100 --resume-at 50", "--resume-at must come after --hold-at"},
+        {l + " --feed 5000 --accel 5e6 --override 50", "--override applies only to --card"},
+        {l + kFeed + " --override 0", "--override 0: must be 1 .. 200 (percent)"},
+        {l + kFeed + " --override 150", "--override 150 is above --max-override 100"},
+        {l + kFeed + " --max-override 250", "--max-override 250: must be 100 .. 200"},
         {kExamples + "/paths/helix3d.json" + kFeed, "helix3d.json: segment 5: degree 5, the card's DEGREE is 3"},
     };
     for (const Case& c : cases) {
@@ -205,6 +209,33 @@ TEST_F(CliCard, AFeedHoldStopsAndResumesOnTheSameLatticePath) {
     EXPECT_GT(lattice_path(held).size(), 100U);
     const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / "held.json"));
     EXPECT_EQ(report["final_positions"], (std::vector<std::int64_t>{40, -30}));
+}
+
+// The feed override (docs/card.md, "Feed override"): the same lattice path, its time stretched
+// by FULL / E.
+TEST_F(CliCard, TheFeedOverrideStretchesTheTimeAndKeepsTheLatticePath) {
+    const fs::path loop = write("loop.json", kLoop);
+    ASSERT_EQ(run("run " + loop.string() + kFeed + outputs("plain")).status, 0);
+    Result r = run("run " + loop.string() + kFeed + " --override 50" + outputs("half"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    // planned for 200 %, run at 100 %: the commanded feed, with the ramps a quarter as steep
+    r = run("run " + loop.string() + kFeed + " --max-override 200 --override 100" + outputs("planned200"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::string plain = slurp(dir_ / "plain.steps");
+    for (const char* name : {"half", "planned200"}) {
+        const std::string steps = slurp(dir_ / (std::string(name) + ".steps"));
+        EXPECT_EQ(lattice_path(steps), lattice_path(plain)) << name;
+        const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / (std::string(name) + ".json")));
+        EXPECT_EQ(report["final_positions"], (std::vector<std::int64_t>{40, -30})) << name;
+    }
+    const auto clocks = [&](const char* name) {
+        return nlohmann::json::parse(slurp(dir_ / (std::string(name) + ".json")))["card_clocks"].get<double>();
+    };
+    std::printf("card clocks: %.0f plain, %.0f at 50 %%, %.0f planned for 200 %% run at 100 %%\n", clocks("plain"),
+                clocks("half"), clocks("planned200"));
+    EXPECT_GT(clocks("half"), 1.8 * clocks("plain"));   // about twice the time at half the speed
+    EXPECT_LT(clocks("half"), 2.2 * clocks("plain"));
+    EXPECT_GT(clocks("planned200"), clocks("plain"));   // the same feed, gentler ramps
 }
 
 TEST_F(CliCard, AnEstopEndsTheRunWhereTheCardStoppedAndTheCountersAgree) {

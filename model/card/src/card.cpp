@@ -1,6 +1,7 @@
 // card.cpp -- the motion card at its pins (card.hpp); the RTL is rtl/decas_card.v, wire for wire.
 #include "decas/card/card.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -55,6 +56,8 @@ void Card::reset() {
     latched_ = true;
     started_ = feed_hold_ = underrun_ = fault_ = was_busy_ = false;
     state_ = 0;
+    override_ = kOverrideReset;
+    ramp_count_ = dda_ = 0;
 }
 
 std::vector<AxisTiming> Card::timing_from_settings() const {
@@ -104,9 +107,28 @@ void Card::clock(const CardPins& pins) {
     sin.estop = stop;
     const bool stage_ready = stage_.ready(sin);
 
+    // The feed override (docs/card.md, "Feed override"): the governor runs on E of every FULL
+    // clocks it could run; E goes to min(OVERRIDE, FULL) at once while V = 0, one percent per
+    // RAMP cruising clocks while V = T, not while V ramps.
+    const int full = cmd.override_full;
+    const int goal = std::min<int>(cmd.override_percent, full);
+    const bool may_run = started_ && !stop && stage_ready;
+    const bool dda_tick = dda_ + override_ >= full;
+    int next_override = override_, next_ramp_count = 0;
+    if (core_.feed() == 0) {
+        next_override = goal;
+    } else if (core_.at_target(feed_hold_) && override_ != goal) {
+        if (ramp_count_ + 1 >= cmd.override_ramp) {
+            next_override = override_ < goal ? override_ + 1 : override_ - 1;
+        } else {
+            next_ramp_count = ramp_count_ + 1;
+        }
+    }
+    const int next_dda = latched_ ? 0 : may_run ? (dda_tick ? dda_ + override_ - full : dda_ + override_) : dda_;
+
     GovernedCoreInput cin;
     cin.reset = latched_;
-    cin.enable = started_ && !stop && stage_ready;
+    cin.enable = may_run && dda_tick;
     cin.feed_hold = feed_hold_;
     cin.ld_valid = queue.ld_valid;
     cin.ld_data = queue.ld_data;
@@ -174,6 +196,9 @@ void Card::clock(const CardPins& pins) {
     fault_ = fault;
     was_busy_ = busy;
     state_ = state;
+    override_ = next_override;
+    ramp_count_ = next_ramp_count;
+    dda_ = next_dda;
     apply_settings();
 }
 

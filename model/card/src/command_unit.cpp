@@ -88,6 +88,8 @@ void CommandUnit::reset() {
     out_.step_invert.assign(n, false);
     out_.dir_invert.assign(n, false);
     out_.override_percent = kOverrideReset;
+    out_.override_full = kOverrideFullReset;
+    out_.override_ramp = kOverrideRampReset;
 }
 
 std::uint8_t CommandUnit::config_address_of(const CommandInput& in) const {
@@ -107,6 +109,8 @@ bool CommandUnit::config_ok(const CommandInput& in) const {
     const std::uint8_t address = config_address_of(in);
     const std::uint32_t value = config_value_of(in);
     if (address == kRegOverride) return value >= kOverrideMin && value <= kOverrideMax;
+    if (address == kRegOverrideFull) return value >= kOverrideFullMin && value <= kOverrideFullMax;
+    if (address == kRegOverrideRamp) return value >= kOverrideRampMin && value <= kOverrideRampMax;
     const unsigned field = address & ((1U << kRegAxisShift) - 1);
     const bool fits = field == static_cast<unsigned>(ConfigField::Polarity)
                           ? value <= (kPolarityStepInvert | kPolarityDirInvert)
@@ -122,7 +126,10 @@ std::uint8_t CommandUnit::verdict(const CommandInput& in) const {
     const bool exempt = in.rx_cmd == cmd(Command::ReadStatus) || in.rx_cmd == cmd(Command::ReadInfo) ||
                         in.rx_cmd == cmd(Command::Nop) ||
                         in.rx_cmd == cmd(Command::Abort) || in.rx_cmd == cmd(Command::Rearm);
-    const bool not_now = (in.estop_latched && !exempt) || (is_config && config_is_axis(in) && !in.idle);
+    // the step timing and the override's FULL and RAMP change only while nothing moves
+    const std::uint8_t address = config_address_of(in);
+    const bool idle_only = config_is_axis(in) || address == kRegOverrideFull || address == kRegOverrideRamp;
+    const bool not_now = (in.estop_latched && !exempt) || (is_config && idle_only && !in.idle);
     if (bad) return st(Status::BadCommand);
     if (not_now) return st(Status::NotNow);
     if (is_push && full_) return st(Status::QueueFull);
@@ -242,6 +249,8 @@ void CommandUnit::clock(const CommandInput& in) {
         next.abort = in.rx_cmd == cmd(Command::Abort);
         next.rearm = in.rx_cmd == cmd(Command::Rearm);
         if (is_config && address == kRegOverride) next.override_percent = static_cast<std::uint8_t>(value);
+        if (is_config && address == kRegOverrideFull) next.override_full = static_cast<std::uint8_t>(value);
+        if (is_config && address == kRegOverrideRamp) next.override_ramp = static_cast<std::uint16_t>(value);
         if (is_config && axis_register) {
             const auto axis = static_cast<std::size_t>(address >> kRegAxisShift);
             const auto field = static_cast<ConfigField>(address & ((1U << kRegAxisShift) - 1));

@@ -194,6 +194,7 @@ SC_MODULE(Checker) {
     sc_in<bool> o_ld_ready, o_gv_ready, o_tick, o_seg_last, o_busy, o_pending, o_fault, o_ce, o_gv_fault;
     sc_in<uint32_t> o_step, o_dir, o_tag, o_fault_code, o_ld_errors;
     sc_in<uint64_t> o_feed, o_budget;
+    sc_in<bool> o_at_target;
     ModelCore* model = nullptr;
     Loader* loader = nullptr;
     std::uint64_t clocks = 0, iterations = 0, steps = 0;
@@ -231,6 +232,8 @@ SC_MODULE(Checker) {
             if ((o_budget.read() & mask) != (static_cast<std::uint64_t>(g.budget()) & mask))
                 return fail("o_budget: expected " + std::to_string(g.budget()));
             if (o_gv_fault.read() != g.fault()) return fail("o_gv_fault");
+            const bool at_target = g.control().target_feed(false) == g.feed();  // i_feed_hold is low here
+            if (o_at_target.read() != at_target) return fail(std::string("o_at_target: expected ") + (at_target ? "1" : "0"));
         }
         ++clocks;
         if (exp.tick) {
@@ -253,6 +256,7 @@ struct Bench {
         o_gv_pending;
     sc_signal<uint32_t> o_step, o_dir, o_tag, o_fault_code, o_ld_errors, o_gv_fault_code, o_gv_ld_errors;
     sc_signal<uint64_t> o_feed, o_budget;
+    sc_signal<bool> o_at_target;
     sc_signal<uint32_t> o_norm;  // NW = 25 bits for 3 axes
     Vsc_decas_governed_core_d3_a3 dut;
     ModelCore model;
@@ -286,6 +290,7 @@ struct Bench {
         dut.o_ce(o_ce);
         dut.o_feed(o_feed);
         dut.o_budget(o_budget);
+        dut.o_at_target(o_at_target);
         dut.o_norm(o_norm);
         dut.o_activate(o_activate);
         dut.o_gv_pending(o_gv_pending);
@@ -334,6 +339,7 @@ struct Bench {
         checker.o_ld_errors(o_ld_errors);
         checker.o_feed(o_feed);
         checker.o_budget(o_budget);
+        checker.o_at_target(o_at_target);
         checker.model = &model;
         checker.loader = &loader;
     }

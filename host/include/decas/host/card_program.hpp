@@ -45,4 +45,18 @@ struct CardProgram {
 
 CardProgram plan_card_program(const Path& path, const card::CardConfig& card, const governor::FeedRequest& request);
 
+// A program for overrides up to `full` percent (100 .. 200; docs/card.md, "Feed override"):
+// the feed, the rapid feed and every segment's programmed feed times full / 100, the
+// acceleration as it is. The card runs that plan at E / FULL of its speed. InputError for a
+// `full` outside 100 .. 200.
+void plan_for_override(Path& path, governor::FeedRequest& request, int full);
+
+// RAMP of the card's feed override (docs/card.md, "Feed override"): the fewest clocks per
+// percent step of the effective override that keep the override's own ramp within `accel`
+// (BLU/s^2), for a program whose largest planned feed is `planned_feed` (BLU/s, planned for
+// FULL = `full` percent) on a card clocked at `clock_hz`: ceil(planned_feed clock_hz / (full
+// accel)), at least 1. decas::InputError when a value is not positive and finite, `full` is
+// outside 100 .. 200, or the result does not fit the 16-bit register.
+std::uint16_t override_ramp_clocks(double planned_feed, double clock_hz, int full, double accel);
+
 }  // namespace decas::host

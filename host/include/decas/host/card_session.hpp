@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,11 @@ struct StreamOptions {
     double poll_seconds = 100e-6;          // between status reads while waiting
     std::uint64_t max_polls = 10'000'000;  // then the card is taken to be stuck
     std::function<void()> before_transaction;
+    // The feed override (docs/card.md, "Feed override"), written after prepare() when set:
+    // FULL and RAMP (the program planned for its feed times FULL / 100), then OVERRIDE.
+    std::optional<int> override_full;
+    std::optional<int> override_ramp;
+    std::optional<int> override_percent;
 };
 
 struct StreamResult {
@@ -71,6 +77,8 @@ public:
     // the stream() that called it).
     void hold() { command(card::Command::Hold); }
     void resume() { command(card::Command::Resume); }
+    // OVERRIDE: the feed override in percent (1 .. 200, any time).
+    void set_override(int percent);
 
 private:
     void command(card::Command command, const std::vector<std::uint8_t>& payload = {});

@@ -92,6 +92,7 @@ public:
     bool latched() const { return latched_; }
     bool started() const { return started_; }
     bool feed_hold() const { return feed_hold_; }
+    int effective_override() const { return override_; }  // E, percent (docs/card.md, "Feed override")
 
 private:
     std::vector<AxisTiming> timing_from_settings() const;
@@ -110,6 +111,9 @@ private:
     bool latched_ = true, started_ = false, feed_hold_ = false, underrun_ = false, fault_ = false;
     bool was_busy_ = false;
     std::uint8_t state_ = 0;
+    int override_ = kOverrideReset;  // E
+    int ramp_count_ = 0;             // cruising clocks towards E's next step
+    int dda_ = 0;                    // the governor's enable DDA, < FULL
     std::vector<AxisTiming> applied_;  // the timing the stage has
 };
 

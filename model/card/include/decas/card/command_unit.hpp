@@ -43,6 +43,14 @@ constexpr std::uint8_t kRegOverride = DECAS_CARD_REG_OVERRIDE;
 constexpr std::uint32_t kOverrideMin = DECAS_CARD_OVERRIDE_MIN;
 constexpr std::uint32_t kOverrideMax = DECAS_CARD_OVERRIDE_MAX;
 constexpr std::uint8_t kOverrideReset = DECAS_CARD_OVERRIDE_RESET;
+constexpr std::uint8_t kRegOverrideFull = DECAS_CARD_REG_OVERRIDE_FULL;
+constexpr std::uint32_t kOverrideFullMin = DECAS_CARD_OVERRIDE_FULL_MIN;
+constexpr std::uint32_t kOverrideFullMax = DECAS_CARD_OVERRIDE_FULL_MAX;
+constexpr std::uint8_t kOverrideFullReset = DECAS_CARD_OVERRIDE_FULL_RESET;
+constexpr std::uint8_t kRegOverrideRamp = DECAS_CARD_REG_OVERRIDE_RAMP;
+constexpr std::uint32_t kOverrideRampMin = DECAS_CARD_OVERRIDE_RAMP_MIN;
+constexpr std::uint32_t kOverrideRampMax = DECAS_CARD_OVERRIDE_RAMP_MAX;
+constexpr std::uint16_t kOverrideRampReset = DECAS_CARD_OVERRIDE_RAMP_RESET;
 constexpr std::size_t kStatusHeadBytes = DECAS_CARD_STATUS_HEAD_BYTES;
 constexpr std::size_t kStatusPositionBytes = DECAS_CARD_STATUS_POSITION_BYTES;
 
@@ -117,6 +125,8 @@ struct CommandOutputs {
     std::vector<std::uint32_t> step_len, step_space, dir_setup, dir_hold;  // per axis
     std::vector<bool> step_invert, dir_invert;
     std::uint8_t override_percent = kOverrideReset;
+    std::uint8_t override_full = kOverrideFullReset;    // o_override_full
+    std::uint16_t override_ramp = kOverrideRampReset;   // o_override_ramp
     bool operator==(const CommandOutputs& other) const = default;
 };
 

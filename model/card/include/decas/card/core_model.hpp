@@ -86,6 +86,8 @@ public:
     bool pending() const { return image_.pending(); }
     bool ce(const GovernedCoreInput& in) const;  // o_ce: the governor fires in this clock
     std::uint64_t feed() const { return governor_.feed(); }  // o_feed (V)
+    // o_at_target: V equals the governor's target T (it does not ramp at this edge)
+    bool at_target(bool feed_hold) const { return governor_.control().target_feed(feed_hold) == governor_.feed(); }
     bool governor_fault() const { return governor_.fault(); }
     int governor_fault_code() const { return governor_.fault_code(); }
     int governor_ld_errors() const { return gv_ld_errors_; }
