@@ -559,13 +559,19 @@ std::vector<std::uint32_t> per_axis(const char* option, const std::vector<std::u
 }
 
 // --override P and --max-override FULL (docs/card.md, "Feed override"). Throws InputError.
+// The ranges are the card's registers' (decas::card::kOverride*).
 void check_override_args(const CardArgs& c) {
-    const int full = c.max_override.value_or(100);
-    if (full < 100 || full > 200) {
-        throw decas::InputError("--max-override " + std::to_string(full) + ": must be 100 .. 200 (percent)");
+    using namespace decas::card;
+    const int full = c.max_override.value_or(kOverrideFullReset);
+    if (full < static_cast<int>(kOverrideFullMin) || full > static_cast<int>(kOverrideFullMax)) {
+        throw decas::InputError("--max-override " + std::to_string(full) + ": must be " + std::to_string(kOverrideFullMin) +
+                                " .. " + std::to_string(kOverrideFullMax) + " (percent)");
     }
-    const int percent = c.override_percent.value_or(100);
-    if (percent < 1 || percent > 200) throw decas::InputError("--override " + std::to_string(percent) + ": must be 1 .. 200 (percent)");
+    const int percent = c.override_percent.value_or(kOverrideReset);
+    if (percent < static_cast<int>(kOverrideMin) || percent > static_cast<int>(kOverrideMax)) {
+        throw decas::InputError("--override " + std::to_string(percent) + ": must be " + std::to_string(kOverrideMin) + " .. " +
+                                std::to_string(kOverrideMax) + " (percent)");
+    }
     if (percent > full) {
         throw decas::InputError("--override " + std::to_string(percent) + " is above --max-override " + std::to_string(full) +
                                 ": the card runs a program at most as fast as it was planned (plan for more with --max-override)");
@@ -576,12 +582,12 @@ void check_override_args(const CardArgs& c) {
 void apply_override_args(const CardArgs& c, decas::Path& path, decas::governor::FeedRequest& request,
                          decas::host::StreamOptions& options) {
     if (!c.override_percent && !c.max_override) return;
-    const int full = c.max_override.value_or(100);
+    const int full = c.max_override.value_or(decas::card::kOverrideFullReset);
     decas::host::plan_for_override(path, request, full);
     const double fastest = std::max(request.feed, request.rapid_feed.value_or(0));
     options.override_full = full;
     options.override_ramp = decas::host::override_ramp_clocks(fastest, request.clock_hz, full, request.accel);
-    options.override_percent = c.override_percent.value_or(100);
+    options.override_percent = c.override_percent.value_or(decas::card::kOverrideReset);
 }
 
 // The step timing of every axis from --step-len, --step-space, --dir-setup, --dir-hold.
