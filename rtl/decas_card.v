@@ -134,6 +134,7 @@ module decas_card #(
     wire [AXES-1:0] step_invert, dir_invert;
     wire [7:0]    override_percent, override_full;
     wire [15:0]   override_ramp;
+    wire [7:0]    override_effective;  // E (decas_feed_override), reported by READ_STATUS
     wire [15:0]   tag16;
 
     decas_card_cmd #(.AXES(AXES), .TIMING_BITS(TIMING_BITS), .QUEUE_DEPTH_LOG2(QUEUE_DEPTH_LOG2),
@@ -182,6 +183,7 @@ module decas_card #(
         .i_crc_errors    (crc_errors),
         .i_frame_errors  (frame_errors),
         .i_tag           (tag16),
+        .i_override_effective (override_effective),
         .i_positions     (o_positions)
     );
 
@@ -250,47 +252,28 @@ module decas_card #(
     wire            gov_at_target;
 
     // ---------------------------------------------------------------- feed override
-    // (docs/card.md, "Feed override") The governor is enabled on E of every FULL clocks it could
-    // run (a DDA): the planned motion with its time stretched by FULL / E. E goes to G =
-    // min(OVERRIDE, FULL): at once while V = 0, one percent per RAMP clocks while V = T (a
-    // cruise), not while V ramps, so that the two ramps never change the speed at one edge.
-    localparam [7:0] OVERRIDE_RESET = `DECAS_CARD_OVERRIDE_RESET;
-    wire [7:0]  override_goal = override_percent < override_full ? override_percent : override_full;
-    reg  [7:0]  r_override;    // E, <= FULL while started (FULL changes only while not started, V = 0)
-    reg  [15:0] r_ramp_count;  // cruising clocks towards E's next step
-    reg  [7:0]  r_dda;         // < FULL
-    wire [8:0]  dda_sum  = {1'b0, r_dda} + {1'b0, r_override};
-    wire        dda_tick = dda_sum >= {1'b0, override_full};
-    wire        may_run  = r_started & ~stop & stage_ready;  // the governor could run in this clock
-    wire [16:0] ramp_next = {1'b0, r_ramp_count} + 17'd1;
-    always @(posedge i_clk) begin
-        if (i_reset) begin
-            r_override   <= OVERRIDE_RESET;
-            r_ramp_count <= 16'd0;
-            r_dda        <= 8'd0;
-        end else begin
-            if (gov_feed == {SW{1'b0}}) begin
-                r_override   <= override_goal;
-                r_ramp_count <= 16'd0;
-            end else if (gov_at_target && r_override != override_goal) begin
-                if (ramp_next >= {1'b0, override_ramp}) begin
-                    r_ramp_count <= 16'd0;
-                    r_override   <= r_override < override_goal ? r_override + 8'd1 : r_override - 8'd1;
-                end else begin
-                    r_ramp_count <= ramp_next[15:0];
-                end
-            end else begin
-                r_ramp_count <= 16'd0;
-            end
-            if (core_reset)   r_dda <= 8'd0;
-            else if (may_run) r_dda <= dda_tick ? dda_sum[7:0] - override_full : dda_sum[7:0];
-        end
-    end
+    // (docs/card.md, "Feed override") time dilation of the governor's enable by a DDA
+    wire       standing = gov_feed == {SW{1'b0}};
+    wire       may_run  = r_started & ~stop & stage_ready;  // the governor could run in this clock
+    wire       override_tick;
+    decas_feed_override u_override (
+        .i_clk       (i_clk),
+        .i_reset     (i_reset),
+        .i_clear     (core_reset | ~r_started),
+        .i_run       (may_run),
+        .i_standing  (standing),
+        .i_at_target (gov_at_target),
+        .i_override  (override_percent),
+        .i_full      (override_full),
+        .i_ramp      (override_ramp),
+        .o_tick      (override_tick),
+        .o_effective (override_effective)
+    );
 
     decas_governed_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS)) u_core (
         .i_clk          (i_clk),
         .i_reset        (core_reset),
-        .i_enable       (may_run & dda_tick),
+        .i_enable       (override_tick),
         .i_feed_hold    (r_feed_hold),
         .i_ld_valid     (ld_valid),
         .o_ld_ready     (ld_ready),
@@ -358,7 +341,7 @@ module decas_card #(
     );
 
     // ---------------------------------------------------------------- the card's state
-    wire held = r_feed_hold & (gov_feed == {SW{1'b0}});
+    wire held = r_feed_hold & standing;
     always @(posedge i_clk) begin
         if (i_reset) begin
             r_latched   <= 1'b1;

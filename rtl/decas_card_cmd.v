@@ -91,6 +91,7 @@ module decas_card_cmd #(
     input  wire [15:0]                 i_crc_errors,     // decas_spi_link o_crc_errors
     input  wire [15:0]                 i_frame_errors,   // decas_spi_link o_frame_errors
     input  wire [15:0]                 i_tag,            // the running segment's tag
+    input  wire [7:0]                  i_override_effective,  // E of the feed override, percent
     input  wire [AXES*32-1:0]          i_positions       // axis a at [a*32 +: 32]
 );
     generate
@@ -231,7 +232,7 @@ module decas_card_cmd #(
         status_now = {SNAP_BITS{1'b0}};
         status_now[SNAP_BITS-1 -: 8 * `DECAS_CARD_STATUS_HEAD_BYTES] =
             {i_state, {{(15 - QUEUE_DEPTH_LOG2){1'b0}}, i_queue_level}, {{(15 - QUEUE_DEPTH_LOG2){1'b0}}, i_queue_free},
-             i_crc_errors, i_frame_errors, o_refused_pushes, i_tag};
+             i_crc_errors, i_frame_errors, o_refused_pushes, i_tag, i_override_effective};
         for (a = 0; a < AXES; a = a + 1)
             status_now[(AXES - 1 - a) * 32 +: 32] = i_positions[a * 32 +: 32];
     end

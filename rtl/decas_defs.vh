@@ -130,12 +130,12 @@
 `define DECAS_CARD_OVERRIDE_RAMP_MIN 1
 `define DECAS_CARD_OVERRIDE_RAMP_MAX 65535
 `define DECAS_CARD_OVERRIDE_RAMP_RESET 1
-`define DECAS_CARD_STATUS_HEAD_BYTES 13  // READ_STATUS reply: state, 6 16-bit fields, ...
+`define DECAS_CARD_STATUS_HEAD_BYTES 14  // READ_STATUS reply: state, 6 16-bit fields, ...
 `define DECAS_CARD_STATUS_POSITION_BYTES 4  // ... then a 32-bit position per axis
 // READ_INFO reply: what the card was built as, so that a host plans for it (docs/card.md)
 `define DECAS_CARD_INFO_BYTES 13  // magic (4), version, DEGREE, AXES, M_MAX, FRAC_BITS, QUEUE_DEPTH_LOG2, TIMING_BITS, MAX_PAYLOAD (2)
 `define DECAS_CARD_INFO_MAGIC 1145258323  // bytes 0..3 big-endian: "DCAS" (0x44434153)
-`define DECAS_CARD_INFO_VERSION 1  // byte 4: the layout of this reply and of the card's frames
+`define DECAS_CARD_INFO_VERSION 2  // byte 4: the layout of this reply and of the card's frames
 // The card state byte (READ_STATUS byte 0, decas_card o_state; docs/card.md, "Card top"): bit masks.
 `define DECAS_CARD_STATE_STARTED 1  // START was taken (cleared by an e-stop, abort or fault)
 `define DECAS_CARD_STATE_FEED_HOLD 2  // HOLD was taken and no RESUME since: the feed ramps to 0

@@ -590,6 +590,15 @@ void apply_override_args(const CardArgs& c, decas::Path& path, decas::governor::
     options.override_percent = c.override_percent.value_or(decas::card::kOverrideReset);
 }
 
+// The report's override object: what the session wrote (or the card's reset values) and E at the end.
+void report_override(decas::CardReport& report, const decas::host::StreamOptions& options,
+                     const decas::host::CardStatus& final_status) {
+    report.override_percent = options.override_percent.value_or(decas::card::kOverrideReset);
+    report.override_full = options.override_full.value_or(decas::card::kOverrideFullReset);
+    report.override_ramp = options.override_ramp.value_or(decas::card::kOverrideRampReset);
+    report.final_override = final_status.override_effective;
+}
+
 // The step timing of every axis from --step-len, --step-space, --dir-setup, --dir-hold.
 std::vector<decas::card::AxisTiming> card_timing(const CardArgs& c, const decas::card::CardConfig& config) {
     std::vector<decas::card::AxisTiming> timing(static_cast<std::size_t>(config.axes));
@@ -752,6 +761,7 @@ int do_run_card(const RunArgs& args) {
     card_report.clocks = transport.clocks();
     card_report.corrupted_frames = static_cast<std::uint64_t>(transport.corrupted());
     card_report.estopped = streamed.estopped;
+    report_override(card_report, stream_options, streamed.final_status);
     report.card = card_report;
 
     std::vector<decas::OutputWriter> more;
@@ -880,6 +890,7 @@ int do_stream(const StreamArgs& args) {
                                     counted_from.at(a));
     }
     c.estopped = streamed.estopped;
+    report_override(c, options, streamed.final_status);
     report.polls = streamed.polls;
     report.final_state = streamed.final_status.state;
     if (args.report.given) outputs.commit({text_writer(decas::stream_report_to_json(report))});

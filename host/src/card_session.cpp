@@ -24,6 +24,7 @@ CardStatus decode_status(const std::vector<std::uint8_t>& payload, int axes) {
     s.frame_errors = be16(7);
     s.refused_pushes = be16(9);
     s.tag = be16(11);
+    s.override_effective = payload[13];
     for (int a = 0; a < axes; ++a) {
         const std::size_t i = card::kStatusHeadBytes + static_cast<std::size_t>(a) * card::kStatusPositionBytes;
         const std::uint32_t raw = (std::uint32_t{payload[i]} << 24) | (std::uint32_t{payload[i + 1]} << 16) |

@@ -30,6 +30,7 @@
 #include "decas/card/card.hpp"
 #include "decas/card/frame.hpp"
 #include "decas/governor/governor.hpp"
+#include "decas/host/card_session.hpp"
 #include "decas/host/link_client.hpp"
 #include "decas/host/transport.hpp"
 #include "decas/kernel/core_config.hpp"
@@ -184,15 +185,7 @@ inline Program make_program(int segments, std::uint64_t seed) {
     return p;
 }
 
-struct CardStatus {
-    std::uint8_t state = 0;
-    std::uint16_t level = 0, free = 0, crc_errors = 0, frame_errors = 0, refused = 0, tag = 0;
-    std::vector<std::int64_t> positions;
-};
-
-inline std::uint16_t be16(const std::vector<std::uint8_t>& b, std::size_t i) {
-    return static_cast<std::uint16_t>((b[i] << 8) | b[i + 1]);
-}
+using host::CardStatus;
 
 // The host's side of a scenario: the link client over the bench.
 class Host {
@@ -205,21 +198,7 @@ public:
     CardStatus status() {
         const Reply r = client_.exchange(Command::ReadStatus, {}, status_reply_bytes(kCardAxes));
         EXPECT_EQ(r.status, static_cast<std::uint8_t>(Status::Ok));
-        CardStatus s;
-        s.state = r.payload.at(0);
-        s.level = be16(r.payload, 1);
-        s.free = be16(r.payload, 3);
-        s.crc_errors = be16(r.payload, 5);
-        s.frame_errors = be16(r.payload, 7);
-        s.refused = be16(r.payload, 9);
-        s.tag = be16(r.payload, 11);
-        for (int a = 0; a < kCardAxes; ++a) {
-            const std::size_t i = kStatusHeadBytes + static_cast<std::size_t>(a) * kStatusPositionBytes;
-            const std::uint32_t raw = (std::uint32_t{r.payload[i]} << 24) | (std::uint32_t{r.payload[i + 1]} << 16) |
-                                      (std::uint32_t{r.payload[i + 2]} << 8) | r.payload[i + 3];
-            s.positions.push_back(static_cast<std::int32_t>(raw));
-        }
-        return s;
+        return host::decode_status(r.payload, kCardAxes);
     }
     // READ_INFO (the card's parameters), REARM and the step timing (2-clock pulse, space, setup
     // and hold on every axis).
@@ -294,10 +273,10 @@ public:
         StallWatch watch;
         while (!bench_.failed()) {
             const CardStatus s = status();
-            if (!(s.state & kStateBusy) && s.level == 0) return;
+            if (!(s.state & kStateBusy) && s.queue_level == 0) return;
             if (watch.stalled(bench_)) {
                 ADD_FAILURE() << "the card did not finish: no step for " << watch.clocks(bench_) << " clocks (state byte "
-                              << int{s.state} << ", queue level " << s.level << ", tag " << s.tag << ")";
+                              << int{s.state} << ", queue level " << s.queue_level << ", tag " << s.tag << ")";
                 return;
             }
             bench_.idle(5000);
@@ -367,7 +346,7 @@ inline void scenario_streaming(CardBench& bench) {
     report(bench, host, "streaming");
     EXPECT_FALSE(bench.failed());
     EXPECT_GT(host.stats().refused_pushes, 0U);  // the queue was full at times
-    EXPECT_EQ(s.refused, host.stats().refused_pushes);
+    EXPECT_EQ(s.refused_pushes, host.stats().refused_pushes);
     EXPECT_TRUE(s.state & kStateUnderrun);        // the normal end: the core ran out of segments
     EXPECT_FALSE(s.state & kStateFault);
     expect_positions(bench, s, program.travel);
@@ -428,7 +407,7 @@ inline void scenario_estop(CardBench& bench) {
         CardStatus s = host.status();
         EXPECT_TRUE(s.state & kStateEstopLatched);
         EXPECT_TRUE(s.state & kStateEstopPin);
-        EXPECT_EQ(s.level, 0U);  // flushed
+        EXPECT_EQ(s.queue_level, 0U);  // flushed
         for (int a = 0; a < kCardAxes; ++a) EXPECT_EQ(s.positions[static_cast<std::size_t>(a)], bench.position(a));
         EXPECT_EQ(host.command(Command::Start), static_cast<std::uint8_t>(Status::NotNow));
         // REARM while the pin is still active does not re-arm
@@ -531,7 +510,7 @@ inline void scenario_abort(CardBench& bench) {
         EXPECT_EQ(bench.steps(), before);
         const CardStatus s = host.status();
         EXPECT_TRUE(s.state & kStateEstopLatched);
-        EXPECT_EQ(s.level, 0U);
+        EXPECT_EQ(s.queue_level, 0U);
         EXPECT_EQ(host.command(Command::Push, push_payload({program.entries[0][0]})), static_cast<std::uint8_t>(Status::NotNow));
         ASSERT_EQ(host.command(Command::Rearm), static_cast<std::uint8_t>(Status::Ok));
         host.restart();
@@ -577,6 +556,7 @@ inline void scenario_override(CardBench& bench) {
             slow_steps = bench.steps() - mark_steps;
             slow_clocks = bench.clocks() - mark_clocks;
             EXPECT_EQ(e, 50);
+            EXPECT_EQ(host.status().override_effective, 50);  // E as READ_STATUS shows it
             ASSERT_EQ(host.command(Command::Override, {100}), ok);
             EXPECT_EQ(host.command(Command::WriteConfig, config_payload(kRegOverrideFull, 150)),
                       static_cast<std::uint8_t>(Status::NotNow));  // only while idle
@@ -592,6 +572,7 @@ inline void scenario_override(CardBench& bench) {
         fast_clocks = bench.clocks() - mark_clocks;
     }
     const CardStatus s = host.status();
+    EXPECT_EQ(s.override_effective, 100);
     const double slow_rate = slow_clocks ? static_cast<double>(slow_steps) / static_cast<double>(slow_clocks) : 0;
     const double fast_rate = fast_clocks ? static_cast<double>(fast_steps) / static_cast<double>(fast_clocks) : 0;
     char extra[160];

@@ -59,6 +59,7 @@ public:
         r.i_crc_errors = in.crc_errors;
         r.i_frame_errors = in.frame_errors;
         r.i_tag = in.tag;
+        r.i_override_effective = in.override_effective;
         for (int a = 0; a < kAxes; ++a) r.i_positions[a] = in.positions.at(static_cast<std::size_t>(a));
         r.eval();
         const test::Where c{clocks_, frame};
@@ -159,6 +160,7 @@ TEST(CardCommandUnit, MatchesTheModelEveryClock) {
             c.estop_latched = rng() % 12 == 0;
             c.state = static_cast<std::uint8_t>(rng());
             c.tag = static_cast<std::uint16_t>(rng());
+            c.override_effective = static_cast<std::uint8_t>(rng());
             std::uint8_t cmd = static_cast<std::uint8_t>(rng() % 16 == 0 ? rng() : rng() % 11);
             if (rng() % 3 == 0) cmd = static_cast<std::uint8_t>(Command::Push);
             const std::vector<std::uint8_t> payload = random_payload(rng, cmd);

@@ -228,6 +228,16 @@ TEST_F(CliCard, TheFeedOverrideStretchesTheTimeAndKeepsTheLatticePath) {
         const nlohmann::json report = nlohmann::json::parse(slurp(dir_ / (std::string(name) + ".json")));
         EXPECT_EQ(report["final_positions"], (std::vector<std::int64_t>{40, -30})) << name;
     }
+    // the report's override object: what was written, and E as the card's last status showed it
+    const nlohmann::json half = nlohmann::json::parse(slurp(dir_ / "half.json"))["override"];
+    EXPECT_EQ(half["percent"], 50);
+    EXPECT_EQ(half["full"], 100);
+    EXPECT_EQ(half["final_effective"], 50);
+    const nlohmann::json planned = nlohmann::json::parse(slurp(dir_ / "planned200.json"))["override"];
+    EXPECT_EQ(planned["full"], 200);
+    EXPECT_EQ(planned["final_effective"], 100);
+    EXPECT_GE(planned["ramp_clocks"].get<int>(), 1);
+    EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "plain.json"))["override"]["final_effective"], 100);
     const auto clocks = [&](const char* name) {
         return nlohmann::json::parse(slurp(dir_ / (std::string(name) + ".json")))["card_clocks"].get<double>();
     };

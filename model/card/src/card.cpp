@@ -124,7 +124,7 @@ void Card::clock(const CardPins& pins) {
             next_ramp_count = ramp_count_ + 1;
         }
     }
-    const int next_dda = latched_ ? 0 : may_run ? (dda_tick ? dda_ + override_ - full : dda_ + override_) : dda_;
+    const int next_dda = (latched_ || !started_) ? 0 : may_run ? (dda_tick ? dda_ + override_ - full : dda_ + override_) : dda_;
 
     GovernedCoreInput cin;
     cin.reset = latched_;
@@ -158,6 +158,7 @@ void Card::clock(const CardPins& pins) {
     kin.estop_latched = latched_;
     kin.state = state_;
     kin.tag = static_cast<std::uint16_t>(core.tag);
+    kin.override_effective = static_cast<std::uint8_t>(override_);
     kin.positions = counters_.outputs();
 
     CounterInput pin;

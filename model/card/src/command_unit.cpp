@@ -150,6 +150,7 @@ std::vector<std::uint8_t> CommandUnit::status_bytes(const CommandInput& in) cons
     put16(in.frame_errors);
     put16(out_.refused_pushes);
     put16(in.tag);
+    bytes.push_back(in.override_effective);
     for (int a = 0; a < axes_; ++a) {
         const auto index = static_cast<std::size_t>(a);
         const std::uint32_t p = index < in.positions.size() ? in.positions[index] : 0;

@@ -15,6 +15,14 @@ nlohmann::ordered_json link_json(const CardReport& c) {
             {"corrupted_frames", c.corrupted_frames}, {"pushes", c.pushes}, {"push_bytes", c.push_bytes}};
 }
 
+// The `override` object both reports carry: the feed override's settings and E at the end.
+nlohmann::ordered_json override_json(const CardReport& c) {
+    return {{"percent", c.override_percent},
+            {"full", c.override_full},
+            {"ramp_clocks", c.override_ramp},
+            {"final_effective", c.final_override}};
+}
+
 }  // namespace
 
 std::string stream_report_to_json(const StreamReport& r) {
@@ -38,6 +46,7 @@ std::string stream_report_to_json(const StreamReport& r) {
     j["link"] = link_json(c);
     j["link"]["polls"] = r.polls;
     j["underruns"] = c.underruns;
+    j["override"] = override_json(c);
     j["start"] = r.start;
     j["final_positions"] = c.final_positions;
     j["final_state"] = r.final_state;
@@ -95,6 +104,7 @@ std::string report_to_json(const Report& report) {
         const CardReport& c = *report.card;
         j["link"] = link_json(c);
         j["underruns"] = c.underruns;
+        j["override"] = override_json(c);
         j["final_positions"] = c.final_positions;
         j["card_clocks"] = c.clocks;
         j["estopped"] = c.estopped;

@@ -33,6 +33,7 @@ namespace decas::host {
 struct CardStatus {
     std::uint8_t state = 0;  // DECAS_CARD_STATE_* bits
     std::uint16_t queue_level = 0, queue_free = 0, crc_errors = 0, frame_errors = 0, refused_pushes = 0, tag = 0;
+    std::uint8_t override_effective = 0;  // E, the feed override in effect, percent
     std::vector<std::int64_t> positions;
 };
 // Throws decas::card::LinkError when the payload is not a status of `axes` axes.

@@ -107,6 +107,7 @@ struct CommandInput {
     std::uint16_t crc_errors = 0;    // i_crc_errors
     std::uint16_t frame_errors = 0;  // i_frame_errors
     std::uint16_t tag = 0;           // i_tag
+    std::uint8_t override_effective = 0;  // i_override_effective (E)
     std::vector<std::uint32_t> positions;  // i_positions, one per axis (missing ones are 0)
 };
 

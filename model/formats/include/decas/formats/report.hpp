@@ -68,6 +68,9 @@ struct CardReport {
     std::uint64_t clocks = 0;                 // card clocks simulated (0 on a real card)
     std::uint64_t corrupted_frames = 0;       // requests the simulated link corrupted on purpose
     bool estopped = false;                    // the e-stop latched: the run ended where the card stood
+    // the feed override (docs/card.md, "Feed override"): the OVERRIDE, FULL and RAMP the host
+    // wrote (or the card's reset values) and E as the card's last status showed it
+    int override_percent = 100, override_full = 100, override_ramp = 1, final_override = 100;
 };
 
 struct Report {
