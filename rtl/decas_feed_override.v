@@ -2,7 +2,7 @@
 // override").
 //
 // A DDA enables the governor on E of every FULL clocks it could run: o_tick = i_run and
-// dda + E >= FULL. A low enable freezes the governor, so the planned motion runs at E / FULL of
+// dda + E >= FULL (not while i_clear). A low enable freezes the governor, so the planned motion runs at E / FULL of
 // its speed on the same lattice path, every acceleration times (E / FULL)^2. E (o_effective)
 // goes to G = min(i_override, i_full): at once while the feed is 0 (i_standing), one percent per
 // i_ramp clocks while the governor cruises (i_at_target), not at all while it ramps, so that
@@ -10,14 +10,16 @@
 //
 // The percentages are 8 bits and RAMP 16, the widths of the card's registers (docs/card.md,
 // register map). FULL and RAMP may change only while i_clear and i_standing hold (the card
-// writes them only while not started); the formal properties below assume it.
+// writes them only while not started); the formal properties below assume it. The DDA's
+// compare is dda >= FULL - E, with FULL - E in a register, to keep one carry chain between the
+// registers and o_tick (the governor's enable: the card's longest path runs through it).
 `default_nettype none
 `include "decas_defs.vh"
 
 module decas_feed_override (
     input  wire        i_clk,
     input  wire        i_reset,      // synchronous: E to the reset override, DDA and ramp count 0
-    input  wire        i_clear,      // the DDA to 0 (the core is reset or the card not started)
+    input  wire        i_clear,      // the DDA to 0, no tick (the core is reset or the card not started)
     input  wire        i_run,        // the governor could run in this clock (the DDA's enable)
     input  wire        i_standing,   // the governor's feed V is 0
     input  wire        i_at_target,  // the governor's feed is at its target (V = T)
@@ -33,34 +35,31 @@ module decas_feed_override (
     reg  [7:0]  r_effective;   // E
     reg  [15:0] r_ramp_count;  // cruising clocks towards E's next step
     reg  [7:0]  r_dda;         // < FULL while not cleared
-    // dda + E <= 199 + 200: 9 bits; after a tick the difference is below FULL again (8 bits)
-    wire [8:0]  dda_sum   = {1'b0, r_dda} + {1'b0, r_effective};
-    wire        dda_carry = dda_sum >= {1'b0, i_full};
+    reg  [7:0]  r_gap;         // FULL - E (while not cleared: FULL changes only while cleared)
+
+    // E and the ramp count after the edge
     wire [16:0] ramp_next = {1'b0, r_ramp_count} + 17'd1;
+    wire        ramp_step = i_at_target && r_effective != goal && ramp_next >= {1'b0, i_ramp};
+    wire [7:0]  effective_next = i_reset    ? OVERRIDE_RESET
+                               : i_standing ? goal
+                               : ramp_step  ? (r_effective < goal ? r_effective + 8'd1 : r_effective - 8'd1)
+                               :              r_effective;
+    wire        counting = !i_reset && !i_standing && i_at_target && r_effective != goal && !ramp_step;
     always @(posedge i_clk) begin
-        if (i_reset) begin
-            r_effective  <= OVERRIDE_RESET;
-            r_ramp_count <= 16'd0;
-        end else if (i_standing) begin
-            r_effective  <= goal;
-            r_ramp_count <= 16'd0;
-        end else if (i_at_target && r_effective != goal) begin
-            if (ramp_next >= {1'b0, i_ramp}) begin
-                r_ramp_count <= 16'd0;
-                r_effective  <= r_effective < goal ? r_effective + 8'd1 : r_effective - 8'd1;
-            end else begin
-                r_ramp_count <= ramp_next[15:0];
-            end
-        end else begin
-            r_ramp_count <= 16'd0;
-        end
-    end
-    always @(posedge i_clk) begin
-        if (i_reset || i_clear) r_dda <= 8'd0;
-        else if (i_run)         r_dda <= dda_carry ? dda_sum[7:0] - i_full : dda_sum[7:0];
+        r_effective  <= effective_next;
+        r_ramp_count <= counting ? ramp_next[15:0] : 16'd0;
+        r_gap        <= i_full - effective_next;
     end
 
-    assign o_tick      = i_run & dda_carry;
+    // dda + E >= FULL  <=>  dda >= FULL - E: one compare of registers (E <= FULL while not
+    // cleared); after a tick dda + E - FULL = dda - (FULL - E), below FULL again.
+    wire dda_carry = r_dda >= r_gap;
+    always @(posedge i_clk) begin
+        if (i_reset || i_clear) r_dda <= 8'd0;
+        else if (i_run)         r_dda <= dda_carry ? r_dda - r_gap : r_dda + r_effective;
+    end
+
+    assign o_tick      = i_run & ~i_clear & dda_carry;
     assign o_effective = r_effective;
 
 `ifdef FORMAL
@@ -107,6 +106,7 @@ module decas_feed_override (
             assert(f_sum == f_ticked + {8'd0, r_dda});
         end
         if (o_tick) assert(i_run);
+        if (!i_clear) assert(r_gap == i_full - r_effective);
     end
     always @(posedge i_clk) if (f_past_valid && !$past(i_reset)) begin
         // E below FULL, the ramp count below RAMP, once they have held for a clock (they change

@@ -180,6 +180,7 @@ module decas_governor #(
     reg  [P:1]        r_f;            // F[1..P]: fired 1 .. P clocks ago
     reg  [NB-1:0]     r_n;            // F[1] + .. + F[P]
     reg  [KW-1:0]     r_k;            // fires in the active segment
+    reg               r_kd_reached;   // r_k >= r_kd (the exit speed's iteration is reached)
     reg  [NB-1:0]     r_warm;         // clocks left before the pipeline is fresh
     reg  [QW-1:0]     r_q0, r_q1;     // (n - F[1] + 1) c and (n - F[1] + 2) c (see Decision)
 
@@ -203,24 +204,43 @@ module decas_governor #(
 
     // The base n - F[1] of the next clock (n' - F'[1]): running n - F[P] (F'[1] = fire),
     // idle 0 (F' = 0), otherwise F holds: n - F[1].
-    // (In reset: 0, and c_next is 0, so r_q0 = r_q1 = 0 after reset.)
+    // (In reset: 0, and c_next is 0, so r_q0 = r_q1 = 0 after reset.) The multipliers below
+    // add 1 and 2 to each candidate and choose last; the formal checker reads base_next.
+`ifdef FORMAL
     wire [NB-1:0] base_next = i_reset ? {NB{1'b0}}
                             : running ? r_n - {{(NB-1){1'b0}}, r_f[P]}
                             : idle    ? {NB{1'b0}}
                             :           r_n - {{(NB-1){1'b0}}, r_f[1]};
-    // (base+1) c_next and (base+2) c_next: shift-add of c_next by the MB bits of the multiplier
-    wire [MB-1:0] mul0 = {{(MB-NB){1'b0}}, base_next} + {{(MB-1){1'b0}}, 1'b1};
-    wire [MB-1:0] mul1 = {{(MB-NB){1'b0}}, base_next} + {{(MB-2){1'b0}}, 2'd2};
-    reg  [QW-1:0] q0_next, q1_next;
-    integer q;
-    always @(*) begin
-        q0_next = {QW{1'b0}};
-        q1_next = {QW{1'b0}};
-        for (q = 0; q < MB; q = q + 1) begin
-            if (mul0[q]) q0_next = q0_next + ({{(QW-NW+1){1'b0}}, c_next[NW-2:0]} << q);
-            if (mul1[q]) q1_next = q1_next + ({{(QW-NW+1){1'b0}}, c_next[NW-2:0]} << q);
+`endif
+    // (base+1) c_next and (base+2) c_next: shift-adds of c_next by the MB bits of the
+    // multipliers, each summed as a balanced tree (MT leaves, heap order: node i has children
+    // 2i+1 and 2i+2), so that a multiply is log2 MT adders deep, not MB.
+    localparam integer MT = 1 << $clog2(MB);   // leaves: MB padded to a power of two
+    wire [QW-1:0] c_next_w = {{(QW-NW+1){1'b0}}, c_next[NW-2:0]};
+    wire [2*QW-1:0] products;                 // {(base+2) c_next, (base+1) c_next}
+    genvar pj;
+    generate
+        for (pj = 0; pj < 2; pj = pj + 1) begin : g_product
+            localparam [MT-1:0] ADD = pj + 1;
+            // base_next + ADD, with the adds done on the candidates (registers) and the choice
+            // last: the state (through i_enable) is late in the clock
+            wire [MT-1:0] if_running = {{(MT-NB){1'b0}}, r_n - {{(NB-1){1'b0}}, r_f[P]}} + ADD;
+            wire [MT-1:0] if_held    = {{(MT-NB){1'b0}}, r_n - {{(NB-1){1'b0}}, r_f[1]}} + ADD;
+            wire [MT-1:0] multiplier = i_reset ? ADD : running ? if_running : idle ? ADD : if_held;
+            reg  [QW*(2*MT-1)-1:0] tree;      // node i at [i*QW +: QW]
+            integer q;
+            always @(*) begin
+                tree = {QW*(2*MT-1){1'b0}};
+                for (q = 0; q < MB; q = q + 1)
+                    if (multiplier[q]) tree[(MT-1+q)*QW +: QW] = c_next_w << q;
+                for (q = MT - 2; q >= 0; q = q - 1)
+                    tree[q*QW +: QW] = tree[(2*q+1)*QW +: QW] + tree[(2*q+2)*QW +: QW];
+            end
+            assign products[pj*QW +: QW] = tree[QW-1:0];
         end
-    end
+    endgenerate
+    wire [QW-1:0] q0_next = products[QW-1:0];
+    wire [QW-1:0] q1_next = products[2*QW-1:QW];
     /* verilator lint_off UNUSEDSIGNAL */ // the norm's sign bit is always 0 (formal: decas_gov_norm)
     wire unused_c_sign = c_next[NW-1];
     /* verilator lint_on UNUSEDSIGNAL */
@@ -243,17 +263,29 @@ module decas_governor #(
 
     // T = 0 in a feed hold, else Vx from iteration kd on, else Vc; V moves towards T by at most a,
     // without overshoot.
-    wire [WB-1:0]  k_w = {{(WB-KW){1'b0}}, r_k};
-    wire [VW-1:0]  target = i_feed_hold ? {VW{1'b0}} : (k_w >= r_kd) ? r_vx : r_vc;
-    // V <- V + clamp(T - V, -a, a): min(V + a, T) below T, max(V - a, T) above, without wrap
-    wire signed [VW+1:0] v_dist = $signed({2'b00, target}) - $signed({2'b00, r_v});   // T - V
-    wire signed [VW+1:0] v_acc  = $signed({2'b00, r_acc});
-    wire signed [VW+1:0] v_step = (v_dist > v_acc) ? v_acc : (v_dist + v_acc < 0) ? -v_acc : v_dist;
-    wire signed [VW+1:0] v_sum  = $signed({2'b00, r_v}) + v_step;   // between V and T: VW bits
-    wire [VW-1:0]  v_next = v_sum[VW-1:0];
-    /* verilator lint_off UNUSEDSIGNAL */ // the sum lies between V and T, its top bits are 0
-    wire unused_v_top = &{1'b0, v_sum[VW+1:VW]};
-    /* verilator lint_on UNUSEDSIGNAL */
+    // (k >= kd is the register r_kd_reached, kept equal to it at every edge below: the compare
+    // is then off the path from V through the ramp back to V.)
+    wire [VW-1:0]  target = i_feed_hold ? {VW{1'b0}} : r_kd_reached ? r_vx : r_vc;
+    // V <- V + clamp(T - V, -a, a): V + a when T > V + a, V - a when T < V - a, else T. V + a and
+    // V - a do not depend on T, so the path from V back to V is one adder and one compare.
+    wire [VW:0]    v_up   = {1'b0, r_v} + {1'b0, r_acc};   // V + a (no wrap)
+    wire [VW:0]    v_down = {1'b0, r_v} - {1'b0, r_acc};   // V - a, negative when bit VW is set
+    wire           ramp_up   = {1'b0, target} > v_up;
+    wire           ramp_down = ~v_down[VW] & (target < v_down[VW-1:0]);
+    // (the sum chosen lies between V and T: VW bits)
+    wire [VW-1:0]  v_next = ramp_up ? v_up[VW-1:0] : ramp_down ? v_down[VW-1:0] : target;
+
+    // k >= kd after the edge: reset, activation and idle set k to 0 (and an activation kd to the
+    // new profile's), a fire counts k up (not at saturation), and kd changes only at those.
+    wire [WB:0]    k_plus1 = {1'b0, {{(WB-KW){1'b0}}, r_k}} + 1'b1;
+    wire           k_up    = fire & ~&r_k;
+    wire [WB-1:0]  kd_after_activation = gv_pending ? new_kd : r_kd;
+    wire           kd_reached_next = i_reset    ? 1'b1
+                                   : i_activate ? (kd_after_activation == {WB{1'b0}})
+                                   : idle       ? (r_kd == {WB{1'b0}})
+                                   : k_up       ? (k_plus1 >= {1'b0, r_kd})
+                                   :              r_kd_reached;
+    always @(posedge i_clk) r_kd_reached <= kd_reached_next;
 
     // the products, cleared by reset through c_next = 0 (no reset branch of their own)
     always @(posedge i_clk) begin
@@ -413,6 +445,13 @@ module decas_governor #(
             if ($past(r_v) >= $past(target)) assert(r_v <= $past(r_v) && r_v >= $past(target));
             assert({1'b0, r_v} <= {1'b0, $past(r_v)} + {1'b0, $past(r_acc)});
             assert({1'b0, $past(r_v)} <= {1'b0, r_v} + {1'b0, $past(r_acc)});
+            // exactly V + clamp(T - V, -a, a) (docs/governor.md 3)
+            if ({1'b0, $past(target)} > {1'b0, $past(r_v)} + {1'b0, $past(r_acc)})
+                assert(r_v == $past(r_v) + $past(r_acc));
+            else if ({1'b0, $past(target)} + {1'b0, $past(r_acc)} < {1'b0, $past(r_v)})
+                assert(r_v == $past(r_v) - $past(r_acc));
+            else
+                assert(r_v == $past(target));
             // a feed hold never speeds up, and a stop stays a stop
             if ($past(i_feed_hold)) assert(r_v <= $past(r_v));
             if ($past(i_feed_hold) && $past(r_v) == 0) assert(r_v == 0);
@@ -432,6 +471,8 @@ module decas_governor #(
         if ($past(i_activate)) assert(r_k == 0);
         else if ($past(running && fire && ~&r_k)) assert(r_k == $past(r_k) + 1'b1);
         else if (!$past(idle)) assert(r_k == $past(r_k));
+        // the register that stands for k >= kd
+        assert(r_kd_reached == ({{(WB-KW){1'b0}}, r_k} >= r_kd));
         // the profile changes only at an activation with one pending
         if (!$past(take)) assert(r_vc == $past(r_vc) && r_vx == $past(r_vx) && r_acc == $past(r_acc) && r_kd == $past(r_kd));
         // warm-up: after a busy rise from idle there are P clocks without a fire

@@ -85,53 +85,67 @@ module decas_step_stage #(
     wire [AXES-1:0] item_step  = r_wait ? r_wait_step : i_step;
     wire [AXES-1:0] item_dir   = r_wait ? r_wait_dir : i_dir;
 
+    // The compares that decide a start or a turn are registered, from the ages after the edge
+    // and the settings of the clock before it (they change only while nothing moves): with no
+    // carry chain between the registers and o_ready, the governor's enable comes early.
+    reg [AXES-1:0] r_space_ok;  // step age >= step space
+    reg [AXES-1:0] r_setup_ok;  // dir age >= dir setup
+    reg [AXES-1:0] r_hold_ok;   // step age >= dir hold
+
     wire [AXES-1:0] can_start;  // the axis's pulse may start at this edge
     wire [AXES-1:0] may_turn;   // the axis's dir pin may change at this edge
+    wire [AXES-1:0] step_next, dir_next, space_ok_next, setup_ok_next, hold_ok_next;
+    wire [TB*AXES-1:0] step_age_next, dir_age_next;
+    wire fire;
     genvar a;
     generate
         for (a = 0; a < AXES; a = a + 1) begin : g_axis
             wire [TB-1:0] step_age = r_step_age[a*TB +: TB];
             wire [TB-1:0] dir_age  = r_dir_age[a*TB +: TB];
-            assign can_start[a] = !r_step[a] && r_dir[a] == item_dir[a]
-                                  && step_age >= i_step_space[a*TB +: TB] && dir_age >= i_dir_setup[a*TB +: TB];
-            assign may_turn[a]  = !r_step[a] && r_dir[a] != item_dir[a] && step_age >= i_dir_hold[a*TB +: TB];
+            assign can_start[a] = !r_step[a] && r_dir[a] == item_dir[a] && r_space_ok[a] && r_setup_ok[a];
+            assign may_turn[a]  = !r_step[a] && r_dir[a] != item_dir[a] && r_hold_ok[a];
+            // step pin: start on fire, end after STEP_LEN cycles or at once on e-stop
+            wire pulse_end   = r_step[a] && (i_estop || step_age >= i_step_len[a*TB +: TB]);
+            wire pulse_start = fire && item_step[a];
+            // dir pin: turns for a waiting step in the other direction, once the hold is over
+            wire turn = item_valid && !i_estop && item_step[a] && may_turn[a];
+            assign step_next[a] = pulse_end ? 1'b0 : pulse_start ? 1'b1 : r_step[a];
+            assign dir_next[a]  = turn ? item_dir[a] : r_dir[a];
+            wire [TB-1:0] step_age_after = (pulse_end || pulse_start) ? AGE_ONE
+                                         : step_age != AGE_MAX ? step_age + AGE_ONE : step_age;
+            wire [TB-1:0] dir_age_after  = turn ? AGE_ONE : dir_age != AGE_MAX ? dir_age + AGE_ONE : dir_age;
+            assign step_age_next[a*TB +: TB] = step_age_after;
+            assign dir_age_next[a*TB +: TB]  = dir_age_after;
+            assign space_ok_next[a] = step_age_after >= i_step_space[a*TB +: TB];
+            assign setup_ok_next[a] = dir_age_after >= i_dir_setup[a*TB +: TB];
+            assign hold_ok_next[a]  = step_age_after >= i_dir_hold[a*TB +: TB];
         end
     endgenerate
 
     // The item goes out when every axis that steps in it can start its pulse.
-    wire fire = item_valid && !i_estop && ((item_step & ~can_start) == {AXES{1'b0}});
+    assign fire = item_valid && !i_estop && ((item_step & ~can_start) == {AXES{1'b0}});
     // The source may perform its next iteration when the slot will be free at the next edge.
     assign o_ready = !i_reset && !i_estop && (!item_valid || fire);
 
-    integer k;
     always @(posedge i_clk) begin
         if (i_reset) begin
             r_step     <= {AXES{1'b0}};
             r_dir      <= {AXES{1'b0}};
             r_step_age <= {AXES{AGE_MAX}};
             r_dir_age  <= {AXES{AGE_MAX}};
+            r_space_ok <= {AXES{1'b1}};   // AGE_MAX is at least every setting
+            r_setup_ok <= {AXES{1'b1}};
+            r_hold_ok  <= {AXES{1'b1}};
             r_wait     <= 1'b0;
             o_overrun  <= 1'b0;
         end else begin
-            for (k = 0; k < AXES; k = k + 1) begin
-                // step pin: start on fire, end after STEP_LEN cycles or at once on e-stop
-                if (r_step[k] && (i_estop || r_step_age[k*TB +: TB] >= i_step_len[k*TB +: TB])) begin
-                    r_step[k] <= 1'b0;
-                    r_step_age[k*TB +: TB] <= AGE_ONE;
-                end else if (fire && item_step[k]) begin
-                    r_step[k] <= 1'b1;
-                    r_step_age[k*TB +: TB] <= AGE_ONE;
-                end else if (r_step_age[k*TB +: TB] != AGE_MAX) begin
-                    r_step_age[k*TB +: TB] <= r_step_age[k*TB +: TB] + AGE_ONE;
-                end
-                // dir pin: turns for a waiting step in the other direction, once the hold is over
-                if (item_valid && !i_estop && item_step[k] && may_turn[k]) begin
-                    r_dir[k] <= item_dir[k];
-                    r_dir_age[k*TB +: TB] <= AGE_ONE;
-                end else if (r_dir_age[k*TB +: TB] != AGE_MAX) begin
-                    r_dir_age[k*TB +: TB] <= r_dir_age[k*TB +: TB] + AGE_ONE;
-                end
-            end
+            r_step     <= step_next;
+            r_dir      <= dir_next;
+            r_step_age <= step_age_next;
+            r_dir_age  <= dir_age_next;
+            r_space_ok <= space_ok_next;
+            r_setup_ok <= setup_ok_next;
+            r_hold_ok  <= hold_ok_next;
             // the slot
             if (i_estop || fire) begin
                 r_wait <= 1'b0;
@@ -226,6 +240,12 @@ module decas_step_stage #(
                 // a pulse starts exactly for a fired item's step, in its direction
                 if (f_live) assert(rose == (f_fire_before && f_fired_step[a]));
                 if (rose) assert(r_dir[a] == f_fired_dir[a]);
+                // the registered compares stand for the compares (the timing is constant here)
+                if (!i_reset) begin
+                    assert(r_space_ok[a] == (r_step_age[a*TB +: TB] >= i_step_space[a*TB +: TB]));
+                    assert(r_setup_ok[a] == (r_dir_age[a*TB +: TB] >= i_dir_setup[a*TB +: TB]));
+                    assert(r_hold_ok[a] == (r_step_age[a*TB +: TB] >= i_dir_hold[a*TB +: TB]));
+                end
             end
         end
     endgenerate

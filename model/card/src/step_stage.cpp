@@ -40,18 +40,19 @@ void StepStage::reset() {
     step_ = dir_ = 0;
     step_age_.assign(axes_, age_max_);
     dir_age_.assign(axes_, age_max_);
+    const std::uint32_t all = (std::uint32_t{1} << axes_) - 1;  // the age maximum is at least every setting
+    space_ok_ = setup_ok_ = hold_ok_ = all;
     waiting_ = false;
     wait_ = {};
     overrun_ = false;
 }
 
 bool StepStage::can_start(int a, const Item& it) const {
-    return !bit(step_, a) && bit(dir_, a) == bit(it.dir, a) && step_age_[a] >= timing_[a].step_space &&
-           dir_age_[a] >= timing_[a].dir_setup;
+    return !bit(step_, a) && bit(dir_, a) == bit(it.dir, a) && bit(space_ok_, a) && bit(setup_ok_, a);
 }
 
 bool StepStage::may_turn(int a, const Item& it) const {
-    return !bit(step_, a) && bit(dir_, a) != bit(it.dir, a) && step_age_[a] >= timing_[a].dir_hold;
+    return !bit(step_, a) && bit(dir_, a) != bit(it.dir, a) && bit(hold_ok_, a);
 }
 
 bool StepStage::fires(const StageInput& in) const {
@@ -103,6 +104,15 @@ void StepStage::clock(const StageInput& in) {
             ++dir_age_[a];
         }
     }
+    std::uint32_t space_ok = 0, setup_ok = 0, hold_ok = 0;
+    for (int a = 0; a < axes_; ++a) {
+        space_ok |= static_cast<std::uint32_t>(step_age_[a] >= timing_[a].step_space) << a;
+        setup_ok |= static_cast<std::uint32_t>(dir_age_[a] >= timing_[a].dir_setup) << a;
+        hold_ok |= static_cast<std::uint32_t>(step_age_[a] >= timing_[a].dir_hold) << a;
+    }
+    space_ok_ = space_ok;
+    setup_ok_ = setup_ok;
+    hold_ok_ = hold_ok;
     if (in.estop || fire) {
         if (in.valid && waiting_) overrun_ = true;
         waiting_ = false;

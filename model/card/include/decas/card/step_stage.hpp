@@ -71,6 +71,10 @@ private:
     std::vector<AxisTiming> timing_;
     std::uint32_t step_ = 0, dir_ = 0;  // logical pins, bit per axis
     std::vector<std::uint32_t> step_age_, dir_age_;
+    // The registered compares (the RTL's r_space_ok, r_setup_ok, r_hold_ok): step age >= step
+    // space, dir age >= dir setup, step age >= dir hold, taken at each edge from the ages after it
+    // and the timing before it.
+    std::uint32_t space_ok_ = 0, setup_ok_ = 0, hold_ok_ = 0;
     bool waiting_ = false;
     Item wait_;
     bool overrun_ = false;
