@@ -146,6 +146,11 @@ struct Program {
     std::vector<std::int64_t> travel;              // end minus start, per axis
 };
 
+// The plan every scenario's program is made with.
+constexpr double kPlanFeed = 2.0e5;     // BLU/s
+constexpr double kPlanAccel = 2.0e9;    // BLU/s^2
+constexpr double kPlanClockHz = 48e6;   // the card clock the plan is made for
+
 inline Program make_program(int segments, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
     std::uniform_int_distribution<std::int64_t> leg(-40, 40);
@@ -165,9 +170,9 @@ inline Program make_program(int segments, std::uint64_t seed) {
         p.path.segments.push_back(seg);
     }
     governor::FeedRequest request;
-    request.feed = 2.0e5;     // BLU/s
-    request.accel = 2.0e9;    // BLU/s^2
-    request.clock_hz = 48e6;  // the card clock the plan is made for
+    request.feed = kPlanFeed;
+    request.accel = kPlanAccel;
+    request.clock_hz = kPlanClockHz;
     const governor::GovernorConfig gov{kCardAxes};
     const governor::GovernorPlan plan = governor::plan_governor(p.path, p.ms, gov, request);
     const CoreConfig core = card_config().core();
@@ -532,7 +537,9 @@ inline void scenario_override(CardBench& bench) {
     host.program = &program;
     host.prepare();
     const auto ok = static_cast<std::uint8_t>(Status::Ok);
-    ASSERT_EQ(host.command(Command::WriteConfig, config_payload(kRegOverrideRamp, 40)), ok);
+    // RAMP as the host library computes it for this plan: E's ramp within the acceleration limit
+    const std::uint16_t ramp = host::override_ramp_clocks(kPlanFeed, kPlanClockHz, kOverrideFullReset, kPlanAccel);
+    ASSERT_EQ(host.command(Command::WriteConfig, config_payload(kRegOverrideRamp, ramp)), ok);
     ASSERT_EQ(host.command(Command::WriteConfig, config_payload(kRegOverrideFull, 250)),
               static_cast<std::uint8_t>(Status::BadCommand));  // FULL is 100 .. 200
     ASSERT_EQ(host.command(Command::Override, {50}), ok);
