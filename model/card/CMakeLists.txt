@@ -23,5 +23,6 @@ target_sources(decas_card PRIVATE src/command_unit.cpp)
 # the kernel's cascade, the governor's model behind its profile port), and the whole card.
 target_sources(decas_card PRIVATE
   src/core_model.cpp
+  src/feed_override.cpp
   src/card.cpp)
 target_link_libraries(decas_card PUBLIC decas_governor)

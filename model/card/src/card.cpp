@@ -56,8 +56,7 @@ void Card::reset() {
     latched_ = true;
     started_ = feed_hold_ = underrun_ = fault_ = was_busy_ = false;
     state_ = 0;
-    override_ = kOverrideReset;
-    ramp_count_ = dda_ = 0;
+    override_.reset();
 }
 
 std::vector<AxisTiming> Card::timing_from_settings() const {
@@ -110,25 +109,18 @@ void Card::clock(const CardPins& pins) {
     // The feed override (docs/card.md, "Feed override"): the governor runs on E of every FULL
     // clocks it could run; E goes to min(OVERRIDE, FULL) at once while V = 0, one percent per
     // RAMP cruising clocks while V = T, not while V ramps.
-    const int full = cmd.override_full;
-    const int goal = std::min<int>(cmd.override_percent, full);
-    const bool may_run = started_ && !stop && stage_ready;
-    const bool dda_tick = dda_ + override_ >= full;
-    int next_override = override_, next_ramp_count = 0;
-    if (core_.feed() == 0) {
-        next_override = goal;
-    } else if (core_.at_target(feed_hold_) && override_ != goal) {
-        if (ramp_count_ + 1 >= cmd.override_ramp) {
-            next_override = override_ < goal ? override_ + 1 : override_ - 1;
-        } else {
-            next_ramp_count = ramp_count_ + 1;
-        }
-    }
-    const int next_dda = (latched_ || !started_) ? 0 : may_run ? (dda_tick ? dda_ + override_ - full : dda_ + override_) : dda_;
+    FeedOverrideInput oin;
+    oin.clear = latched_ || !started_;
+    oin.run = started_ && !stop && stage_ready;
+    oin.standing = core_.feed() == 0;
+    oin.at_target = core_.at_target(feed_hold_);
+    oin.override_percent = cmd.override_percent;
+    oin.full = cmd.override_full;
+    oin.ramp = cmd.override_ramp;
 
     GovernedCoreInput cin;
     cin.reset = latched_;
-    cin.enable = may_run && dda_tick;
+    cin.enable = override_.tick(oin);
     cin.feed_hold = feed_hold_;
     cin.ld_valid = queue.ld_valid;
     cin.ld_data = queue.ld_data;
@@ -158,7 +150,7 @@ void Card::clock(const CardPins& pins) {
     kin.estop_latched = latched_;
     kin.state = state_;
     kin.tag = static_cast<std::uint16_t>(core.tag);
-    kin.override_effective = static_cast<std::uint8_t>(override_);
+    kin.override_effective = static_cast<std::uint8_t>(override_.effective());
     kin.positions = counters_.outputs();
 
     CounterInput pin;
@@ -167,7 +159,7 @@ void Card::clock(const CardPins& pins) {
 
     // The card's state registers (from the values before the edge).
     const bool busy = core_.busy();
-    const bool held = feed_hold_ && core_.feed() == 0;
+    const bool held = feed_hold_ && oin.standing;
     std::uint8_t state = 0;
     if (started_) state |= kStateStarted;
     if (feed_hold_) state |= kStateFeedHold;
@@ -197,9 +189,7 @@ void Card::clock(const CardPins& pins) {
     fault_ = fault;
     was_busy_ = busy;
     state_ = state;
-    override_ = next_override;
-    ramp_count_ = next_ramp_count;
-    dda_ = next_dda;
+    override_.clock(oin);
     apply_settings();
 }
 

@@ -15,6 +15,7 @@
 
 #include "decas/card/command_unit.hpp"
 #include "decas/card/core_model.hpp"
+#include "decas/card/feed_override.hpp"
 #include "decas/card/position_counters.hpp"
 #include "decas/card/segment_queue.hpp"
 #include "decas/card/spi_link.hpp"
@@ -92,7 +93,7 @@ public:
     bool latched() const { return latched_; }
     bool started() const { return started_; }
     bool feed_hold() const { return feed_hold_; }
-    int effective_override() const { return override_; }  // E, percent (docs/card.md, "Feed override")
+    int effective_override() const { return override_.effective(); }  // E, percent (docs/card.md, "Feed override")
 
 private:
     std::vector<AxisTiming> timing_from_settings() const;
@@ -111,9 +112,7 @@ private:
     bool latched_ = true, started_ = false, feed_hold_ = false, underrun_ = false, fault_ = false;
     bool was_busy_ = false;
     std::uint8_t state_ = 0;
-    int override_ = kOverrideReset;  // E
-    int ramp_count_ = 0;             // cruising clocks towards E's next step
-    int dda_ = 0;                    // the governor's enable DDA, < FULL
+    FeedOverride override_;
     std::vector<AxisTiming> applied_;  // the timing the stage has
 };
 
