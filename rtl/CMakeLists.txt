@@ -203,6 +203,13 @@ if(DECAS_WITH_SYNTH)
               --outdir ${CMAKE_CURRENT_BINARY_DIR}/synth_card_top_d3_a3_up5k)
     set_tests_properties(rtl_synth_card_top_d3_a3_up5k PROPERTIES LABELS synth TIMEOUT 300
       PASS_REGULAR_EXPRESSION "\"latches\": 0, .*\"SB_PLL40_PAD\": 1,.*\"ebr\": 5}")
+    # The serial datapath keeps its registers in block RAM: (7,3) at M_MAX 20 is two RAMs of
+    # 40 x 32 bits per axis, each two SB_RAM40_4K (256 x 16): 12 in all.
+    add_test(NAME rtl_synth_serial_d7_a3_up5k
+      COMMAND ${DECAS_SYNTH_SCRIPT} --device up5k --no-pnr -G DATAPATH=1 -G DEGREE=7 -G AXES=3 --max-lc 5280
+              --outdir ${CMAKE_CURRENT_BINARY_DIR}/synth_serial_d7_a3_up5k)
+    set_tests_properties(rtl_synth_serial_d7_a3_up5k PROPERTIES LABELS synth TIMEOUT 300
+      PASS_REGULAR_EXPRESSION "\"latches\": 0, .*\"ebr\": 12}")
     set(decas_card_top_hierarchy "read_verilog -lib -specify +/ice40/cells_sim.v; read_verilog -I${DECAS_RTL_DIR} ${decas_rtl_sources_spaced}")
     add_test(NAME rtl_yosys_card_top_pll_core
       COMMAND ${DECAS_YOSYS} -q -p
@@ -259,6 +266,18 @@ function(decas_card_module_checks)
 endfunction()
 
 if(DECAS_WITH_VERILATOR AND DECAS_VERILATOR)
+  # The serial datapath (docs/rtl.md, "Serial datapath") and the wrapper built on it.
+  decas_card_module_checks(NAME serial_core TOP decas_serial_core
+    SOURCES ${DECAS_RTL_DIR}/decas_serial_core.v ${DECAS_RTL_DIR}/decas_serial_ram.v
+    LINT "DEGREE=1,AXES=1,M_MAX=1" "DEGREE=3,AXES=3,M_MAX=20" "DEGREE=7,AXES=3,M_MAX=20"
+         "DEGREE=15,AXES=6,M_MAX=30,FRAC_BITS=16" "DEGREE=4,AXES=2,M_MAX=4,FRAC_BITS=3" "DEGREE=5,AXES=3,M_MAX=20,FRAC_BITS=8"
+    REJECT DEGREE=0 DEGREE=16 AXES=0 AXES=7 M_MAX=0 M_MAX=31 FRAC_BITS=-1 FRAC_BITS=17)
+  decas_card_module_checks(NAME serial_ram TOP decas_serial_ram SOURCES ${DECAS_RTL_DIR}/decas_serial_ram.v
+    LINT "WIDTH=32,DEPTH=8,AW=3" "WIDTH=16,DEPTH=464,AW=9"
+    REJECT "DEPTH=1,AW=0" "DEPTH=8,AW=4" WIDTH=0)
+  decas_card_module_checks(NAME synth_top_serial TOP decas_core_synth_top SOURCES ${DECAS_RTL_SOURCES}
+    LINT "DATAPATH=1" "DATAPATH=1,DEGREE=15,AXES=6,M_MAX=30,FRAC_BITS=16" "DATAPATH=1,CE_DIV=12"
+    REJECT DATAPATH=2 "DATAPATH=1,MODE=1" "DATAPATH=1,MODE=2")
   decas_card_module_checks(NAME step_stage TOP decas_step_stage SOURCES ${DECAS_RTL_DIR}/decas_step_stage.v
     LINT "AXES=1,TIMING_BITS=2" "AXES=6,TIMING_BITS=16"
     REJECT AXES=0 AXES=7 TIMING_BITS=1 TIMING_BITS=17)

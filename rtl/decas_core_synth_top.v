@@ -21,7 +21,11 @@
 //     o_uart_tx idles high).
 //
 // Parameters: DEGREE, AXES, M_MAX, MODE, FRAC_BITS, WEIGHT_BITS as decas_core (passed through;
-// FRAC_BITS default 0, the synthesised core; WEIGHT_BITS matters in rational mode only); CE_DIV >= 1.
+// FRAC_BITS default 0, the synthesised core; WEIGHT_BITS matters in rational mode only); CE_DIV >= 1;
+// DATAPATH: DECAS_DATAPATH_PARALLEL (0, default: decas_core, one iteration per clock) or
+// DECAS_DATAPATH_SERIAL (1: decas_serial_core, exact mode only, its registers in block RAM and
+// one iteration every CLOCKS_PER_ITERATION clocks; the run pin then starts an iteration whenever
+// the core is ready, CE_DIV gating it as before).
 `default_nettype none
 `include "decas_defs.vh"
 
@@ -32,7 +36,8 @@ module decas_core_synth_top #(
     parameter integer MODE   = 0,   // see decas_core
     parameter integer FRAC_BITS = 0, // see decas_core
     parameter integer WEIGHT_BITS = `DECAS_DEFAULT_WEIGHT_BITS, // see decas_core
-    parameter integer CE_DIV = 1    // iterations at most every CE_DIV clocks (1 .. 2^16)
+    parameter integer CE_DIV = 1,   // iterations at most every CE_DIV clocks (1 .. 2^16)
+    parameter integer DATAPATH = `DECAS_DATAPATH_PARALLEL  // decas_core or decas_serial_core
 ) (
     input  wire            i_clk,
     input  wire            i_btn_n,       // reset button, active low
@@ -56,6 +61,14 @@ module decas_core_synth_top #(
         if (CE_DIV < 1 || CE_DIV > 65536) begin : g_bad_ce_div
             $error("decas_core_synth_top: CE_DIV must be 1 .. 65536");
             decas_illegal_parameter_CE_DIV u_illegal ();
+        end
+        if (DATAPATH != `DECAS_DATAPATH_PARALLEL && DATAPATH != `DECAS_DATAPATH_SERIAL) begin : g_bad_datapath
+            $error("decas_core_synth_top: DATAPATH must be DECAS_DATAPATH_PARALLEL or DECAS_DATAPATH_SERIAL");
+            decas_illegal_parameter_DATAPATH u_illegal ();
+        end
+        if (DATAPATH == `DECAS_DATAPATH_SERIAL && MODE != `DECAS_MODE_EXACT) begin : g_bad_serial_mode
+            $error("decas_core_synth_top: the serial datapath has exact mode only");
+            decas_illegal_parameter_DATAPATH_MODE u_illegal ();
         end
     endgenerate
 
@@ -140,38 +153,66 @@ module decas_core_synth_top #(
     wire [`DECAS_FAULT_CODE_BITS-1:0] fault_code;
     /* verilator lint_on UNUSEDSIGNAL */
     wire [`DECAS_LD_ERROR_COUNT_BITS-1:0] ld_errors;
-    /* verilator lint_off UNUSEDSIGNAL */ // the feed governor's inputs: this wrapper has no governor (decas_governed_synth_top has)
-    wire                          unused_activate;
-    wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] unused_d1;
-    wire [M_MAX:0]                unused_m_onehot;
-    /* verilator lint_on UNUSEDSIGNAL */
     /* verilator lint_off UNUSEDSIGNAL */ // reserved host link, not used by this wrapper yet
     wire        unused_uart_rx = i_uart_rx;
     /* verilator lint_on UNUSEDSIGNAL */
 
-    decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(MODE), .FRAC_BITS(FRAC_BITS),
-                 .WEIGHT_BITS(WEIGHT_BITS)) u_core (
-        .i_clk     (i_clk),
-        .i_reset   (reset),
-        .i_ld_valid(r_word_valid),
-        .o_ld_ready(core_ready),
-        .i_ld_data (r_word),
-        .i_ld_last (r_word_last),
-        .i_ce      (ce),
-        .o_tick    (o_tick),
-        .o_step    (o_step),
-        .o_dir     (o_dir),
-        .o_tag     (tag),
-        .o_seg_last(o_seg_last),
-        .o_busy    (busy),
-        .o_pending (o_pending),
-        .o_fault   (fault),
-        .o_fault_code(fault_code),
-        .o_ld_errors (ld_errors),
-        .o_activate  (unused_activate),
-        .o_d1        (unused_d1),
-        .o_m_onehot  (unused_m_onehot)
-    );
+    generate
+        if (DATAPATH == `DECAS_DATAPATH_SERIAL) begin : g_serial
+            /* verilator lint_off UNUSEDSIGNAL */ // the run pin starts iterations; readiness has no pin
+            wire iter_ready;
+            /* verilator lint_on UNUSEDSIGNAL */
+            decas_serial_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS)) u_core (
+                .i_clk       (i_clk),
+                .i_reset     (reset),
+                .i_ld_valid  (r_word_valid),
+                .o_ld_ready  (core_ready),
+                .i_ld_data   (r_word),
+                .i_ld_last   (r_word_last),
+                .i_ce        (ce),
+                .o_iter_ready(iter_ready),
+                .o_tick      (o_tick),
+                .o_step      (o_step),
+                .o_dir       (o_dir),
+                .o_tag       (tag),
+                .o_seg_last  (o_seg_last),
+                .o_busy      (busy),
+                .o_pending   (o_pending),
+                .o_fault     (fault),
+                .o_fault_code(fault_code),
+                .o_ld_errors (ld_errors)
+            );
+        end else begin : g_parallel
+            /* verilator lint_off UNUSEDSIGNAL */ // the feed governor's inputs: this wrapper has no governor (decas_governed_synth_top has)
+            wire                          unused_activate;
+            wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] unused_d1;
+            wire [M_MAX:0]                unused_m_onehot;
+            /* verilator lint_on UNUSEDSIGNAL */
+            decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(MODE), .FRAC_BITS(FRAC_BITS),
+                         .WEIGHT_BITS(WEIGHT_BITS)) u_core (
+                .i_clk     (i_clk),
+                .i_reset   (reset),
+                .i_ld_valid(r_word_valid),
+                .o_ld_ready(core_ready),
+                .i_ld_data (r_word),
+                .i_ld_last (r_word_last),
+                .i_ce      (ce),
+                .o_tick    (o_tick),
+                .o_step    (o_step),
+                .o_dir     (o_dir),
+                .o_tag     (tag),
+                .o_seg_last(o_seg_last),
+                .o_busy    (busy),
+                .o_pending (o_pending),
+                .o_fault   (fault),
+                .o_fault_code(fault_code),
+                .o_ld_errors (ld_errors),
+                .o_activate  (unused_activate),
+                .o_d1        (unused_d1),
+                .o_m_onehot  (unused_m_onehot)
+            );
+        end
+    endgenerate
 
     assign o_ld_ready    = core_ready & ~r_word_valid;
     assign o_tag_parity  = ^tag;

@@ -65,6 +65,8 @@
 
 // Width of the core's saturating count of rejected load frames (o_ld_errors).
 `define DECAS_LD_ERROR_COUNT_BITS 8
+`define DECAS_DATAPATH_PARALLEL 0  // decas_core_synth_top DATAPATH: decas_core, one iteration per clock
+`define DECAS_DATAPATH_SERIAL 1  // decas_core_synth_top DATAPATH: decas_serial_core, registers in block RAM
 
 // Feed governor (docs/governor.md)
 `define DECAS_GOV_NORM_FRAC_BITS 20  // CF: the norm works in units of 2^-20 BLU

@@ -17,7 +17,7 @@ endif()
 function(decas_card_lockstep)
   cmake_parse_arguments(arg "" "TARGET;SOURCE" "" ${ARGN})
   add_executable(${arg_TARGET} ${arg_SOURCE})
-  target_link_libraries(${arg_TARGET} PRIVATE decas_card GTest::gtest GTest::gtest_main)
+  target_link_libraries(${arg_TARGET} PRIVATE decas_card decas_test_support GTest::gtest GTest::gtest_main)
   # -Wall only: with -Wextra the Verilator runtime headers warn (unused parameters)
   set_source_files_properties(${arg_SOURCE} PROPERTIES COMPILE_OPTIONS "-Wall")
   gtest_discover_tests(${arg_TARGET} TEST_PREFIX "card.lockstep." DISCOVERY_TIMEOUT 60

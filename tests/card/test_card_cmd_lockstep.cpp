@@ -15,7 +15,7 @@
 
 #include "Vdecas_card_cmd.h"
 #include "card_link_cmd.hpp"
-#include "verilated_harness.hpp"
+#include "decas/test/verilated_harness.hpp"
 
 namespace decas::card {
 namespace {
@@ -62,7 +62,7 @@ public:
         r.i_override_effective = in.override_effective;
         for (int a = 0; a < kAxes; ++a) r.i_positions[a] = in.positions.at(static_cast<std::size_t>(a));
         r.eval();
-        const test::Where c{clocks_, frame};
+        const decas::test::Where c{clocks_, frame};
         const auto compare = [&](const char* signal, std::uint64_t expected, std::uint64_t actual) {
             return harness_.compare(c, signal, expected, actual);
         };
@@ -97,7 +97,7 @@ public:
     std::uint64_t clocks() const { return clocks_; }
 
 private:
-    test::VerilatedHarness<Vdecas_card_cmd> harness_;
+    decas::test::VerilatedHarness<Vdecas_card_cmd> harness_;
     std::uint64_t clocks_ = 0;
 };
 

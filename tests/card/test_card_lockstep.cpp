@@ -14,10 +14,13 @@
 #include "card_scenarios.hpp"
 #include "decas/card/card.hpp"
 #include "spi_master.hpp"
-#include "verilated_harness.hpp"
+#include "decas/test/verilated_harness.hpp"
 
 namespace decas::card::test {
 namespace {
+
+using decas::test::VerilatedHarness;
+using decas::test::Where;
 
 constexpr int kAxes = kCardAxes;
 

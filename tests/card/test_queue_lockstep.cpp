@@ -20,7 +20,7 @@
 #include "Vdecas_segment_queue.h"
 #include "decas/card/position_counters.hpp"
 #include "decas/card/segment_queue.hpp"
-#include "verilated_harness.hpp"
+#include "decas/test/verilated_harness.hpp"
 
 namespace decas::card {
 namespace {
@@ -29,7 +29,7 @@ constexpr int kDepthLog2 = DECAS_QUEUE_DEPTH_LOG2;
 constexpr int kAxes = DECAS_COUNTERS_AXES;
 constexpr int kPositionBits = DECAS_COUNTERS_POSITION_BITS;
 
-using test::VerilatedHarness;
+using decas::test::VerilatedHarness;
 
 class QueueBench {
 public:
@@ -58,7 +58,7 @@ public:
         r.i_gv_ready = in.gv_ready;
         r.eval();
         const QueueOutputs want = model_.outputs();
-        const test::Where c{clocks_};
+        const decas::test::Where c{clocks_};
         const bool ok = harness_.compare(c, "o_ld_valid", want.ld_valid, r.o_ld_valid) &&
                         harness_.compare(c, "o_ld_data", want.ld_data, r.o_ld_data) &&
                         harness_.compare(c, "o_ld_last", want.ld_last, r.o_ld_last) &&
@@ -258,7 +258,7 @@ public:
         bool ok = true;
         for (int a = 0; a < kAxes && ok; ++a) {
             const std::uint64_t got = (static_cast<std::uint64_t>(r.o_position) >> (a * kPositionBits)) & ((1U << kPositionBits) - 1);
-            ok = harness_.compare(test::Where{clocks_, -1, a}, "o_position", model_.outputs()[a], got);
+            ok = harness_.compare(decas::test::Where{clocks_, -1, a}, "o_position", model_.outputs()[a], got);
         }
         for (int a = 0; a < kAxes; ++a) steps_ += (in.step_event >> a) & 1U;
         model_.clock(in);

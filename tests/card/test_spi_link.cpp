@@ -17,7 +17,7 @@
 #include "decas/card/frame.hpp"
 #include "decas/card/spi_link.hpp"
 #include "spi_master.hpp"
-#include "verilated_harness.hpp"
+#include "decas/test/verilated_harness.hpp"
 
 namespace decas::card {
 namespace {
@@ -52,7 +52,7 @@ public:
         r.i_tx_byte = in.tx_byte;
         r.eval();
         const LinkOutputs want = model_.outputs();
-        const test::Where c{clocks_, frame};
+        const decas::test::Where c{clocks_, frame};
         ok = harness_.compare(c, "o_miso", want.miso, r.o_miso) && harness_.compare(c, "o_rx_header", want.rx_header, r.o_rx_header) &&
              harness_.compare(c, "o_rx_cmd", want.rx_cmd, r.o_rx_cmd) && harness_.compare(c, "o_rx_seq", want.rx_seq, r.o_rx_seq) &&
              harness_.compare(c, "o_rx_len", want.rx_len, r.o_rx_len) &&
@@ -72,7 +72,7 @@ public:
     std::uint64_t clocks() const { return clocks_; }
 
 private:
-    test::VerilatedHarness<Vdecas_spi_link> harness_;
+    decas::test::VerilatedHarness<Vdecas_spi_link> harness_;
     SpiLink model_;
     std::uint64_t clocks_ = 0;
 };

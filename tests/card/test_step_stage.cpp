@@ -14,7 +14,7 @@
 #include "Vdecas_step_stage.h"
 #include "decas/card/pin_timing.hpp"
 #include "decas/card/step_stage.hpp"
-#include "verilated_harness.hpp"
+#include "decas/test/verilated_harness.hpp"
 
 namespace decas::card {
 namespace {
@@ -92,7 +92,7 @@ private:
                              ", got " + std::to_string(got));
     }
 
-    test::VerilatedHarness<Vdecas_step_stage> harness_;
+    decas::test::VerilatedHarness<Vdecas_step_stage> harness_;
     StepStage model_;
     std::uint64_t clocks_ = 0, steps_ = 0;
 };

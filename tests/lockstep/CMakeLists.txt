@@ -67,6 +67,48 @@ set_source_files_properties(test_synth_top.cpp PROPERTIES COMPILE_OPTIONS "-Wall
 gtest_discover_tests(decas_synth_top_tests TEST_PREFIX "lockstep.synth_top." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 LABELS verilator)
 
+# The same wrapper with the serial datapath (DATAPATH = 1: decas_serial_core), the same test.
+add_executable(decas_synth_top_serial_tests test_synth_top.cpp)
+verilate(decas_synth_top_serial_tests TRACE
+  PREFIX Vdecas_core_synth_top
+  SOURCES ${DECAS_RTL_DIR}/decas_core_synth_top.v
+  VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
+                 --top-module decas_core_synth_top ${DECAS_SYNTH_TOP_GPARAMS} -GDATAPATH=1
+  OPT_SLOW -O0)
+decas_use_shared_verilator_runtime(decas_synth_top_serial_tests)
+target_link_libraries(decas_synth_top_serial_tests PRIVATE decas_lockstep GTest::gtest GTest::gtest_main)
+target_compile_definitions(decas_synth_top_serial_tests PRIVATE DECAS_SYNTH_TOP_DEGREE=3 DECAS_SYNTH_TOP_AXES=3
+                           DECAS_SYNTH_TOP_M_MAX=8 DECAS_SYNTH_TOP_DATAPATH=1)
+set_source_files_properties(test_synth_top.cpp PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
+gtest_discover_tests(decas_synth_top_serial_tests TEST_PREFIX "lockstep.synth_top_serial." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 LABELS verilator)
+
+# The serial datapath decas_serial_core on its own (test_serial_core.cpp), for three parameter
+# sets: (3,3) with two words per register; (7,2) with fractional points, three words for D_1
+# and narrower differences that end a word or more below it; (1,2), one word, where the last
+# read slot is also the one that gives the direction.
+foreach(decas_serial_set "3;3;12;0" "7;2;12;2" "1;2;10;0")
+  list(GET decas_serial_set 0 decas_sd)
+  list(GET decas_serial_set 1 decas_sa)
+  list(GET decas_serial_set 2 decas_sm)
+  list(GET decas_serial_set 3 decas_sf)
+  set(decas_serial_target decas_serial_core_tests_d${decas_sd}_a${decas_sa}_m${decas_sm}_f${decas_sf})
+  add_executable(${decas_serial_target} test_serial_core.cpp)
+  verilate(${decas_serial_target} TRACE
+    PREFIX Vdecas_serial_core
+    SOURCES ${DECAS_RTL_DIR}/decas_serial_core.v
+    VERILATOR_ARGS -Wall -O3 --x-assign unique --x-initial unique -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
+                   --top-module decas_serial_core -GDEGREE=${decas_sd} -GAXES=${decas_sa} -GM_MAX=${decas_sm}
+                   -GFRAC_BITS=${decas_sf}
+    OPT_SLOW -O0)
+  decas_use_shared_verilator_runtime(${decas_serial_target})
+  target_link_libraries(${decas_serial_target} PRIVATE decas_lockstep GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${decas_serial_target} PRIVATE DECAS_SERIAL_DEGREE=${decas_sd} DECAS_SERIAL_AXES=${decas_sa}
+                             DECAS_SERIAL_M_MAX=${decas_sm} DECAS_SERIAL_FRAC_BITS=${decas_sf})
+  gtest_discover_tests(${decas_serial_target} TEST_PREFIX "lockstep.serial.d${decas_sd}_a${decas_sa}_m${decas_sm}_f${decas_sf}."
+                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS verilator)
+endforeach()
+
 # The governed cores of the simulation layer (decas_governed_core: decas_core + the feed
 # governor) in lockstep with the model (InterfaceModel + decas::governor::Governor) every clock.
 add_executable(decas_governed_tests test_governed.cpp test_governed_backend.cpp)

@@ -25,6 +25,18 @@ namespace {
 constexpr int kDegree = DECAS_SYNTH_TOP_DEGREE;
 constexpr int kAxes = DECAS_SYNTH_TOP_AXES;
 constexpr int kMMax = DECAS_SYNTH_TOP_M_MAX;
+#ifndef DECAS_SYNTH_TOP_DATAPATH
+#define DECAS_SYNTH_TOP_DATAPATH DECAS_DATAPATH_PARALLEL
+#endif
+// Clocks of one iteration: 1 (decas_core) or the serial datapath's (decas_serial_core).
+inline int clocks_per_iteration() {
+    if (DECAS_SYNTH_TOP_DATAPATH == DECAS_DATAPATH_PARALLEL) return 1;
+    CoreConfig config;
+    config.degree = kDegree;
+    config.axes = kAxes;
+    config.m_max = kMMax;
+    return config.serial_clocks_per_iteration();
+}
 constexpr int kHalfBit = 3;  // clocks per half period of i_ld_sclk (>= 2: the input is sampled)
 
 class SynthTop {
@@ -130,10 +142,11 @@ protected:
                 ASSERT_TRUE(failure.empty()) << failure;
             }
         }
-        for (std::uint64_t c = 0; c < (std::uint64_t{1} << kMMax) * 4 + 64 && !expected.empty(); ++c) dut.clock(on_edge);
-        for (int c = 0; c < 64; ++c) dut.clock(on_edge);  // nothing more may tick
-        std::printf("[synth_top d%d_a%d_m%d] matched %llu iterations, %llu steps (%llu clocks)\n", kDegree, kAxes, kMMax,
-                    static_cast<unsigned long long>(iterations), static_cast<unsigned long long>(steps),
+        const auto per = static_cast<std::uint64_t>(clocks_per_iteration());
+        for (std::uint64_t c = 0; c < (std::uint64_t{1} << kMMax) * 4 * per + 64 && !expected.empty(); ++c) dut.clock(on_edge);
+        for (std::uint64_t c = 0; c < 64 * per; ++c) dut.clock(on_edge);  // nothing more may tick
+        std::printf("[synth_top d%d_a%d_m%d, %d clocks per iteration] matched %llu iterations, %llu steps (%llu clocks)\n", kDegree, kAxes, kMMax,
+                    clocks_per_iteration(), static_cast<unsigned long long>(iterations), static_cast<unsigned long long>(steps),
                     static_cast<unsigned long long>(dut.cycles()));
         EXPECT_TRUE(failure.empty()) << failure;
         EXPECT_TRUE(expected.empty()) << expected.size() << " iterations of the model did not come";

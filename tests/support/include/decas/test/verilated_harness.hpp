@@ -1,6 +1,7 @@
-// verilated_harness.hpp -- the clock edges and the VCD trace of one verilated card module, for
-// the card's lockstep benches (tests/card): the trace gets both edges of every clock and is
-// removed at the end unless a comparison failed, so a failing run keeps its waveform.
+// verilated_harness.hpp -- the clock edges and the VCD trace of one verilated module, for the
+// lockstep benches (tests/card, tests/lockstep): the trace gets both edges of every clock and is
+// removed at the end unless a comparison failed, so a failing run keeps its waveform. Header
+// only; a test that includes it is built with Verilator's include paths (verilate()).
 #pragma once
 
 #include <cstdint>
@@ -12,7 +13,7 @@
 #include <verilated.h>
 #include <verilated_vcd_c.h>
 
-namespace decas::card::test {
+namespace decas::test {
 
 // Where a comparison happens, put into words only for a mismatch (the benches compare every
 // output every clock, so nothing is formatted on the way).
@@ -31,20 +32,25 @@ struct Where {
 template <class Rtl>
 class VerilatedHarness {
 public:
-    // levels: how deep the trace goes into the hierarchy (1: the top's ports only, for a big design).
-    explicit VerilatedHarness(const std::string& trace_path, const char* instance = "dut", int levels = 99)
+    // trace_path: the VCD file ("": no trace, for long runs). levels: how deep the trace goes
+    // into the hierarchy (1: the top's ports only, for a big design). rand_reset: Verilator's
+    // initial values (0: zeros; 2: random, so that nothing may depend on them).
+    explicit VerilatedHarness(const std::string& trace_path, const char* instance = "dut", int levels = 99,
+                              int rand_reset = 0)
         : context_(std::make_unique<VerilatedContext>()), trace_path_(trace_path) {
-        context_->randReset(0);
-        context_->traceEverOn(true);
+        context_->randReset(rand_reset);
+        context_->traceEverOn(!trace_path_.empty());
         rtl_ = std::make_unique<Rtl>(context_.get(), instance);
-        trace_ = std::make_unique<VerilatedVcdC>();
-        rtl_->trace(trace_.get(), levels);
-        trace_->open(trace_path_.c_str());
+        if (!trace_path_.empty()) {
+            trace_ = std::make_unique<VerilatedVcdC>();
+            rtl_->trace(trace_.get(), levels);
+            trace_->open(trace_path_.c_str());
+        }
     }
     ~VerilatedHarness() {
-        trace_->close();
+        if (trace_) trace_->close();
         rtl_->final();
-        if (!failed_) std::filesystem::remove(trace_path_);
+        if (trace_ && !failed_) std::filesystem::remove(trace_path_);
     }
     VerilatedHarness(const VerilatedHarness&) = delete;
     VerilatedHarness& operator=(const VerilatedHarness&) = delete;
@@ -54,15 +60,17 @@ public:
     void edge() {
         rtl_->i_clk = 1;
         rtl_->eval();
-        trace_->dump(++trace_time_);
+        ++trace_time_;
+        if (trace_) trace_->dump(trace_time_);
         rtl_->i_clk = 0;
         rtl_->eval();
-        trace_->dump(++trace_time_);
+        ++trace_time_;
+        if (trace_) trace_->dump(trace_time_);
     }
     // Reports a mismatch (`what` names the clock, the signal, expected and actual) and keeps
     // the trace. Returns false, for use in a chain of comparisons.
     bool fail(const std::string& what) {
-        ADD_FAILURE() << what << " (trace kept: " << trace_path_ << ")";
+        ADD_FAILURE() << what << (trace_ ? " (trace kept: " + trace_path_ + ")" : std::string(" (no trace: rerun with one)"));
         failed_ = true;
         return false;
     }
@@ -82,4 +90,4 @@ private:
     bool failed_ = false;
 };
 
-}  // namespace decas::card::test
+}  // namespace decas::test
