@@ -594,6 +594,91 @@ module decas_serial_core #(
             end
         end
     end
+
+`ifdef FORMAL
+    // ------------------------------------------------------------------------------------------
+    // Formal properties (docs/formal.md, job serial_core): the iteration schedule. At most one
+    // iteration is in flight; its slots go through stages A, B, C in order, one per clock; it
+    // ends exactly SLOTS + 1 clocks after its start (o_tick one edge later: CLOCKS_PER_ITERATION
+    // - 1 edges after the start edge); the active RAM and the segment change only between
+    // iterations; no iteration starts while the core is halted; the fault is sticky; the step
+    // outputs only with a tick. The arithmetic is the lockstep's (tests/lockstep/
+    // test_serial_core.cpp), not this job's.
+`ifdef DECAS_FORMAL_SERIAL_CORE
+    reg f_past_valid = 1'b0;
+    always @(posedge i_clk) f_past_valid <= 1'b1;
+    always @(*) if (!f_past_valid) assume(i_reset);
+
+    // f_age: clocks since the start edge of the iteration in flight (0 in the clock after it).
+    reg          f_inflight = 1'b0;
+    reg [AW+1:0] f_age = {(AW+2){1'b0}};
+    always @(posedge i_clk) begin
+        if (i_reset) begin
+            f_inflight <= 1'b0;
+            f_age      <= {(AW+2){1'b0}};
+        end else if (start) begin
+            f_inflight <= 1'b1;
+            f_age      <= {(AW+2){1'b0}};
+        end else if (finish) begin
+            f_inflight <= 1'b0;
+        end else if (f_inflight) begin
+            f_age <= f_age + 1'b1;
+        end
+    end
+    localparam [AW+1:0] F_SLOTS = SLOTS;
+    wire [IB-1:0] f_slot_of_a = {{(IB-CW){1'b0}}, r_a_c} * REGS + {{(IB-TW){1'b0}}, r_a_t};
+
+    always @(*) if (f_past_valid && !i_reset) begin
+        // one iteration at a time, its stages in order
+        assert((r_run || r_b_valid || r_c_valid) == f_inflight);
+        if (r_run) begin
+            assert(r_active);
+            assert({{(IB-AW-2){1'b0}}, f_age} == {{(IB-AW){1'b0}}, r_a_slot});
+            assert(f_slot_of_a == {{(IB-AW){1'b0}}, r_a_slot});
+            assert(r_a_t <= DEGREE_I[TW-1:0]);
+            assert(r_a_c <= LAST_CHUNK_I[CW-1:0]);
+        end
+        if (r_b_valid) assert(f_age >= 1 && f_age <= F_SLOTS);
+        if (r_b_valid) assert(r_b_last == (f_age == F_SLOTS));
+        if (r_b_valid && !r_run) assert(r_b_last);
+        if (r_c_valid) assert(f_age >= 2 && f_age <= F_SLOTS + 1);
+        if (r_c_valid) assert(r_c_last == (f_age == F_SLOTS + 1));
+        if (r_c_valid && !r_b_valid) assert(r_c_last);
+        if (r_b_valid && r_c_valid) assert(!r_c_last);
+        // the end comes SLOTS + 1 clocks after the start
+        if (finish) assert(f_inflight && f_age == F_SLOTS + 1);
+        // a segment is active through its iterations; it changes only at their end
+        if (f_inflight) assert(r_active);
+        if (activate) assert(!r_run && !r_b_valid);
+        if (activate && r_active) assert(finish && last);
+        // the load takes words only into the shadow, never while an image is pending
+        if (ld_we) assert(!r_pending);
+        // no iteration starts while halted, none while one is in flight
+        if (o_iter_ready) assert(!halted && !f_inflight && r_active);
+        // the step outputs come with a tick only
+        assert((o_step & ~{AXES{o_tick}}) == {AXES{1'b0}});
+        assert((o_dir & ~o_step) == {AXES{1'b0}});
+    end
+    always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && !i_reset) begin
+        // the active RAM and the segment's constants stay during an iteration
+        if ($past(f_inflight) && !$past(finish)) begin
+            assert(r_bank == $past(r_bank));
+            assert(r_s_chunk == $past(r_s_chunk));
+            assert(r_tag == $past(r_tag));
+        end
+        // the fault is sticky, and so is its code
+        if ($past(o_fault)) assert(o_fault && o_fault_code == $past(o_fault_code));
+        // o_tick exactly one edge after the end
+        assert(o_tick == $past(finish));
+    end
+    always @(posedge i_clk) if (f_past_valid && !i_reset) begin
+        cover(o_tick && o_seg_last);
+        cover(o_tick && $past(activate && r_active));   // the next segment activated at the end of the last
+        cover(o_fault && o_fault_code == FAULT_VEL_32[FB-1:0]);
+        cover(o_tick && o_step[0]);
+    end
+`endif
+`endif
 endmodule
 
 `default_nettype wire
