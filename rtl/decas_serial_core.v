@@ -131,6 +131,16 @@ module decas_serial_core #(
             for (k = 0; k < WB; k = k + 1) keep_mask[k] = (k <= (reg_width(reg_index) - 1) % WB);
         end
     endfunction
+    // A word sign-extended from the bit of `sign` (one-hot) above the bits of `keep`; keep all
+    // ones (sign 0) leaves it as it is. The load and the write-back extend their words with it.
+    function [WB-1:0] sign_extend;
+        input [WB-1:0] word;
+        input [WB-1:0] keep;
+        input [WB-1:0] sign;
+        begin
+            sign_extend = (word & keep) | (~keep & {WB{|(word & sign)}});
+        end
+    endfunction
     function [WB-1:0] sign_onehot;
         input integer reg_index;
         integer k;
@@ -186,7 +196,7 @@ module decas_serial_core #(
     wire ld_at_top   = (r_ld_w == top_chunk[r_ld_t]);
     wire [WB-1:0] ld_keep = ld_at_top ? top_keep[r_ld_t] : {WB{1'b1}};
     wire [WB-1:0] ld_sign = ld_at_top ? top_sign[r_ld_t] : {WB{1'b0}};
-    wire [WB-1:0] ld_wdata = (i_ld_data & ld_keep) | (~ld_keep & {WB{|(i_ld_data & ld_sign)}});
+    wire [WB-1:0] ld_wdata = sign_extend(i_ld_data, ld_keep, ld_sign);
     wire ld_reg_done  = (r_ld_w == last_word[r_ld_t]);
     wire ld_axis_done = ld_reg_done & (r_ld_t == DEGREE_I[TW-1:0]);
 
@@ -489,7 +499,7 @@ module decas_serial_core #(
             reg               r_all0, r_all1, r_unit;  // the new D_1's bits >= s: all 0, all 1; D_1 = 2^s
             reg               r_vel_bad;  // the held D_1 breaks the velocity rule
             reg               r_sh_all0, r_sh_all1, r_sh_unit;  // the same for the shadow image's D_1
-            assign sum_sx = (r_c_sum & r_c_keep) | (~r_c_keep & {WB{|(r_c_sum & r_c_sign)}});
+            assign sum_sx = sign_extend(r_c_sum, r_c_keep, r_c_sign);
             // The step and the flags read the sum's bits within its register (r_c_keep), where
             // the sign extension changes nothing: bit s of X, bits s .. W_1-1 of D_1 (s <= S < W_1 - 1),
             // so they need not wait for it.

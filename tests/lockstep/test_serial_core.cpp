@@ -11,8 +11,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
-#include <filesystem>
-#include <memory>
 #include <optional>
 #include <random>
 #include <string>

@@ -31,11 +31,7 @@ constexpr int kMMax = DECAS_SYNTH_TOP_M_MAX;
 // Clocks of one iteration: 1 (decas_core) or the serial datapath's (decas_serial_core).
 inline int clocks_per_iteration() {
     if (DECAS_SYNTH_TOP_DATAPATH == DECAS_DATAPATH_PARALLEL) return 1;
-    CoreConfig config;
-    config.degree = kDegree;
-    config.axes = kAxes;
-    config.m_max = kMMax;
-    return config.serial_clocks_per_iteration();
+    return to_config(CoreParams{kDegree, kAxes, kMMax, Mode::Exact}).serial_clocks_per_iteration();
 }
 constexpr int kHalfBit = 3;  // clocks per half period of i_ld_sclk (>= 2: the input is sampled)
 
