@@ -134,6 +134,10 @@ if(DECAS_WITH_VERILATOR)
       COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR}
               --top-module decas_governed_synth_top ${DECAS_RTL_SOURCES}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    add_test(NAME rtl_lint_governed_synth_top_serial
+      COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} -GDATAPATH=1
+              --top-module decas_governed_synth_top ${DECAS_RTL_SOURCES}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     foreach(mode 0 1)
       add_test(NAME rtl_lint_synth_top_mode${mode}
         COMMAND ${DECAS_VERILATOR} --lint-only -Wall -I${DECAS_RTL_DIR} -GMODE=${mode} -GCE_DIV=12
@@ -271,7 +275,12 @@ if(DECAS_WITH_VERILATOR AND DECAS_VERILATOR)
     SOURCES ${DECAS_RTL_DIR}/decas_serial_core.v ${DECAS_RTL_DIR}/decas_serial_ram.v
     LINT "DEGREE=1,AXES=1,M_MAX=1" "DEGREE=3,AXES=3,M_MAX=20" "DEGREE=7,AXES=3,M_MAX=20"
          "DEGREE=15,AXES=6,M_MAX=30,FRAC_BITS=16" "DEGREE=4,AXES=2,M_MAX=4,FRAC_BITS=3" "DEGREE=5,AXES=3,M_MAX=20,FRAC_BITS=8"
-    REJECT DEGREE=0 DEGREE=16 AXES=0 AXES=7 M_MAX=0 M_MAX=31 FRAC_BITS=-1 FRAC_BITS=17)
+         "D1_PORT=1,DEGREE=1,AXES=1,M_MAX=1" "D1_PORT=1,DEGREE=7,AXES=3,M_MAX=20,FRAC_BITS=2"
+    REJECT DEGREE=0 DEGREE=16 AXES=0 AXES=7 M_MAX=0 M_MAX=31 FRAC_BITS=-1 FRAC_BITS=17 D1_PORT=2 D1_PORT=-1)
+  # The governed core on the serial datapath (docs/governor.md 3.2).
+  decas_card_module_checks(NAME governed_serial TOP decas_governed_core SOURCES ${DECAS_RTL_SOURCES}
+    LINT "DATAPATH=1" "DATAPATH=1,DEGREE=7,AXES=3,M_MAX=12" "DATAPATH=1,DEGREE=1,AXES=1,M_MAX=10,FRAC_BITS=4"
+    REJECT DATAPATH=2 "DATAPATH=1,MODE=1")
   decas_card_module_checks(NAME serial_ram TOP decas_serial_ram SOURCES ${DECAS_RTL_DIR}/decas_serial_ram.v
     LINT "WIDTH=32,DEPTH=8,AW=3" "WIDTH=16,DEPTH=464,AW=9"
     REJECT "DEPTH=1,AW=0" "DEPTH=8,AW=4" WIDTH=0)

@@ -157,6 +157,11 @@ module decas_core_synth_top #(
     wire        unused_uart_rx = i_uart_rx;
     /* verilator lint_on UNUSEDSIGNAL */
 
+    /* verilator lint_off UNUSEDSIGNAL */ // the feed governor's inputs: this wrapper has no governor (decas_governed_synth_top has)
+    wire                          unused_activate;
+    wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] unused_d1;
+    wire [M_MAX:0]                unused_m_onehot;
+    /* verilator lint_on UNUSEDSIGNAL */
     generate
         if (DATAPATH == `DECAS_DATAPATH_SERIAL) begin : g_serial
             /* verilator lint_off UNUSEDSIGNAL */ // the run pin starts iterations; readiness has no pin
@@ -180,14 +185,12 @@ module decas_core_synth_top #(
                 .o_pending   (o_pending),
                 .o_fault     (fault),
                 .o_fault_code(fault_code),
-                .o_ld_errors (ld_errors)
+                .o_ld_errors (ld_errors),
+                .o_activate  (unused_activate),
+                .o_d1        (unused_d1),
+                .o_m_onehot  (unused_m_onehot)
             );
         end else begin : g_parallel
-            /* verilator lint_off UNUSEDSIGNAL */ // the feed governor's inputs: this wrapper has no governor (decas_governed_synth_top has)
-            wire                          unused_activate;
-            wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] unused_d1;
-            wire [M_MAX:0]                unused_m_onehot;
-            /* verilator lint_on UNUSEDSIGNAL */
             decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(MODE), .FRAC_BITS(FRAC_BITS),
                          .WEIGHT_BITS(WEIGHT_BITS)) u_core (
                 .i_clk     (i_clk),

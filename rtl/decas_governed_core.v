@@ -15,6 +15,11 @@
 // whatever o_ce, and the governor then warms up for P = 1 + (AXES-1)*DECAS_GOV_CORDIC_STAGES
 // clocks before its first fire.
 //
+// DATAPATH = DECAS_DATAPATH_SERIAL puts decas_serial_core (with its D_1 copy, D1_PORT = 1) in
+// place of decas_core: the governor then fires only while the core's o_iter_ready is high, the
+// iteration's o_tick comes CLOCKS_PER_ITERATION - 1 edges after its fire, and the core
+// activates the next image at the end of its last iteration (docs/governor.md 3.2).
+//
 // Parameters: DEGREE, AXES, M_MAX, FRAC_BITS as decas_core; the governor's norm normalizes D_1
 // at the binary point s = DEGREE*m + FRAC_BITS. MODE must be DECAS_MODE_EXACT (the default, the
 // only mode with D_1 registers): the governor takes neither paper nor rational segments, and a
@@ -27,7 +32,8 @@ module decas_governed_core #(
     parameter integer AXES   = 3,   // see decas_core
     parameter integer M_MAX  = 20,  // see decas_core
     parameter integer FRAC_BITS = 0, // see decas_core
-    parameter integer MODE   = `DECAS_MODE_EXACT  // must be DECAS_MODE_EXACT (see above)
+    parameter integer MODE   = `DECAS_MODE_EXACT, // must be DECAS_MODE_EXACT (see above)
+    parameter integer DATAPATH = `DECAS_DATAPATH_PARALLEL  // DECAS_DATAPATH_PARALLEL (decas_core) or _SERIAL
 ) (
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: core and governor
@@ -72,35 +78,69 @@ module decas_governed_core #(
             $error("decas_governed_core: MODE must be DECAS_MODE_EXACT (the feed governor takes neither paper nor rational cores)");
             decas_illegal_parameter_governed_MODE u_illegal ();
         end
+        if (DATAPATH != `DECAS_DATAPATH_PARALLEL && DATAPATH != `DECAS_DATAPATH_SERIAL) begin : g_bad_datapath
+            $error("decas_governed_core: DATAPATH must be DECAS_DATAPATH_PARALLEL or DECAS_DATAPATH_SERIAL");
+            decas_illegal_parameter_governed_DATAPATH u_illegal ();
+        end
     endgenerate
 
     wire                            activate;
     wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] d1;
     wire [M_MAX:0]                  m_onehot;
     wire                            ce;
+    wire                            iter_ready;
 
-    decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(`DECAS_MODE_EXACT), .FRAC_BITS(FRAC_BITS)) u_core (
-        .i_clk       (i_clk),
-        .i_reset     (i_reset),
-        .i_ld_valid  (i_ld_valid),
-        .o_ld_ready  (o_ld_ready),
-        .i_ld_data   (i_ld_data),
-        .i_ld_last   (i_ld_last),
-        .i_ce        (ce),
-        .o_tick      (o_tick),
-        .o_step      (o_step),
-        .o_dir       (o_dir),
-        .o_tag       (o_tag),
-        .o_seg_last  (o_seg_last),
-        .o_busy      (o_busy),
-        .o_pending   (o_pending),
-        .o_fault     (o_fault),
-        .o_fault_code(o_fault_code),
-        .o_ld_errors (o_ld_errors),
-        .o_activate  (activate),
-        .o_d1        (d1),
-        .o_m_onehot  (m_onehot)
-    );
+    generate
+        if (DATAPATH == `DECAS_DATAPATH_SERIAL) begin : g_serial
+            decas_serial_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS), .D1_PORT(1)) u_core (
+                .i_clk       (i_clk),
+                .i_reset     (i_reset),
+                .i_ld_valid  (i_ld_valid),
+                .o_ld_ready  (o_ld_ready),
+                .i_ld_data   (i_ld_data),
+                .i_ld_last   (i_ld_last),
+                .i_ce        (ce),
+                .o_iter_ready(iter_ready),
+                .o_tick      (o_tick),
+                .o_step      (o_step),
+                .o_dir       (o_dir),
+                .o_tag       (o_tag),
+                .o_seg_last  (o_seg_last),
+                .o_busy      (o_busy),
+                .o_pending   (o_pending),
+                .o_fault     (o_fault),
+                .o_fault_code(o_fault_code),
+                .o_ld_errors (o_ld_errors),
+                .o_activate  (activate),
+                .o_d1        (d1),
+                .o_m_onehot  (m_onehot)
+            );
+        end else begin : g_parallel
+            decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(`DECAS_MODE_EXACT), .FRAC_BITS(FRAC_BITS)) u_core (
+                .i_clk       (i_clk),
+                .i_reset     (i_reset),
+                .i_ld_valid  (i_ld_valid),
+                .o_ld_ready  (o_ld_ready),
+                .i_ld_data   (i_ld_data),
+                .i_ld_last   (i_ld_last),
+                .i_ce        (ce),
+                .o_tick      (o_tick),
+                .o_step      (o_step),
+                .o_dir       (o_dir),
+                .o_tag       (o_tag),
+                .o_seg_last  (o_seg_last),
+                .o_busy      (o_busy),
+                .o_pending   (o_pending),
+                .o_fault     (o_fault),
+                .o_fault_code(o_fault_code),
+                .o_ld_errors (o_ld_errors),
+                .o_activate  (activate),
+                .o_d1        (d1),
+                .o_m_onehot  (m_onehot)
+            );
+            assign iter_ready = 1'b1;  // decas_core iterates at any edge with i_ce
+        end
+    endgenerate
 
     decas_governor #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS)) u_governor (
         .i_clk       (i_clk),
@@ -115,6 +155,7 @@ module decas_governed_core #(
         .i_busy      (o_busy),
         .i_activate  (activate),
         .i_core_fault(o_fault),
+        .i_iter_ready(iter_ready),
         .i_d1        (d1),
         .i_m_onehot  (m_onehot),
         .o_ce        (ce),

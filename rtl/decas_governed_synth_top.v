@@ -15,7 +15,8 @@
 //     port), active low.
 //   * reset: i_btn_n (active low, synchronised). i_uart_rx / o_uart_tx reserved (tx idles high).
 //
-// Parameters: DEGREE, AXES, M_MAX, FRAC_BITS as decas_governed_core (FRAC_BITS default 0).
+// Parameters: DEGREE, AXES, M_MAX, FRAC_BITS, DATAPATH as decas_governed_core (FRAC_BITS
+// default 0; DATAPATH = DECAS_DATAPATH_SERIAL puts the serial core under the governor).
 `default_nettype none
 `include "decas_defs.vh"
 
@@ -23,7 +24,8 @@ module decas_governed_synth_top #(
     parameter integer DEGREE = 3,   // see decas_core
     parameter integer AXES   = 3,   // see decas_core
     parameter integer M_MAX  = 20,  // see decas_core
-    parameter integer FRAC_BITS = 0 // see decas_core
+    parameter integer FRAC_BITS = 0, // see decas_core
+    parameter integer DATAPATH = `DECAS_DATAPATH_PARALLEL  // see decas_governed_core
 ) (
     input  wire            i_clk,
     input  wire            i_btn_n,       // reset button, active low
@@ -132,7 +134,7 @@ module decas_governed_synth_top #(
     wire          unused_uart_rx = i_uart_rx;
     /* verilator lint_on UNUSEDSIGNAL */
 
-    decas_governed_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS)) u_core (
+    decas_governed_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS), .DATAPATH(DATAPATH)) u_core (
         .i_clk          (i_clk),
         .i_reset        (reset),
         .i_enable       (r_ce_sync[1]),

@@ -55,6 +55,7 @@ module decas_governor #(
     input  wire              i_busy,       // the core's o_busy
     input  wire              i_activate,   // the core's o_activate (combinational, depends on o_ce)
     input  wire              i_core_fault, // the core's o_fault: hold
+    input  wire              i_iter_ready, // the core can start an iteration (the serial core's o_iter_ready; 1 for decas_core)
     input  wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] i_d1,  // the core's o_d1
     input  wire [M_MAX:0]    i_m_onehot,   // the core's o_m_onehot
     // decision and status
@@ -199,7 +200,9 @@ module decas_governor #(
     wire signed [CW-1:0] q0_w = {{(CW-QW){1'b0}}, r_q0};
     wire signed [CW-1:0] q1_w = {{(CW-QW){1'b0}}, r_q1};
     wire covers = r_f[1] ? (b_hi_w >= q1_w) : (b_hi_w >= q0_w);
-    wire fire = running & covers;
+    // The serial core takes an iteration only while ready (docs/governor.md 3.2); the budget
+    // goes on growing while it is not, so the next fire comes as soon as it is.
+    wire fire = running & covers & i_iter_ready;
     assign o_ce = fire;
 
     // The base n - F[1] of the next clock (n' - F'[1]): running n - F[P] (F'[1] = fire),
@@ -374,8 +377,9 @@ module decas_governor #(
     endgenerate
     always @(*) if (!f_past_valid) assume(i_reset);
     // the core activates while busy only on an iteration edge (decas_core: activate while
-    // r_active needs iterate, i.e. i_ce)
-    always @(*) if (i_busy && i_activate) assume(fire);
+    // r_active needs iterate, i.e. i_ce), or (decas_serial_core) at the end of its last
+    // iteration, while it is not ready
+    always @(*) if (i_busy && i_activate) assume(fire || !i_iter_ready);
 `endif
 
     // popcount of F
@@ -421,7 +425,7 @@ module decas_governor #(
         // the registered products are (n+1) c for the F[1] of this clock
         assert(!c[NW-1]);
         // the decision is the formula of docs/governor.md 3
-        assert(fire == (running && f_b >= f_need));
+        assert(fire == (running && i_iter_ready && f_b >= f_need));
         // no fire while idle, warming up, without a valid profile, after a fault, disabled
         if (!i_busy || r_warm != 0 || !r_valid || o_fault || i_core_fault || !i_enable) assert(!o_ce);
         // the fault code says why exactly when there is a fault

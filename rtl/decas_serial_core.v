@@ -32,11 +32,18 @@
 // before each iteration, from flags gathered while D_1 was written (by the load or by the last
 // iteration).
 //
+// The feed governor's ports (docs/governor.md 3.2), built with D1_PORT = 1: o_d1 is a flip-flop
+// copy of every axis's D_1 (D_1 lives in block RAM), taken from the load into a shadow copy,
+// moved with the image at the activation, and rewritten chunk by chunk as stage C writes D_1
+// (chunk c at the edge 5 + c*(N+1) edges after the start edge); o_m_onehot and o_activate mean
+// what they mean on decas_core. With D1_PORT = 0 there is no copy and o_d1, o_m_onehot are 0.
+//
 // Parameters (illegal values stop elaboration):
 //   DEGREE     1 .. DECAS_MAX_DEGREE (15): highest segment degree, the exact mode's N
 //   AXES       1 .. DECAS_MAX_AXES (6)
 //   M_MAX      DECAS_MIN_M .. DECAS_CORE_MAX_M (30): largest m of a segment
 //   FRAC_BITS  0 .. DECAS_MAX_FRACTION_BITS (16): fraction bits of the control points
+//   D1_PORT    0 or 1: 1 builds o_d1 and o_m_onehot for the feed governor (2 AXES (S+2) flip-flops more)
 // The widths W_t are decas_core's (rtl/decas_exact_widths.vh, docs/algorithm.md 4.5.1).
 `default_nettype none
 `include "decas_defs.vh"
@@ -45,7 +52,8 @@ module decas_serial_core #(
     parameter integer DEGREE    = 3,   // highest segment degree, scale degree N (1..15)
     parameter integer AXES      = 3,   // number of axes (1..6)
     parameter integer M_MAX     = 20,  // largest m of a segment (1..30)
-    parameter integer FRAC_BITS = 0    // fraction bits F of the control points (0..16)
+    parameter integer FRAC_BITS = 0,   // fraction bits F of the control points (0..16)
+    parameter integer D1_PORT   = 0    // 1: the governor's o_d1 and o_m_onehot (see above)
 ) (
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: clears everything but the RAMs
@@ -64,7 +72,11 @@ module decas_serial_core #(
     output wire              o_pending,    // a complete next image waits in the shadow RAMs
     output reg               o_fault,      // sticky: a fault stopped the core; cleared only by i_reset
     output reg  [`DECAS_FAULT_CODE_BITS-1:0] o_fault_code, // DECAS_FAULT_*: bad m, bad degree, velocity
-    output reg  [`DECAS_LD_ERROR_COUNT_BITS-1:0] o_ld_errors // rejected load frames (saturating)
+    output reg  [`DECAS_LD_ERROR_COUNT_BITS-1:0] o_ld_errors, // rejected load frames (saturating)
+    // For the feed governor (docs/governor.md 3.2), combinational from registers except o_activate:
+    output wire              o_activate,   // a pending image becomes active at this edge
+    output wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] o_d1,  // D1_PORT: D_1 of axis a at [a*(S+2) +: S+2]; else 0
+    output wire [M_MAX:0]    o_m_onehot    // D1_PORT: bit m of the active (or last) segment; 0 after reset; else 0
 );
     // ---------------------------------------------------------------- derived sizes
     localparam integer WB = `DECAS_LOAD_WORD_BITS;
@@ -119,6 +131,10 @@ module decas_serial_core #(
         if ((1 << BB) != WB) begin : g_bad_word_bits
             $error("decas_serial_core: DECAS_LOAD_WORD_BITS must be a power of two");
             decas_illegal_word_bits_serial_core u_illegal ();
+        end
+        if (D1_PORT != 0 && D1_PORT != 1) begin : g_bad_d1_port
+            $error("decas_serial_core: D1_PORT must be 0 or 1");
+            decas_illegal_parameter_serial_core_D1_PORT u_illegal ();
         end
     endgenerate
 
@@ -318,6 +334,10 @@ module decas_serial_core #(
     reg  [WB-1:0]    r_b_sign;
     reg  [WB-1:0]    r_b_hi;      // chunk c_B's bits >= s
     reg  [WB-1:0]    r_b_unit;    // chunk c_B's bit s
+    reg  [CW-1:0]    r_b_c;       // chunk c_B (for the D_1 copy)
+    /* verilator lint_off UNUSEDSIGNAL */ // read by the D_1 copy only (D1_PORT = 1)
+    reg  [CW-1:0]    r_c_c;
+    /* verilator lint_on UNUSEDSIGNAL */
     reg              r_c_valid;   // stage C: the sum of the slot added at the last edge
     reg              r_c_last;
     reg              r_c_write;
@@ -335,6 +355,7 @@ module decas_serial_core #(
     wire last   = r_cnt[M_MAX];
     wire activate = r_pending & ~halted & (~r_active | (finish & last));
     assign o_busy = r_active;
+    assign o_activate = activate;
 
     // Header rules checked at activation (as decas_core): a bad image is taken but not run.
     wire bad_m   = (sh_m32 < `DECAS_MIN_M) || (sh_m32 > M_MAX);
@@ -384,6 +405,8 @@ module decas_serial_core #(
             r_b_sign  <= {WB{1'b0}};
             r_b_hi    <= {WB{1'b0}};
             r_b_unit  <= {WB{1'b0}};
+            r_b_c     <= {CW{1'b0}};
+            r_c_c     <= {CW{1'b0}};
             r_c_valid <= 1'b0;
             r_c_last  <= 1'b0;
             r_c_write <= 1'b0;
@@ -439,6 +462,7 @@ module decas_serial_core #(
             r_b_sign    <= a_sx ? top_sign[a_t_below] : {WB{1'b0}};
             r_b_hi      <= (a_c_wide > r_s_chunk) ? {WB{1'b1}} : (a_c_wide == r_s_chunk) ? r_s_therm : {WB{1'b0}};
             r_b_unit    <= (a_c_wide == r_s_chunk) ? r_s_onehot : {WB{1'b0}};
+            r_b_c       <= r_a_c;
             // stage C: the slot added by stage B
             r_c_valid <= r_b_valid;
             r_c_last  <= r_b_last;
@@ -450,8 +474,27 @@ module decas_serial_core #(
             r_c_sign  <= r_b_sign;
             r_c_hi    <= r_b_hi;
             r_c_unit  <= r_b_unit;
+            r_c_c     <= r_b_c;
         end
     end
+
+    // The governor's one-hot m, set at the activation as decas_core's r_m_onehot.
+    generate
+        if (D1_PORT == 1) begin : g_m_port
+            reg  [M_MAX:0] r_m_onehot;
+            wire [M_MAX:0] new_m_onehot;
+            for (g = 0; g <= M_MAX; g = g + 1) begin : g_m_onehot
+                assign new_m_onehot[g] = (sh_m32 == g);
+            end
+            always @(posedge i_clk) begin
+                if (i_reset) r_m_onehot <= {(M_MAX+1){1'b0}};
+                else if (activate) r_m_onehot <= new_m_onehot;
+            end
+            assign o_m_onehot = r_m_onehot;
+        end else begin : g_no_m_port
+            assign o_m_onehot = {(M_MAX+1){1'b0}};
+        end
+    endgenerate
 
     // ---------------------------------------------------------------- axes
     wire [AXES-1:0] step_now;
@@ -563,6 +606,30 @@ module decas_serial_core #(
                         r_sh_unit <= r_sh_unit & ((i_ld_data & ld_keep) == ld_unit);
                     end
                 end
+            end
+            // The governor's copy of D_1 (D1_PORT): the shadow takes the image's D_1 words, the
+            // copy takes the shadow at the activation and every D_1 word stage C writes back.
+            if (D1_PORT == 1) begin : g_d1_copy
+                reg [CHUNKS*WB-1:0] r_d1_shadow;
+                reg [CHUNKS*WB-1:0] r_d1;
+                always @(posedge i_clk) begin
+                    if (i_reset) begin
+                        r_d1_shadow <= {(CHUNKS*WB){1'b0}};
+                        r_d1        <= {(CHUNKS*WB){1'b0}};
+                    end else begin
+                        if (ld_d1_word && ld_we_axis) r_d1_shadow[r_ld_w*WB +: WB] <= ld_wdata;
+                        if (activate) r_d1 <= r_d1_shadow;
+                        else if (it_we && r_c_d1) r_d1[r_c_c*WB +: WB] <= sum_sx;
+                    end
+                end
+                assign o_d1[g*DIFF_WIDTH +: DIFF_WIDTH] = r_d1[DIFF_WIDTH-1:0];
+                if (CHUNKS*WB > DIFF_WIDTH) begin : g_d1_sext
+                    /* verilator lint_off UNUSEDSIGNAL */ // the bits above W_1 repeat its sign
+                    wire [CHUNKS*WB-DIFF_WIDTH-1:0] unused_sext = r_d1[CHUNKS*WB-1:DIFF_WIDTH];
+                    /* verilator lint_on UNUSEDSIGNAL */
+                end
+            end else begin : g_no_d1_copy
+                assign o_d1[g*DIFF_WIDTH +: DIFF_WIDTH] = {DIFF_WIDTH{1'b0}};
             end
         end
     endgenerate

@@ -109,6 +109,25 @@ foreach(decas_serial_set "3;3;12;0" "7;2;12;2" "1;2;10;0")
                        DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS verilator)
 endforeach()
 
+# The feed governor driving the serial datapath (decas_governed_core, DATAPATH = 1:
+# decas_serial_core with its D_1 copy), against decas::card::GovernedCoreModel every clock
+# (test_governed_serial.cpp). One set: (3,2) at M_MAX 12, two words per register, so that the
+# norm also samples the D_1 copy while its words are rewritten.
+add_executable(decas_governed_serial_tests test_governed_serial.cpp)
+verilate(decas_governed_serial_tests TRACE
+  PREFIX Vdecas_governed_core
+  SOURCES ${DECAS_RTL_DIR}/decas_governed_core.v
+  VERILATOR_ARGS -Wall -O3 --x-assign unique --x-initial unique -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
+                 --top-module decas_governed_core -GDATAPATH=1 -GDEGREE=3 -GAXES=2 -GM_MAX=12
+  OPT_SLOW -O0)
+decas_use_shared_verilator_runtime(decas_governed_serial_tests)
+target_link_libraries(decas_governed_serial_tests PRIVATE decas_lockstep decas_card decas_governor GTest::gtest GTest::gtest_main)
+target_compile_definitions(decas_governed_serial_tests PRIVATE DECAS_GOVERNED_SERIAL_DEGREE=3 DECAS_GOVERNED_SERIAL_AXES=2
+                           DECAS_GOVERNED_SERIAL_M_MAX=12)
+set_source_files_properties(test_governed_serial.cpp PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
+gtest_discover_tests(decas_governed_serial_tests TEST_PREFIX "lockstep.governed_serial." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 LABELS verilator)
+
 # The governed cores of the simulation layer (decas_governed_core: decas_core + the feed
 # governor) in lockstep with the model (InterfaceModel + decas::governor::Governor) every clock.
 add_executable(decas_governed_tests test_governed.cpp test_governed_backend.cpp)

@@ -21,6 +21,7 @@
 #include "decas/kernel/cascade.hpp"
 #include "decas/kernel/core_config.hpp"
 #include "decas/sim/governed.hpp"
+#include "governed_jobs.hpp"
 #include "lockstep.hpp"
 
 namespace decas::tb {
@@ -32,12 +33,6 @@ using governor::SegmentProfile;
 
 constexpr std::size_t kTraceClocks = 24;  // clocks kept for the message of a mismatch
 
-
-// One segment of a governed run: the core's job and the governor's profile.
-struct GovernedJob {
-    std::shared_ptr<Job> job;
-    SegmentProfile profile;
-};
 
 struct BenchOptions {
     double valid_probability = 1.0;  // a word is offered at a clock
@@ -295,47 +290,6 @@ private:
     int enable_low_left_ = 0;
     bool feed_hold_ = false;
 };
-
-// Random profiles: cruise and exit feeds from 2^-7 to 2 BLU per clock (above one iteration per
-// clock too: the budget saturates), accelerations from 2^-16 to 2^-4 BLU per clock^2, the
-// deceleration at any iteration of the segment (or never). Slower feeds only take more clocks
-// of the same arithmetic (the model's own tests cover them).
-SegmentProfile random_profile(std::mt19937_64& rng, int m, int axes) {
-    const GovernorConfig config{axes};
-    const double unit = config.gain() * std::ldexp(1.0, DECAS_GOV_NORM_FRAC_BITS + DECAS_GOV_BUDGET_SHIFT);
-    const double vmax = std::ldexp(1.0, config.feed_width()) - 1;
-    auto feed = [&](double lo_log2, double hi_log2) {
-        const double v = std::exp2(std::uniform_real_distribution<double>(lo_log2, hi_log2)(rng)) * unit;
-        return static_cast<std::uint64_t>(std::min(v, vmax));
-    };
-    SegmentProfile p;
-    p.cruise = feed(-7, 1);
-    p.exit = feed(-7, 1);
-    p.accel = std::max<std::uint64_t>(1, feed(-16, -4));
-    p.decel_iteration = std::uniform_int_distribution<std::uint32_t>(0, (1U << m))(rng);
-    return p;
-}
-
-std::deque<GovernedJob> random_jobs(const CoreParams& core_params, std::uint64_t seed, int count, int m_min) {
-    std::mt19937_64 rng(seed);
-    SegmentOptions options;
-    options.kind = SegmentKind::Random;
-    options.m_cap = std::min(core_params.m_max, 7);
-    const CoreConfig config = to_config(core_params);
-    std::deque<GovernedJob> jobs;
-    for (int i = 0; i < count; ++i) {
-        SegmentSpec spec = random_segment(rng, core_params, options);
-        spec.m = std::max(spec.m, m_min);
-        auto job = std::make_shared<Job>();
-        job->spec = spec;
-        job->index = static_cast<std::uint64_t>(i);
-        job->tag = static_cast<std::uint32_t>(i) & kTagMask;
-        job->image = make_load_image(spec.segment, spec.m, job->tag, config);
-        job->rtl_header = job->image[0];
-        jobs.push_back(GovernedJob{job, random_profile(rng, spec.m, core_params.axes)});
-    }
-    return jobs;
-}
 
 class GovernedCoreTest : public ::testing::TestWithParam<const sim::GovernedCoreInfo*> {
 protected:

@@ -112,8 +112,9 @@ governor::SegmentProfile profile_from_words(const std::vector<std::uint32_t>& wo
 
 // ---------------------------------------------------------------- GovernedCoreModel
 
-GovernedCoreModel::GovernedCoreModel(const CoreConfig& core)
-    : core_(core), image_(2), profile_(governor::kProfileWords), governor_(governor::GovernorConfig{core.axes}) {
+GovernedCoreModel::GovernedCoreModel(const CoreConfig& core, Datapath datapath)
+    : core_(core), datapath_(datapath), image_(2), profile_(governor::kProfileWords),
+      governor_(governor::GovernorConfig{core.axes}) {
     core_.validate();
     if (core_.mode != Mode::Exact) throw std::invalid_argument("GovernedCoreModel: the governed core is exact mode only");
     image_ = FrameBuffer(core_.words_per_segment());
@@ -130,6 +131,10 @@ void GovernedCoreModel::reset() {
     active_iteration_ = 0;
     gv_ld_errors_ = 0;
     out_ = GovernedCoreOutputs{};
+    in_flight_ = false;
+    age_ = 0;
+    d1_copy_.assign(static_cast<std::size_t>(core_.axes), WideInt{});
+    d1_next_ = d1_copy_;
 }
 
 bool GovernedCoreModel::velocity_rule_broken() const {
@@ -142,20 +147,46 @@ bool GovernedCoreModel::velocity_rule_broken() const {
 
 // The governor's norm pipeline samples the D_1 registers with o_m_onehot's m: the active
 // segment's, else the last finished one's, 0 after a reset or a rejected header.
+// The serial core's norm sample is its D_1 copy, S+2 bits of it.
 std::vector<std::int64_t> GovernedCoreModel::norm_inputs() const {
     std::vector<std::int64_t> x(static_cast<std::size_t>(core_.axes), 0);
     const Cascade* c = active_ ? active_.get() : finished_.get();
     if (c) {
         for (int a = 0; a < core_.axes; ++a) {
-            x[static_cast<std::size_t>(a)] =
-                governor::normalize_d1(c->exact_register(a, 1), core_.degree * c->m() + core_.frac_bits);
+            const WideInt d1 = datapath_ == Datapath::Serial ? d1_copy_[static_cast<std::size_t>(a)].wrapped(core_.diff_width(1))
+                                                             : c->exact_register(a, 1);
+            x[static_cast<std::size_t>(a)] = governor::normalize_d1(d1, core_.degree * c->m() + core_.frac_bits);
         }
     }
     return x;
 }
 
+void GovernedCoreModel::set_d1_copy_from_active() {
+    for (int a = 0; a < core_.axes; ++a) d1_copy_[static_cast<std::size_t>(a)] = active_->exact_register(a, 1);
+}
+
+namespace {
+
+// `base` with its 32-bit word `chunk` taken from `source` (the serial core writes D_1 back one
+// word at a time).
+WideInt with_word_of(const WideInt& base, const WideInt& source, int chunk) {
+    WideInt::Limbs limbs = base.limbs();
+    const std::size_t limb = static_cast<std::size_t>(chunk / 2);
+    const int shift = 32 * (chunk % 2);
+    const std::uint64_t mask = std::uint64_t{0xFFFFFFFFU} << shift;
+    limbs[limb] = (limbs[limb] & ~mask) | (source.limbs()[limb] & mask);
+    return WideInt::from_words(limbs.data(), WideInt::kLimbs);
+}
+
+}  // namespace
+
+bool GovernedCoreModel::iter_ready() const {
+    if (datapath_ == Datapath::Parallel) return true;
+    return active_ && !in_flight_ && !out_.fault && !velocity_rule_broken();
+}
+
 bool GovernedCoreModel::ce(const GovernedCoreInput& in) const {
-    return !in.reset && governor_.fire(busy(), !in.enable || out_.fault);
+    return !in.reset && governor_.fire(busy(), !in.enable || out_.fault, iter_ready());
 }
 
 void GovernedCoreModel::clock(const GovernedCoreInput& in) {
@@ -165,13 +196,38 @@ void GovernedCoreModel::clock(const GovernedCoreInput& in) {
     }
     const bool fire = ce(in);
     const bool was_busy = busy();
+    const bool ready = iter_ready();
     const std::vector<std::int64_t> x = norm_inputs();
 
     // decas_core, exact mode: a velocity fault (found on the registers before the iteration)
     // halts it from this edge: no iteration, no activation.
     const bool velocity_fault = !out_.fault && velocity_rule_broken();
     const bool halted = out_.fault || velocity_fault;
-    const bool iterate = active_ && fire && !halted;
+    // decas_core performs the iteration at the edge of its fire. decas_serial_core starts it
+    // there (a fire needs o_iter_ready: active, not halted, none in flight), writes D_1's chunk
+    // c back 5 + c (N+1) edges later and registers its results P - 1 edges after the start.
+    bool iterate = false;
+    if (datapath_ == Datapath::Parallel) {
+        iterate = active_ && fire && !halted;
+    } else if (in_flight_) {
+        ++age_;
+        const int regs = core_.degree + 1;
+        const int slot = age_ - 5;
+        if (core_.degree >= 2 && slot >= 0 && slot % regs == 0 && slot / regs < core_.words_for(core_.diff_width(1))) {
+            for (std::size_t a = 0; a < d1_copy_.size(); ++a) d1_copy_[a] = with_word_of(d1_copy_[a], d1_next_[a], slot / regs);
+        }
+        iterate = age_ == core_.serial_clocks_per_iteration() - 1;
+        if (iterate) in_flight_ = false;
+    } else if (fire) {
+        in_flight_ = true;
+        age_ = 0;
+        if (core_.degree >= 2) {
+            for (int a = 0; a < core_.axes; ++a) {
+                d1_next_[static_cast<std::size_t>(a)] =
+                    (active_->exact_register(a, 1) + active_->exact_register(a, 2)).wrapped(core_.diff_width(1));
+            }
+        }
+    }
     const bool last = active_ && active_iteration_ + 1 == active_->iterations();
     const bool activate = image_.pending() && (!active_ || (iterate && last)) && !halted;
 
@@ -215,6 +271,7 @@ void GovernedCoreModel::clock(const GovernedCoreInput& in) {
             active_ = exact_cascade_from_image(image_.frame(), core_);
             active_tag_ = (header >> DECAS_HDR_TAG_LSB) & ((1U << DECAS_HDR_TAG_BITS) - 1);
             active_iteration_ = 0;
+            set_d1_copy_from_active();
         }
         finished_.reset();
     } else if (iterate && last) {
@@ -222,7 +279,7 @@ void GovernedCoreModel::clock(const GovernedCoreInput& in) {
     }
 
     // The governor (its hold: a low i_enable or the core's registered fault) and the profile port.
-    governor_.clock(was_busy, activate, x, !in.enable || out_.fault, in.feed_hold);
+    governor_.clock(was_busy, activate, x, !in.enable || out_.fault, in.feed_hold, ready);
     const bool gv_take = activate && profile_.pending();
     if (profile_.clock(false, in.gv_valid, in.gv_data, in.gv_last, gv_take)) {
         governor_.push_profile(profile_from_words(profile_.frame(), core_.axes));

@@ -196,12 +196,13 @@ std::uint64_t GovernorControl::target_feed(bool feed_hold) const {
     return k_ >= active_.decel_iteration ? active_.exit : active_.cruise;
 }
 
-bool GovernorControl::fire(bool busy, std::int64_t c, bool core_fault) const {
-    if (core_fault || !running(busy)) return false;
+bool GovernorControl::fire(bool busy, std::int64_t c, bool core_fault, bool iter_ready) const {
+    if (core_fault || !iter_ready || !running(busy)) return false;
     return budget_ >= (static_cast<std::int64_t>(in_flight_) + 1) * c * (std::int64_t{1} << kBudgetShift);
 }
 
-void GovernorControl::clock(bool busy, bool activate, std::int64_t c, bool core_fault, bool feed_hold) {
+void GovernorControl::clock(bool busy, bool activate, std::int64_t c, bool core_fault, bool feed_hold,
+                            bool iter_ready) {
     if (core_fault || fault_code_ != 0) {
         // hold: a fault (the core's or the governor's own) freezes the registers.
     } else if (!busy) {
@@ -214,7 +215,7 @@ void GovernorControl::clock(bool busy, bool activate, std::int64_t c, bool core_
     } else if (warm_ > 0) {
         --warm_;
     } else if (active_valid_) {
-        const bool fired = fire(true, c);
+        const bool fired = fire(true, c, false, iter_ready);
         const bool charged = ((fired_ >> (latency_ - 1)) & 1U) != 0;  // F[P]
         const std::int64_t charge = charged ? c : 0;
         const std::int64_t next = budget_ + static_cast<std::int64_t>(feed_) - (charge << kBudgetShift);
@@ -341,13 +342,16 @@ void Governor::reset() {
 }
 void Governor::push_profile(const SegmentProfile& profile) { control_.push_profile(profile); }
 bool Governor::profile_pending() const { return control_.profile_pending(); }
-bool Governor::fire(bool busy, bool core_fault) const { return control_.fire(busy, pipeline_.output(), core_fault); }
-void Governor::clock(bool busy, bool activate, const std::vector<std::int64_t>& x, bool core_fault, bool feed_hold) {
+bool Governor::fire(bool busy, bool core_fault, bool iter_ready) const {
+    return control_.fire(busy, pipeline_.output(), core_fault, iter_ready);
+}
+void Governor::clock(bool busy, bool activate, const std::vector<std::int64_t>& x, bool core_fault, bool feed_hold,
+                     bool iter_ready) {
     if (x.size() != static_cast<std::size_t>(config_.axes)) {
         throw std::invalid_argument("Governor::clock: " + std::to_string(x.size()) + " inputs for " +
                                     std::to_string(config_.axes) + " axes");
     }
-    control_.clock(busy, activate, pipeline_.output(), core_fault, feed_hold);
+    control_.clock(busy, activate, pipeline_.output(), core_fault, feed_hold, iter_ready);
     pipeline_.clock(x.data());
 }
 std::uint64_t Governor::feed() const { return control_.feed(); }

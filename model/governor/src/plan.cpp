@@ -33,6 +33,10 @@ void check_request(const FeedRequest& request) {
     require_positive(request.accel, "accel", "BLU/s^2");
     require_positive(request.clock_hz, "clock rate", "Hz");
     if (request.rapid_feed) require_positive(*request.rapid_feed, "rapid feed", "BLU/s");
+    if (request.clocks_per_iteration < 1) {
+        throw InputError("governor option clocks per iteration: must be 1 or more, got " +
+                         std::to_string(request.clocks_per_iteration));
+    }
     const auto at_most_one_blu_per_clock = [&](double feed, const char* name) {
         if (feed > request.clock_hz) {
             throw InputError(std::string("governor option ") + name + ": " + number_text(feed) +
@@ -128,7 +132,7 @@ GovernorPlan plan_governor(const Path& path, const std::vector<int>& ms, const G
         Segment& segment = capped.segments[i];
         double requested = segment.rapid ? rapid : request.feed;
         if (segment.feed) requested = std::min(requested, *segment.feed);
-        const double cap = clock_feed_cap(segment, ms[i], request.clock_hz);
+        const double cap = clock_feed_cap(segment, ms[i], request.clock_hz / request.clocks_per_iteration);
         if (cap > 0 && cap < requested) {
             result.caps.push_back(FeedCap{static_cast<int>(i), requested, cap});
             segment.feed = cap;

@@ -46,3 +46,21 @@ target_compile_definitions(decas_sc_governed PRIVATE DECAS_SC_GOV_M_MAX=${DECAS_
                            SC_CPLUSPLUS=${DECAS_SYSTEMC_CPLUSPLUS})
 add_test(NAME lockstep.systemc_governed COMMAND decas_sc_governed --seed 1 --segments 200)
 set_tests_properties(lockstep.systemc_governed PROPERTIES TIMEOUT 300 LABELS verilator COST 20)
+
+# SystemC lockstep of the feed governor driving the serial datapath (decas_governed_core with
+# DATAPATH = 1, docs/governor.md 3.2), (3, 2) at M_MAX 12, every clock against
+# decas::card::GovernedCoreModel (Datapath::Serial).
+set(DECAS_SC_GOV_SERIAL_M_MAX 12)
+add_executable(decas_sc_governed_serial sc_governed_serial.cpp)
+verilate(decas_sc_governed_serial SYSTEMC
+  PREFIX Vsc_decas_governed_serial_core
+  SOURCES ${DECAS_RTL_DIR}/decas_governed_core.v
+  VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
+                 --top-module decas_governed_core -GDATAPATH=1 -GDEGREE=3 -GAXES=2 -GM_MAX=${DECAS_SC_GOV_SERIAL_M_MAX}
+  OPT_SLOW -O0)
+verilator_link_systemc(decas_sc_governed_serial)
+target_link_libraries(decas_sc_governed_serial PRIVATE decas_lockstep decas_kernel decas_governor decas_card)
+target_compile_definitions(decas_sc_governed_serial PRIVATE DECAS_SC_GOV_SERIAL_M_MAX=${DECAS_SC_GOV_SERIAL_M_MAX}
+                           SC_CPLUSPLUS=${DECAS_SYSTEMC_CPLUSPLUS})
+add_test(NAME lockstep.systemc_governed_serial COMMAND decas_sc_governed_serial --seed 1 --segments 120)
+set_tests_properties(lockstep.systemc_governed_serial PROPERTIES TIMEOUT 300 LABELS verilator)

@@ -24,6 +24,7 @@
 #include "decas/governor/governor.hpp"
 #include "lockstep.hpp"
 #include "sc_core_outputs.hpp"
+#include "sc_options.hpp"
 
 using decas::governor::Governor;
 using decas::governor::GovernorConfig;
@@ -348,19 +349,11 @@ struct Bench {
 }  // namespace
 
 int sc_main(int argc, char* argv[]) {
-    std::uint64_t seed = 1;
-    std::uint64_t segments = 60;
-    for (int i = 1; i < argc; ++i) {
-        const std::string key = argv[i];
-        if (key == "--seed" && i + 1 < argc) {
-            seed = std::strtoull(argv[++i], nullptr, 0);
-        } else if (key == "--segments" && i + 1 < argc) {
-            segments = std::strtoull(argv[++i], nullptr, 0);
-        } else {
-            std::fprintf(stderr, "usage: %s [--seed S] [--segments N]\n", argv[0]);
-            return 2;
-        }
-    }
+    decas::tb::ScOptions options;
+    options.segments = 60;
+    if (!decas::tb::parse_sc_options(argc, argv, options)) return 2;
+    const std::uint64_t seed = options.seed;
+    const std::uint64_t segments = options.segments;
     sc_clock clk("clk", 10, SC_NS);
     const CoreParams params{kDegree, kAxes, DECAS_SC_GOV_M_MAX, decas::Mode::Exact, kFracBits};
     auto bench = std::make_unique<Bench>(clk, params, seed, segments);

@@ -21,6 +21,7 @@
 #include "Vsc_decas_core_d3_a3_rational.h"
 #include "lockstep.hpp"
 #include "sc_core_outputs.hpp"
+#include "sc_options.hpp"
 
 using decas::tb::CoreParams;
 using decas::tb::DutInputs;
@@ -281,19 +282,11 @@ struct Bench {
 }  // namespace
 
 int sc_main(int argc, char* argv[]) {
-    std::uint64_t seed = 1;
-    std::uint64_t segments = 400;
-    for (int i = 1; i < argc; ++i) {
-        const std::string key = argv[i];
-        if (key == "--seed" && i + 1 < argc) {
-            seed = std::strtoull(argv[++i], nullptr, 0);
-        } else if (key == "--segments" && i + 1 < argc) {
-            segments = std::strtoull(argv[++i], nullptr, 0);
-        } else {
-            std::fprintf(stderr, "usage: %s [--seed S] [--segments N]\n", argv[0]);
-            return 2;
-        }
-    }
+    decas::tb::ScOptions options;
+    options.segments = 400;
+    if (!decas::tb::parse_sc_options(argc, argv, options)) return 2;
+    const std::uint64_t seed = options.seed;
+    const std::uint64_t segments = options.segments;
     sc_clock clk("clk", 10, SC_NS);
     CoreParams exact{3, 3, DECAS_SC_M_MAX, decas::Mode::Exact};
     CoreParams paper{3, 3, DECAS_SC_M_MAX, decas::Mode::Paper};

@@ -4,6 +4,12 @@
 // profile port (decas_governed_core). Bit-exact with the RTL; the card lockstep compares the
 // card's pins every clock.
 //
+// The datapath is decas_core's (one iteration per fire, at the fire's edge) or, with
+// Datapath::Serial, decas_serial_core's (docs/governor.md 3.2): the governor fires only while
+// the core is ready, the iteration's results come serial_clocks_per_iteration() - 1 edges after
+// its fire, the next image activates at the end of the last iteration, and the governor's norm
+// samples the core's flip-flop copy of D_1, rewritten chunk by chunk during an iteration.
+//
 // Use (each clock): set the inputs, read the combinational outputs (what the RTL shows before
 // the edge; they depend on this clock's ce, enable and reset where the RTL's do), then clock().
 // Errors: the constructors throw std::invalid_argument for a core the RTL does not elaborate
@@ -17,6 +23,8 @@
 #include "decas/governor/governor.hpp"
 #include "decas/kernel/cascade.hpp"
 #include "decas/kernel/core_config.hpp"
+#include "decas/kernel/defs.hpp"
+#include "decas/kernel/wide_int.hpp"
 
 namespace decas::card {
 
@@ -74,9 +82,12 @@ struct GovernedCoreOutputs {
     bool operator==(const GovernedCoreOutputs&) const = default;
 };
 
+// The core behind the governor (decas_governed_core's DATAPATH).
+enum class Datapath { Parallel = DECAS_DATAPATH_PARALLEL, Serial = DECAS_DATAPATH_SERIAL };
+
 class GovernedCoreModel {
 public:
-    explicit GovernedCoreModel(const CoreConfig& core);
+    explicit GovernedCoreModel(const CoreConfig& core, Datapath datapath = Datapath::Parallel);
     void reset();
 
     // Before the edge (combinational, as decas_governed_core's ports).
@@ -85,6 +96,7 @@ public:
     bool busy() const { return active_ != nullptr; }
     bool pending() const { return image_.pending(); }
     bool ce(const GovernedCoreInput& in) const;  // o_ce: the governor fires in this clock
+    bool iter_ready() const;                     // the core can start an iteration (serial: o_iter_ready)
     std::uint64_t feed() const { return governor_.feed(); }  // o_feed (V)
     // o_at_target: V equals the governor's target T (it does not ramp at this edge)
     bool at_target(bool feed_hold) const { return governor_.control().target_feed(feed_hold) == governor_.feed(); }
@@ -102,8 +114,10 @@ public:
 private:
     bool velocity_rule_broken() const;
     std::vector<std::int64_t> norm_inputs() const;
+    void set_d1_copy_from_active();
 
     CoreConfig core_;
+    Datapath datapath_;
     FrameBuffer image_, profile_;
     governor::Governor governor_;
     std::unique_ptr<Cascade> active_, finished_;
@@ -112,6 +126,11 @@ private:
     int gv_ld_errors_ = 0;
     GovernedCoreOutputs out_;
     std::uint64_t iterations_ = 0;
+    // Serial datapath: the iteration in flight (edges since its start edge) and the D_1 copy
+    // the norm samples (old D_1, chunks rewritten so far with the new one).
+    bool in_flight_ = false;
+    int age_ = 0;
+    std::vector<WideInt> d1_copy_, d1_next_;
 };
 
 }  // namespace decas::card

@@ -108,11 +108,14 @@ public:
     void push_profile(const SegmentProfile& profile);  // std::logic_error when one is pending
     bool profile_pending() const { return pending_valid_; }
     // The decision of this clock (o_ce) from the registers, the core's o_busy and o_fault and
-    // the norm output c: low unless running (busy, warmed up, a valid profile, no fault).
-    bool fire(bool busy, std::int64_t c, bool core_fault = false) const;
+    // the norm output c: low unless running (busy, warmed up, a valid profile, no fault) and the
+    // core ready for an iteration (iter_ready: the serial core's o_iter_ready, docs/governor.md
+    // 3.2; always high for the parallel core).
+    bool fire(bool busy, std::int64_t c, bool core_fault = false, bool iter_ready = true) const;
     // One clock edge. core_fault: the core's o_fault (a fault of either freezes the registers);
-    // feed_hold: i_feed_hold (the target T is 0, V ramps down by a).
-    void clock(bool busy, bool activate, std::int64_t c, bool core_fault = false, bool feed_hold = false);
+    // feed_hold: i_feed_hold (the target T is 0, V ramps down by a); iter_ready as for fire().
+    void clock(bool busy, bool activate, std::int64_t c, bool core_fault = false, bool feed_hold = false,
+               bool iter_ready = true);
 
     std::uint64_t feed() const { return feed_; }                // V
     std::int64_t budget() const { return budget_; }             // B
@@ -157,17 +160,21 @@ struct FeedRequest {
     double feed = 0;        // F, BLU/s
     double accel = 0;       // A, BLU/s^2
     double clock_hz = 48e6; // H
+    // Clocks of one iteration: 1 for decas_core; CoreConfig::serial_clocks_per_iteration() for
+    // the serial datapath (docs/governor.md 3.2), whose feed cap is that of a clock this many
+    // times slower.
+    int clocks_per_iteration = 1;
     std::optional<double> rapid_feed;
     double junction_deviation = 1.0;     // delta of the junction rule, BLU (docs/feed.md)
     std::optional<double> normal_accel;  // a_n, BLU/s^2: caps a segment at sqrt(a_n r); off when empty
 };
 
-// A segment whose feed the host lowered because one iteration per clock could not keep up at
-// its slowest iteration (the report lists them).
+// A segment whose feed the host lowered because one iteration per clock (per
+// clocks_per_iteration clocks) could not keep up at its slowest iteration (the report lists them).
 struct FeedCap {
     int segment = 0;
     double requested = 0;   // BLU/s
-    double capped = 0;      // BLU/s, = clock_hz * the segment's shortest iteration (with margin)
+    double capped = 0;      // BLU/s, = clock_hz / clocks_per_iteration * the segment's shortest iteration (with margin)
 };
 
 // The margin below the shortest iteration per clock at which the host caps a segment's feed.
@@ -188,8 +195,8 @@ struct GovernorPlan {
 
 // Plans the feed of `path` (m of every segment in `ms`) and rounds it to registers.
 // Throws decas::InputError (exit status 2) for a feed, acceleration or clock that is not a
-// positive finite number, a feed above clock_hz BLU/s (one BLU per clock), a register that
-// does not fit; the message names the option.
+// positive finite number, clocks_per_iteration below 1, a feed above clock_hz BLU/s (one BLU per
+// clock), a register that does not fit; the message names the option.
 GovernorPlan plan_governor(const Path& path, const std::vector<int>& ms, const GovernorConfig& config,
                            const FeedRequest& request);
 
@@ -220,15 +227,16 @@ public:
     // Queue a profile (the RTL's shadow buffer: at most one pending).
     void push_profile(const SegmentProfile& profile);
     bool profile_pending() const;
-    // The decision of this clock (o_ce), from the registers and the core's o_busy and o_fault
-    // of this clock (o_ce is low while the core is not busy or faulted).
-    bool fire(bool busy, bool core_fault = false) const;
+    // The decision of this clock (o_ce), from the registers and the core's o_busy, o_fault and
+    // o_iter_ready of this clock (o_ce is low while the core is not busy, faulted or not ready;
+    // the parallel core is always ready).
+    bool fire(bool busy, bool core_fault = false, bool iter_ready = true) const;
     // One clock edge. busy/activate/core_fault: the core's o_busy, o_activate and o_fault this
     // clock; x: the normalized D_1 of every axis this clock (normalize_d1 of the core's
     // registers); core_fault: the core's o_fault or a low i_enable (both freeze the registers);
-    // feed_hold: i_feed_hold.
+    // feed_hold: i_feed_hold; iter_ready: the serial core's o_iter_ready.
     void clock(bool busy, bool activate, const std::vector<std::int64_t>& x, bool core_fault = false,
-               bool feed_hold = false);
+               bool feed_hold = false, bool iter_ready = true);
     // Registers, for debugging and comparison.
     std::uint64_t feed() const;          // V
     std::int64_t budget() const;         // B
