@@ -12,10 +12,11 @@
 // width W_t (W_0 = X_WIDTH) to whole words, and a sum is sign-extended from W_t when it is
 // written, so that every register is the parallel core's, read as a signed number.
 // An iteration takes SLOTS = (N+1)*CHUNKS read slots, CHUNKS = ceil((S+2)/WB), one per clock,
-// through three stages (A: read the RAM; B: add the word to the previous slot's, with the carry
-// of the same register one chunk lower; C: sign-extend the sum, write it back, gather the step
-// and the velocity flags) and a clock at which the results are registered:
-// CLOCKS_PER_ITERATION = SLOTS + 3, the figure decas::CoreConfig::serial_clocks_per_iteration
+// through four stages (A: read the RAM; S: choose the active RAM's word, or the sign above the
+// register's top chunk; B: add the word to the previous slot's, with the carry of the same
+// register one chunk lower; C: sign-extend the sum, write it back, gather the step and the
+// velocity flags) and a clock at which the results are registered:
+// CLOCKS_PER_ITERATION = SLOTS + 4, the figure decas::CoreConfig::serial_clocks_per_iteration
 // gives. With i_ce high and the next image pending, one iteration
 // starts every CLOCKS_PER_ITERATION clocks, across segment joins too.
 //
@@ -35,7 +36,7 @@
 // The feed governor's ports (docs/governor.md 3.2), built with D1_PORT = 1: o_d1 is a flip-flop
 // copy of every axis's D_1 (D_1 lives in block RAM), taken from the load into a shadow copy,
 // moved with the image at the activation, and rewritten chunk by chunk as stage C writes D_1
-// (chunk c at the edge 5 + c*(N+1) edges after the start edge); o_m_onehot and o_activate mean
+// (chunk c at the edge 6 + c*(N+1) edges after the start edge); o_m_onehot and o_activate mean
 // what they mean on decas_core. With D1_PORT = 0 there is no copy and o_d1, o_m_onehot are 0.
 //
 // Parameters (illegal values stop elaboration):
@@ -90,7 +91,7 @@ module decas_serial_core #(
     localparam integer CHUNKS = (DIFF_WIDTH + WB - 1) / WB;     // words of the widest register
     localparam integer SLOTS /*verilator public*/ = REGS * CHUNKS;  // RAM reads per iteration
     /* verilator lint_off UNUSEDPARAM */ // read by the testbench only (verilator public)
-    localparam integer CLOCKS_PER_ITERATION /*verilator public*/ = SLOTS + 3;
+    localparam integer CLOCKS_PER_ITERATION /*verilator public*/ = SLOTS + 4;
     /* verilator lint_on UNUSEDPARAM */
     localparam integer AW = (SLOTS < 2) ? 1 : $clog2(SLOTS);   // RAM address (= slot) bits
     localparam integer TW = $clog2(REGS);                       // register index bits (REGS >= 2)
@@ -206,15 +207,52 @@ module decas_serial_core #(
     wire ld_bad      = ld_accept & ~r_ld_skip & (i_ld_last ^ ld_last_word);
     wire ld_header   = ld_accept & ~r_ld_skip & (r_ld_count == {LW{1'b0}});
     wire ld_axis_word = (ld_take | ld_complete) & (r_ld_count != {LW{1'b0}});
-    // X has one image word more than its width needs when W_1 has one more word than W_0.
-    wire ld_in_reg   = (r_ld_w <= top_chunk[r_ld_t]);
-    wire ld_we       = ld_axis_word & ld_in_reg;
-    wire ld_at_top   = (r_ld_w == top_chunk[r_ld_t]);
-    wire [WB-1:0] ld_keep = ld_at_top ? top_keep[r_ld_t] : {WB{1'b1}};
-    wire [WB-1:0] ld_sign = ld_at_top ? top_sign[r_ld_t] : {WB{1'b0}};
-    wire [WB-1:0] ld_wdata = sign_extend(i_ld_data, ld_keep, ld_sign);
-    wire ld_reg_done  = (r_ld_w == last_word[r_ld_t]);
+    // The next word's register and word, and their decodes, registered with them (so that a
+    // word's sign extension and write do not wait for a decode of r_ld_t, r_ld_w).
+    reg           r_ld_in_reg;       // X has one image word more than its width needs when W_1 has one more word than W_0
+    reg           r_ld_reg_done;     // the word is register t's last image word
+    reg  [WB-1:0] r_ld_keep;         // its sign extension (all ones: none)
+    reg  [WB-1:0] r_ld_sign;
+    wire ld_we       = ld_axis_word & r_ld_in_reg;
+    wire [WB-1:0] ld_keep = r_ld_keep;
+    wire [WB-1:0] ld_wdata = sign_extend(i_ld_data, r_ld_keep, r_ld_sign);
+    wire ld_reg_done  = r_ld_reg_done;
     wire ld_axis_done = ld_reg_done & (r_ld_t == DEGREE_I[TW-1:0]);
+    // The next (t, w) is one of four: the same (no axis word taken), the next word of t, word 0
+    // of t+1, or word 0 of X (a restart, or the axis done). The decodes of the second and third
+    // come from registers only; the word taken at this edge only chooses among them.
+    wire ld_restart = i_reset | ld_complete | ld_bad;
+    wire ld_to_w    = ~ld_restart & ld_axis_word & ~ld_reg_done;                   // (t, w+1)
+    wire ld_to_t    = ~ld_restart & ld_axis_word & ld_reg_done & ~ld_axis_done;    // (t+1, 0)
+    wire ld_to_x    = ld_restart | (ld_axis_word & ld_axis_done);                  // (0, 0)
+    wire [CW-1:0] ld_w_up = r_ld_w + 1'b1;
+    wire [TW-1:0] ld_t_up = ld_axis_done ? {TW{1'b0}} : r_ld_t + 1'b1;  // in range when used
+    wire ld_top_w = (ld_w_up == top_chunk[r_ld_t]);
+    wire ld_top_t = ({CW{1'b0}} == top_chunk[ld_t_up]);
+    wire ld_top_x = ({CW{1'b0}} == top_chunk[0]);
+    always @(posedge i_clk) begin
+        if (ld_to_x) begin
+            r_ld_t        <= {TW{1'b0}};
+            r_ld_w        <= {CW{1'b0}};
+            r_ld_in_reg   <= 1'b1;
+            r_ld_reg_done <= (last_word[0] == {CW{1'b0}});
+            r_ld_keep     <= ld_top_x ? top_keep[0] : {WB{1'b1}};
+            r_ld_sign     <= ld_top_x ? top_sign[0] : {WB{1'b0}};
+        end else if (ld_to_t) begin
+            r_ld_t        <= ld_t_up;
+            r_ld_w        <= {CW{1'b0}};
+            r_ld_in_reg   <= 1'b1;
+            r_ld_reg_done <= (last_word[ld_t_up] == {CW{1'b0}});
+            r_ld_keep     <= ld_top_t ? top_keep[ld_t_up] : {WB{1'b1}};
+            r_ld_sign     <= ld_top_t ? top_sign[ld_t_up] : {WB{1'b0}};
+        end else if (ld_to_w) begin
+            r_ld_w        <= ld_w_up;
+            r_ld_in_reg   <= (ld_w_up <= top_chunk[r_ld_t]);
+            r_ld_reg_done <= (ld_w_up == last_word[r_ld_t]);
+            r_ld_keep     <= ld_top_w ? top_keep[r_ld_t] : {WB{1'b1}};
+            r_ld_sign     <= ld_top_w ? top_sign[r_ld_t] : {WB{1'b0}};
+        end
+    end
 
     always @(posedge i_clk) begin
         if (i_reset) begin
@@ -223,8 +261,6 @@ module decas_serial_core #(
             r_ld_skip  <= 1'b0;
             r_ld_error <= 1'b0;
             r_ld_axis  <= 3'd0;
-            r_ld_t     <= {TW{1'b0}};
-            r_ld_w     <= {CW{1'b0}};
             r_ld_addr  <= {AW{1'b0}};
             r_ld_above_s <= 1'b0;
         end else begin
@@ -237,25 +273,18 @@ module decas_serial_core #(
             if (ld_axis_word) begin
                 r_ld_above_s <= 1'b0;  // word 0 of the next register
                 if (!ld_reg_done) begin
-                    r_ld_w    <= r_ld_w + 1'b1;
                     r_ld_addr <= r_ld_addr + REGS_I[AW-1:0];
                     r_ld_above_s <= r_ld_above_s | ld_at_s;  // w + 1 > s/WB <=> w >= s/WB
                 end else if (!ld_axis_done) begin
-                    r_ld_t    <= r_ld_t + 1'b1;
-                    r_ld_w    <= {CW{1'b0}};
                     r_ld_addr <= {{(AW-TW){1'b0}}, r_ld_t + 1'b1};
                 end else begin
                     r_ld_axis <= r_ld_axis + 3'd1;
-                    r_ld_t    <= {TW{1'b0}};
-                    r_ld_w    <= {CW{1'b0}};
                     r_ld_addr <= {AW{1'b0}};
                 end
             end
             if (ld_complete | ld_bad) begin
                 r_ld_above_s <= 1'b0;
                 r_ld_axis <= 3'd0;
-                r_ld_t    <= {TW{1'b0}};
-                r_ld_w    <= {CW{1'b0}};
                 r_ld_addr <= {AW{1'b0}};
             end
         end
@@ -321,20 +350,34 @@ module decas_serial_core #(
     // Stage B adds the word read for slot (t, c) to the previous slot's word (register t-1,
     // chunk c); stage C sign-extends the sum, writes it back and gathers the step and the
     // velocity flags. The r_b_* and r_c_* registers carry the slot's decodes along.
-    reg              r_b_valid;   // stage B: the slot read at the last edge is being added
-    reg              r_b_first;   // chunk 0: no carry in
-    reg              r_b_present; // register t_B has chunk c_B (else its sign extends it)
-    reg              r_b_dir;     // the word is the top chunk of D_1: its sign is the direction
-    reg              r_b_last;    // the iteration's last slot
-    reg              r_b_write;   // register t_B - 1 has chunk c_B: write its sum
-    reg              r_b_x;       // t_B = 1: the sum is X's
-    reg              r_b_d1;      // t_B = 2: the sum is D_1's
-    reg  [AW-1:0]    r_b_waddr;   // the address of register t_B - 1, chunk c_B (the previous slot)
-    reg  [WB-1:0]    r_b_keep;    // sign extension of that sum (all ones: none)
+    reg              r_sel_valid;   // stage S: the word of the slot read at the last edge is being chosen
+    reg              r_sel_first;   // chunk 0: no carry in
+    reg              r_sel_present; // register t_S has chunk c_S (else its sign extends it)
+    reg              r_sel_dir;     // the word is the top chunk of D_1: its sign is the direction
+    reg              r_sel_last;    // the iteration's last slot
+    reg              r_sel_write;   // register t_S - 1 has chunk c_S: write its sum
+    reg              r_sel_x;       // t_S = 1: the sum is X's
+    reg              r_sel_d1;      // t_S = 2: the sum is D_1's
+    reg  [AW-1:0]    r_sel_waddr;   // the address of register t_S - 1, chunk c_S (the previous slot)
+    reg  [WB-1:0]    r_sel_keep;    // sign extension of that sum (all ones: none)
+    reg  [WB-1:0]    r_sel_sign;
+    reg  [WB-1:0]    r_sel_hi;      // chunk c_S's bits >= s
+    reg  [WB-1:0]    r_sel_unit;    // chunk c_S's bit s
+    reg  [CW-1:0]    r_sel_c;       // chunk c_S (for the D_1 copy)
+    reg              r_sel_slot0;   // slot 0 of the iteration
+    reg              r_b_slot0;
+    reg              r_c_slot0;
+    reg              r_b_valid;   // stage B: the word chosen at the last edge is being added
+    reg              r_b_last;
+    reg              r_b_write;
+    reg              r_b_x;
+    reg              r_b_d1;
+    reg  [AW-1:0]    r_b_waddr;
+    reg  [WB-1:0]    r_b_keep;
     reg  [WB-1:0]    r_b_sign;
-    reg  [WB-1:0]    r_b_hi;      // chunk c_B's bits >= s
-    reg  [WB-1:0]    r_b_unit;    // chunk c_B's bit s
-    reg  [CW-1:0]    r_b_c;       // chunk c_B (for the D_1 copy)
+    reg  [WB-1:0]    r_b_hi;
+    reg  [WB-1:0]    r_b_unit;
+    reg  [CW-1:0]    r_b_c;
     /* verilator lint_off UNUSEDSIGNAL */ // read by the D_1 copy only (D1_PORT = 1)
     reg  [CW-1:0]    r_c_c;
     /* verilator lint_on UNUSEDSIGNAL */
@@ -349,7 +392,7 @@ module decas_serial_core #(
     reg  [WB-1:0]    r_c_hi;
     reg  [WB-1:0]    r_c_unit;
 
-    assign o_iter_ready = r_active & ~halted & ~r_run & ~r_b_valid & ~r_c_valid;
+    assign o_iter_ready = r_active & ~halted & ~r_run & ~r_sel_valid & ~r_b_valid & ~r_c_valid;
     wire start  = o_iter_ready & i_ce;
     wire finish = r_c_valid & r_c_last;
     wire last   = r_cnt[M_MAX];
@@ -392,10 +435,24 @@ module decas_serial_core #(
             r_a_slot  <= {AW{1'b0}};
             r_a_t     <= {TW{1'b0}};
             r_a_c     <= {CW{1'b0}};
+            r_sel_valid <= 1'b0;
+            r_sel_first <= 1'b0;
+            r_sel_present <= 1'b0;
+            r_sel_dir   <= 1'b0;
+            r_sel_last  <= 1'b0;
+            r_sel_write <= 1'b0;
+            r_sel_x     <= 1'b0;
+            r_sel_d1    <= 1'b0;
+            r_sel_waddr <= {AW{1'b0}};
+            r_sel_keep  <= {WB{1'b1}};
+            r_sel_sign  <= {WB{1'b0}};
+            r_sel_hi    <= {WB{1'b0}};
+            r_sel_unit  <= {WB{1'b0}};
+            r_sel_c     <= {CW{1'b0}};
+            r_sel_slot0 <= 1'b0;
+            r_b_slot0   <= 1'b0;
+            r_c_slot0   <= 1'b0;
             r_b_valid <= 1'b0;
-            r_b_first <= 1'b0;
-            r_b_present <= 1'b0;
-            r_b_dir   <= 1'b0;
             r_b_last  <= 1'b0;
             r_b_write <= 1'b0;
             r_b_x     <= 1'b0;
@@ -448,21 +505,35 @@ module decas_serial_core #(
                     r_a_t <= r_a_t + 1'b1;
                 end
             end
-            // stage B: the slot read by stage A
-            r_b_valid   <= r_run;
-            r_b_first   <= (r_a_c == {CW{1'b0}});
-            r_b_present <= (r_a_c <= top_chunk[r_a_t]);
-            r_b_dir     <= a_x & (r_a_c == LAST_CHUNK_I[CW-1:0]);
-            r_b_last    <= a_last_slot;
-            r_b_write   <= a_write;
-            r_b_x       <= a_x;
-            r_b_d1      <= a_d1;
-            r_b_waddr   <= r_a_slot - 1'b1;
-            r_b_keep    <= a_sx ? top_keep[a_t_below] : {WB{1'b1}};
-            r_b_sign    <= a_sx ? top_sign[a_t_below] : {WB{1'b0}};
-            r_b_hi      <= (a_c_wide > r_s_chunk) ? {WB{1'b1}} : (a_c_wide == r_s_chunk) ? r_s_therm : {WB{1'b0}};
-            r_b_unit    <= (a_c_wide == r_s_chunk) ? r_s_onehot : {WB{1'b0}};
-            r_b_c       <= r_a_c;
+            // stage S: the slot read by stage A
+            r_sel_valid   <= r_run;
+            r_sel_first   <= (r_a_c == {CW{1'b0}});
+            r_sel_present <= (r_a_c <= top_chunk[r_a_t]);
+            r_sel_dir     <= a_x & (r_a_c == LAST_CHUNK_I[CW-1:0]);
+            r_sel_last    <= a_last_slot;
+            r_sel_write   <= a_write;
+            r_sel_x       <= a_x;
+            r_sel_d1      <= a_d1;
+            r_sel_waddr   <= r_a_slot - 1'b1;
+            r_sel_keep    <= a_sx ? top_keep[a_t_below] : {WB{1'b1}};
+            r_sel_sign    <= a_sx ? top_sign[a_t_below] : {WB{1'b0}};
+            r_sel_hi      <= (a_c_wide > r_s_chunk) ? {WB{1'b1}} : (a_c_wide == r_s_chunk) ? r_s_therm : {WB{1'b0}};
+            r_sel_unit    <= (a_c_wide == r_s_chunk) ? r_s_onehot : {WB{1'b0}};
+            r_sel_c       <= r_a_c;
+            r_sel_slot0   <= (r_a_slot == {AW{1'b0}});
+            // stage B: the slot whose word stage S chose
+            r_b_valid <= r_sel_valid;
+            r_b_last  <= r_sel_last;
+            r_b_write <= r_sel_write;
+            r_b_x     <= r_sel_x;
+            r_b_d1    <= r_sel_d1;
+            r_b_waddr <= r_sel_waddr;
+            r_b_keep  <= r_sel_keep;
+            r_b_sign  <= r_sel_sign;
+            r_b_hi    <= r_sel_hi;
+            r_b_unit  <= r_sel_unit;
+            r_b_c     <= r_sel_c;
+            r_b_slot0 <= r_sel_slot0;
             // stage C: the slot added by stage B
             r_c_valid <= r_b_valid;
             r_c_last  <= r_b_last;
@@ -475,6 +546,7 @@ module decas_serial_core #(
             r_c_hi    <= r_b_hi;
             r_c_unit  <= r_b_unit;
             r_c_c     <= r_b_c;
+            r_c_slot0 <= r_b_slot0;
         end
     end
 
@@ -498,6 +570,7 @@ module decas_serial_core #(
 
     // ---------------------------------------------------------------- axes
     wire [AXES-1:0] step_now;
+    wire [AXES-1:0] step_held;   // r_step of every axis
     wire [AXES-1:0] dir_now;
     generate
         for (g = 0; g < AXES; g = g + 1) begin : g_axis
@@ -524,17 +597,24 @@ module decas_serial_core #(
                 .i_raddr(r_a_slot),
                 .o_rdata(rd1)
             );
-            // Stage B. The slot REGS slots back was the same register one chunk lower: its carry
-            // out is this slot's carry in, and its word's top bit is the sign that extends a
-            // register above its top chunk. Two shift registers of REGS bits keep both.
-            reg  [WB-1:0]     r_prev;     // the previous slot's word: the accumulator of this one
-            reg  [REGS-1:0]   r_carries;  // carry out of the last REGS slots' sums, newest in bit 0
+            // The slot REGS slots back was the same register one chunk lower: its carry out is
+            // this slot's carry in (stage B), and its word's top bit is the sign that extends a
+            // register above its top chunk (stage S). Two shift registers of REGS bits keep both.
+            // Stage S: the word of the active RAM, or the sign above the register's top chunk;
+            // registered, so that stage B is the adder alone (docs/rtl.md, "Serial datapath").
+            reg  [WB-1:0]     r_cur;      // the slot's word, chosen
             reg  [REGS-1:0]   r_signs;    // top bit of the last REGS slots' words
             reg               r_dir;      // the old D_1's sign
             wire [WB-1:0] rd  = r_bank ? rd1 : rd0;
-            wire [WB-1:0] cur = r_b_present ? rd : {WB{r_signs[REGS-1]}};
-            wire          cin = ~r_b_first & r_carries[REGS-1];
-            wire [WB:0]   sum = {1'b0, r_prev} + {1'b0, cur} + {{WB{1'b0}}, cin};
+            wire [WB-1:0] cur = r_sel_present ? rd : {WB{r_signs[REGS-1]}};
+            // Stage B.
+            reg  [WB-1:0]     r_prev;     // the previous slot's word: the accumulator of this one
+            reg  [REGS-1:0]   r_carries;  // carry out of the last REGS slots' sums, newest in bit 0
+            // The carry in, chosen a clock ahead (stage S): the slot REGS back finished stage B
+            // at least a clock before this one's stage S (REGS >= 2), newest-but-one in bit REGS-2.
+            reg           r_cin;
+            wire          cin = r_cin;
+            wire [WB:0]   sum = {1'b0, r_prev} + {1'b0, r_cur} + {{WB{1'b0}}, cin};
             // Stage C.
             reg  [WB-1:0]     r_c_sum;
             reg               r_c_old_s;  // bit s of the accumulator (of the old X for the step)
@@ -553,12 +633,15 @@ module decas_serial_core #(
             wire all1_now = r_all1 & ~(r_c_d1 & (d1_hi != hi_in));
             wire unit_now = r_unit & ~(r_c_d1 & ((r_c_sum & r_c_keep) != r_c_unit));
             assign step_now[g] = r_step | x_term;
+            assign step_held[g] = r_step;
             assign dir_now[g]  = r_dir;
             assign axis_vel_bad[g] = r_vel_bad;
             wire [WB-1:0] ld_hi_in = ld_hi & ld_keep;   // the same for the load: bits within D_1
             wire [WB-1:0] ld_d1_hi = i_ld_data & ld_hi_in;
             always @(posedge i_clk) begin
                 if (i_reset) begin
+                    r_cur     <= {WB{1'b0}};
+                    r_cin     <= 1'b0;
                     r_prev    <= {WB{1'b0}};
                     r_carries <= {REGS{1'b0}};
                     r_signs   <= {REGS{1'b0}};
@@ -574,28 +657,32 @@ module decas_serial_core #(
                     r_sh_all1 <= 1'b1;
                     r_sh_unit <= 1'b1;
                 end else begin
+                    if (r_sel_valid) begin
+                        r_cin   <= ~r_sel_first & r_carries[REGS-2];
+                        r_cur   <= cur;
+                        r_signs <= {r_signs[REGS-2:0], cur[WB-1]};
+                        if (r_sel_dir) r_dir <= cur[WB-1];
+                    end
                     if (r_b_valid) begin
-                        r_prev    <= cur;
+                        r_prev    <= r_cur;
                         r_carries <= {r_carries[REGS-2:0], sum[WB]};
-                        r_signs   <= {r_signs[REGS-2:0], cur[WB-1]};
-                        if (r_b_dir) r_dir <= cur[WB-1];
                     end
                     r_c_sum <= sum[WB-1:0];
                     r_c_old_s <= |(r_prev & r_b_unit);
-                    if (start) begin
-                        r_step <= 1'b0;
-                        r_all0 <= 1'b1;
-                        r_all1 <= 1'b1;
-                        r_unit <= 1'b1;
-                    end else if (r_c_valid) begin
-                        r_step <= step_now[g];
-                        r_all0 <= all0_now;
-                        r_all1 <= all1_now;
-                        r_unit <= unit_now;
+                    // Slot 0 (X, chunk 0) adds nothing to the step or the flags: it starts them
+                    // afresh (not the start edge, whose i_ce comes late in the clock).
+                    if (r_c_valid) begin
+                        r_step <= ~r_c_slot0 & step_now[g];
+                        r_all0 <= r_c_slot0 | all0_now;
+                        r_all1 <= r_c_slot0 | all1_now;
+                        r_unit <= r_c_slot0 | unit_now;
                     end
                     // D_1 changes only with DEGREE >= 2 (D_N is constant).
                     if (activate) r_vel_bad <= ~(r_sh_all0 | r_sh_all1 | r_sh_unit);
-                    else if (finish && DEGREE >= 2) r_vel_bad <= ~(all0_now | all1_now | unit_now);
+                    // With DEGREE >= 3 the last slot (reading D_N) writes no D_1 word, so the
+                    // flags are complete a clock before it: no compare on the path to r_vel_bad.
+                    else if (finish && DEGREE >= 3) r_vel_bad <= ~(r_all0 | r_all1 | r_unit);
+                    else if (finish && DEGREE == 2) r_vel_bad <= ~(all0_now | all1_now | unit_now);
                     if (ld_header) begin
                         r_sh_all0 <= 1'b1;
                         r_sh_all1 <= 1'b1;
@@ -635,6 +722,9 @@ module decas_serial_core #(
     endgenerate
 
     // ---------------------------------------------------------------- outputs
+    // With DEGREE >= 2 the last slot (reading D_N) writes no word of X, so the step is complete
+    // a clock before the end: no compare on the path to o_step.
+    wire [AXES-1:0] step_final = (DEGREE >= 2) ? step_held : step_now;
     localparam integer FB = `DECAS_FAULT_CODE_BITS;
     localparam [31:0] FAULT_NONE_32 = `DECAS_FAULT_NONE;
     localparam [31:0] FAULT_M_32    = `DECAS_FAULT_BAD_M;
@@ -653,8 +743,8 @@ module decas_serial_core #(
         end else begin
             if (r_ld_error && ~&o_ld_errors) o_ld_errors <= o_ld_errors + 1'b1;
             o_tick     <= finish;
-            o_step     <= finish ? step_now : {AXES{1'b0}};
-            o_dir      <= finish ? (dir_now & step_now) : {AXES{1'b0}};
+            o_step     <= finish ? step_final : {AXES{1'b0}};
+            o_dir      <= finish ? (dir_now & step_final) : {AXES{1'b0}};
             o_seg_last <= finish & last;
             if (finish) o_tag <= r_tag;
             if (!o_fault) begin
@@ -675,8 +765,8 @@ module decas_serial_core #(
 `ifdef FORMAL
     // ------------------------------------------------------------------------------------------
     // Formal properties (docs/formal.md, job serial_core): the iteration schedule. At most one
-    // iteration is in flight; its slots go through stages A, B, C in order, one per clock; it
-    // ends exactly SLOTS + 1 clocks after its start (o_tick one edge later: CLOCKS_PER_ITERATION
+    // iteration is in flight; its slots go through stages A, S, B, C in order, one per clock; it
+    // ends exactly SLOTS + 2 clocks after its start (o_tick one edge later: CLOCKS_PER_ITERATION
     // - 1 edges after the start edge); the active RAM and the segment change only between
     // iterations; no iteration starts while the core is halted; the fault is sticky; the step
     // outputs only with a tick. The arithmetic is the lockstep's (tests/lockstep/
@@ -707,7 +797,7 @@ module decas_serial_core #(
 
     always @(*) if (f_past_valid && !i_reset) begin
         // one iteration at a time, its stages in order
-        assert((r_run || r_b_valid || r_c_valid) == f_inflight);
+        assert((r_run || r_sel_valid || r_b_valid || r_c_valid) == f_inflight);
         if (r_run) begin
             assert(r_active);
             assert({{(IB-AW-2){1'b0}}, f_age} == {{(IB-AW){1'b0}}, r_a_slot});
@@ -715,18 +805,22 @@ module decas_serial_core #(
             assert(r_a_t <= DEGREE_I[TW-1:0]);
             assert(r_a_c <= LAST_CHUNK_I[CW-1:0]);
         end
-        if (r_b_valid) assert(f_age >= 1 && f_age <= F_SLOTS);
-        if (r_b_valid) assert(r_b_last == (f_age == F_SLOTS));
-        if (r_b_valid && !r_run) assert(r_b_last);
-        if (r_c_valid) assert(f_age >= 2 && f_age <= F_SLOTS + 1);
-        if (r_c_valid) assert(r_c_last == (f_age == F_SLOTS + 1));
+        if (r_sel_valid) assert(f_age >= 1 && f_age <= F_SLOTS);
+        if (r_sel_valid) assert(r_sel_last == (f_age == F_SLOTS));
+        if (r_sel_valid && !r_run) assert(r_sel_last);
+        if (r_b_valid) assert(f_age >= 2 && f_age <= F_SLOTS + 1);
+        if (r_b_valid) assert(r_b_last == (f_age == F_SLOTS + 1));
+        if (r_b_valid && !r_sel_valid) assert(r_b_last);
+        if (r_sel_valid && r_b_valid) assert(!r_b_last);
+        if (r_c_valid) assert(f_age >= 3 && f_age <= F_SLOTS + 2);
+        if (r_c_valid) assert(r_c_last == (f_age == F_SLOTS + 2));
         if (r_c_valid && !r_b_valid) assert(r_c_last);
         if (r_b_valid && r_c_valid) assert(!r_c_last);
-        // the end comes SLOTS + 1 clocks after the start
-        if (finish) assert(f_inflight && f_age == F_SLOTS + 1);
+        // the end comes SLOTS + 2 clocks after the start
+        if (finish) assert(f_inflight && f_age == F_SLOTS + 2);
         // a segment is active through its iterations; it changes only at their end
         if (f_inflight) assert(r_active);
-        if (activate) assert(!r_run && !r_b_valid);
+        if (activate) assert(!r_run && !r_sel_valid && !r_b_valid);
         if (activate && r_active) assert(finish && last);
         // the load takes words only into the shadow, never while an image is pending
         if (ld_we) assert(!r_pending);

@@ -353,7 +353,7 @@ TEST(GovernedSerialCore, APlannedPathKeepsItsPlannedTimeWhenCappedForTheSerialRa
     EXPECT_GT(serial_cap.caps, 0U);
     EXPECT_NEAR(serial_cap.clocks_over_plan, 1.0, 0.02);
     const PlannedRun clock_cap = run_planned(1);
-    EXPECT_GT(clock_cap.clocks_over_plan, 1.1);  // 1.17: the line needs 11 clocks per iteration, planned at 5
+    EXPECT_GT(clock_cap.clocks_over_plan, 1.1);  // the line needs 12 clocks per iteration, planned at 5
 }
 
 }  // namespace

@@ -41,9 +41,9 @@ struct CoreConfig {
     static int words_for(int bits) { return (bits + kLoadWordBits - 1) / kLoadWordBits; }
     int integrators_per_axis() const { return degree * (degree + 1) / 2; }
     // The serial datapath (decas_serial_core, docs/rtl.md "Serial datapath"): clocks of one
-    // iteration: (DEGREE+1) read slots per word of D_1, plus three (the add and write stages, the
-    // result register).
-    int serial_clocks_per_iteration() const { return (degree + 1) * words_for(diff_width(1)) + 3; }
+    // iteration: (DEGREE+1) read slots per word of D_1, plus four (the select, add and write
+    // stages, the result register).
+    int serial_clocks_per_iteration() const { return (degree + 1) * words_for(diff_width(1)) + 4; }
     // Words of one segment image, header included.
     int words_per_segment() const;
 
