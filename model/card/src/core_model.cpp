@@ -205,15 +205,16 @@ void GovernedCoreModel::clock(const GovernedCoreInput& in) {
     const bool halted = out_.fault || velocity_fault;
     // decas_core performs the iteration at the edge of its fire. decas_serial_core starts it
     // there (a fire needs o_iter_ready: active, not halted, none in flight), writes D_1's chunk
-    // c back 6 + c (N+1) edges later and registers its results P - 1 edges after the start.
+    // c back (slot c (N+1) + 2) kSerialStagesAfterRead + c (N+1) + 2 edges later and registers
+    // its results P - 1 edges after the start.
     bool iterate = false;
     if (datapath_ == Datapath::Parallel) {
         iterate = active_ && fire && !halted;
     } else if (in_flight_) {
         ++age_;
         const int regs = core_.degree + 1;
-        const int slot = age_ - 6;
-        if (core_.degree >= 2 && slot >= 0 && slot % regs == 0 && slot / regs < core_.words_for(core_.diff_width(1))) {
+        const int slot = age_ - CoreConfig::kSerialStagesAfterRead;  // the slot written back at this edge
+        if (core_.degree >= 2 && slot >= 0 && slot % regs == 2) {     // D_1 + D_2 into D_1
             for (std::size_t a = 0; a < d1_copy_.size(); ++a) d1_copy_[a] = with_word_of(d1_copy_[a], d1_next_[a], slot / regs);
         }
         iterate = age_ == core_.serial_clocks_per_iteration() - 1;

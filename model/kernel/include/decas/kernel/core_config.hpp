@@ -40,10 +40,14 @@ struct CoreConfig {
     }
     static int words_for(int bits) { return (bits + kLoadWordBits - 1) / kLoadWordBits; }
     int integrators_per_axis() const { return degree * (degree + 1) / 2; }
-    // The serial datapath (decas_serial_core, docs/rtl.md "Serial datapath"): clocks of one
-    // iteration: (DEGREE+1) read slots per word of D_1, plus four (the select, add and write
-    // stages, the result register).
-    int serial_clocks_per_iteration() const { return (degree + 1) * words_for(diff_width(1)) + 4; }
+    // The serial datapath (decas_serial_core, docs/rtl.md "Serial datapath"): the read slots of
+    // one iteration, (DEGREE+1) per word of D_1 (slot k reads register k mod (DEGREE+1), word
+    // k div (DEGREE+1), at the edge k after the start edge and writes back its sum at the edge
+    // k + kSerialStagesAfterRead); the clocks of one iteration, its results registered one
+    // edge after the last slot's write-back.
+    static constexpr int kSerialStagesAfterRead = 4;  // stages S, B, C and the result register
+    int serial_slots() const { return (degree + 1) * words_for(diff_width(1)); }
+    int serial_clocks_per_iteration() const { return serial_slots() + kSerialStagesAfterRead; }
     // Words of one segment image, header included.
     int words_per_segment() const;
 
