@@ -2,6 +2,7 @@
 //
 // Exit status (docs/errors.md): 0 success, 2 bad input or usage, 1 an output could not be
 // written or an internal failure.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include <memory>
 #include <iostream>
 #include <string>
+#include <stdexcept>
 #include <string_view>
 #include <system_error>
 #include <utility>
@@ -84,6 +86,7 @@ struct FeedArgs {
 };
 
 constexpr double kDefaultClockHz = 48e6;
+constexpr int kSerialCoreMMax = 20;  // the M_MAX of `--datapath serial`'s core, unless a segment needs more
 
 // --card and its options (docs/card.md, "decas run --card"): the run goes through the whole
 // motion card, host library, link, queue, governor and step/dir stage.
@@ -124,6 +127,7 @@ struct RunArgs {
     std::string mode = "exact";
     int m = 0;
     std::string backend = "model";
+    std::optional<std::string> datapath;  // --datapath parallel|serial (a feed run)
     OutputName steps, report, plot;
     std::uint64_t max_steps = kDefaultMaxStepRecords;
     bool quiet = false;
@@ -270,6 +274,10 @@ int do_run(const RunArgs& args) {
     if (!args.card.given_without_card().empty()) {
         throw decas::InputError(args.card.given_without_card() + " applies only to --card");
     }
+    if (args.datapath && (args.card.card || !args.feed.any())) {
+        throw decas::InputError(std::string("--datapath applies only to a feed run without --card (--feed/--accel): ") +
+                                (args.card.card ? "the card's governed core is decas_core" : "the ungoverned run iterates every clock"));
+    }
     if (args.card.card) return do_run_card(args);
     if (args.feed.any()) return do_run_feed(args);
     if (args.interpolator.name == "chords" || args.interpolator.chord_tolerance) return do_run_chords(args);
@@ -391,6 +399,31 @@ void check_feed_args(const RunArgs& args) {
     }
     check_backend(args.backend, args.card.card);
     check_feed_values(feed);
+    if (args.datapath == "serial" && args.backend != "model") {
+        throw decas::InputError("--datapath serial needs --backend model: the verilator backend's governed cores are "
+                                "decas_core (the serial one is compared with the model in lockstep.governed_serial)");
+    }
+}
+
+// The serial core a `--datapath serial` run goes through: DEGREE, AXES and FRAC_BITS the path's
+// largest, M_MAX 20 (what docs/synthesis.md measures) or the largest m if that is more.
+decas::CoreConfig serial_core_for(const decas::Path& path, const std::vector<int>& ms) {
+    decas::CoreConfig core;
+    core.degree = 1;
+    core.frac_bits = 0;
+    core.axes = path.axis_count();
+    core.m_max = kSerialCoreMMax;
+    for (std::size_t i = 0; i < path.segments.size(); ++i) {
+        core.degree = std::max(core.degree, path.segments[i].degree());
+        core.frac_bits = std::max(core.frac_bits, path.segments[i].fraction_bits);
+        core.m_max = std::max(core.m_max, ms[i]);
+    }
+    try {
+        core.validate();
+    } catch (const std::invalid_argument& error) {
+        throw decas::InputError(std::string("--datapath serial: no serial core holds the path: ") + error.what());
+    }
+    return core;
 }
 
 // The feed options' values (any command that plans a feed). Throws InputError.
@@ -445,7 +478,9 @@ int do_run_feed(const RunArgs& args) {
     const std::string governor = "the feed governor (" + args.feed.first_given() + ")";
     decas::app::LoadedToolpath loaded = decas::app::load_toolpath(args.input, polynomial_import(args.import, governor));
     refuse_rational(loaded.path, args.input, governor);
-    const decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
+    decas::governor::FeedRequest request = feed_request(args.feed, loaded.path, args.input);
+    const bool serial = args.datapath == "serial";
+    decas::CoreConfig serial_core;
 #ifdef DECAS_HAVE_VERILATOR_BACKEND
     if (args.backend == "verilator" && args.m == 0) {
         fit_to_backend(loaded, args.input, [&] { return decas::verilator_backend::governed_m_max_to_fit(loaded.path); });
@@ -468,9 +503,14 @@ int do_run_feed(const RunArgs& args) {
         }
         decas::governor::GovernorConfig config;
         config.axes = loaded.path.axis_count();
+        if (serial) {
+            serial_core = serial_core_for(loaded.path, ms);
+            request.clocks_per_iteration = serial_core.serial_clocks_per_iteration();
+        }
         plan = decas::governor::plan_governor(loaded.path, ms, config, request);
         decas::governor::GovernedRunOptions run_options;
         run_options.trace_iterations = true;
+        if (serial) run_options.serial_core = &serial_core;
 #ifdef DECAS_HAVE_VERILATOR_BACKEND
         if (args.backend == "verilator") {
             governed = decas::verilator_backend::run_governed(loaded.path, ms, plan, run_options);
@@ -497,10 +537,13 @@ int do_run_feed(const RunArgs& args) {
     decas::FeedReport feed = decas::measure_feed(plan.plan, governed.run.segments, governed.iteration_clocks, request.clock_hz);
     feed.feed = request.feed;
     feed.accel = request.accel;
+    feed.datapath = serial ? "serial" : "parallel";
+    feed.clocks_per_iteration = request.clocks_per_iteration;
     for (const decas::governor::FeedCap& cap : plan.caps) feed.caps.push_back({cap.segment, cap.requested, cap.capped});
     report.feed = std::move(feed);
 
-    commit_clock_run(outputs, loaded.path, step_file, report, args.input, "exact mode", request);
+    commit_clock_run(outputs, loaded.path, step_file, report, args.input, serial ? "exact mode, serial core" : "exact mode",
+                     request);
     if (!args.quiet) {
         std::FILE* out = outputs.uses_stdout() ? stderr : stdout;
         print_summary(out, report, names.steps);
@@ -513,6 +556,11 @@ int do_run_feed(const RunArgs& args) {
                          100 * *f.window_rms_deviation, static_cast<unsigned long long>(f.windows));
         }
         std::fprintf(out, "\n");
+        if (serial) {
+            std::fprintf(out, "serial core (DEGREE, AXES, M_MAX, FRAC_BITS) = (%d, %d, %d, %d): %d clocks per iteration\n",
+                         serial_core.degree, serial_core.axes, serial_core.m_max, serial_core.frac_bits,
+                         serial_core.serial_clocks_per_iteration());
+        }
         if (!f.caps.empty()) std::fprintf(out, "feed capped on %zu segments (see the report's feed_caps)\n", f.caps.size());
         std::fprintf(out, "report: %s\nplot: %s\n", names.report.c_str(), names.plot.c_str());
     }
@@ -1074,6 +1122,10 @@ int main(int argc, char** argv) {
     run->add_option("--m", run_args.m, "iterations per segment = 2^M (default: smallest valid per segment)")
         ->check(CLI::Range(1, 64));
     run->add_option("--backend", run_args.backend, "model (default) or verilator; with --card also systemc");
+    run->add_option_function<std::string>("--datapath", [&](const std::string& v) { run_args.datapath = v; },
+                                          "feed run, model backend: the core behind the governor, parallel (decas_core, "
+                                          "default) or serial (decas_serial_core, several clocks per iteration)")
+        ->check(CLI::IsMember({"parallel", "serial"}));
     add_output_option(*run, "--steps", run_args.steps, "step file to write (default: <stem>.steps.txt; - for stdout)");
     add_output_option(*run, "--report", run_args.report, "JSON report to write (default: <stem>.report.json; - for stdout)");
     add_output_option(*run, "--plot", run_args.plot, "SVG plot to write (default: <stem>.plot.svg; - for stdout)");

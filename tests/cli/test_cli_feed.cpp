@@ -66,6 +66,9 @@ TEST_F(CliFeed, BadFeedOptionsAreStatusTwoWithAMessageAndWriteNothing) {
         // 2-axis core), or this decas has no verilator backend at all; refused either way.
         {kFlower + " --feed 5000 --accel 50000 --backend verilator", "--backend verilator"},
         {kFlower + " --feed 5000 --accel 50000 --backend fpga", "--backend: unknown backend 'fpga'"},
+        {kFlower + " --feed 5000 --accel 50000 --datapath serial --backend verilator", "--datapath serial needs --backend model"},
+        {kFlower + " --datapath serial", "--datapath applies only to a feed run without --card"},
+        {kFlower + " --feed 5000 --accel 50000 --datapath wide", "--datapath"},
         {kFlower + " --feed 5000 --accel 50000 --junction-deviation -1", "--junction-deviation -1: must be a finite number >= 0"},
         {kFlower + " --feed 5000 --accel 50000 --normal-accel 0", "--normal-accel 0: must be a number > 0 (BLU/s^2)"},
         {kFlower + " --junction-deviation 2", "--junction-deviation needs --feed F and --accel A"},
@@ -158,6 +161,42 @@ TEST_F(CliFeed, TheFeedAimsAreMetOnBundledExamples) {
     r = run("run " + kExamples + "/paths/helix3d.json --feed 3000 --accel 20000" + kClock + outputs("helix"));
     ASSERT_EQ(r.status, 0) << r.output;
     expect_aims_met(report("helix"), "helix3d.json");
+}
+
+TEST_F(CliFeed, TheSerialDatapathRunsItsOwnClockAndCap) {
+    // flower.json (degree 7, 2 axes) on the serial core (7, 2, 20, 0): 44 clocks per iteration
+    // (docs/governor.md 3.2). At 400 kHz the serial cap lowers five segments that one iteration
+    // per clock does not; the run keeps its own plan, and the lattice path is the parallel run's.
+    const std::string clock = " --clock-hz 400000";
+    const Result r = run("run " + kFlower + " --feed 5000 --accel 50000 --datapath serial" + clock + outputs("serial"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("serial core (DEGREE, AXES, M_MAX, FRAC_BITS) = (7, 2, 20, 0): 44 clocks per iteration"),
+              std::string::npos)
+        << r.output;
+    const auto serial = report("serial");
+    EXPECT_EQ(serial["datapath"], "serial");
+    EXPECT_EQ(serial["clocks_per_iteration"], 44);
+    EXPECT_FALSE(serial["feed_caps"].empty());
+    expect_aims_met(serial, "flower.json, serial");
+    const Result p = run("run " + kFlower + " --feed 5000 --accel 50000" + clock + outputs("parallel"));
+    ASSERT_EQ(p.status, 0) << p.output;
+    const auto parallel = report("parallel");
+    EXPECT_EQ(parallel["datapath"], "parallel");
+    EXPECT_EQ(parallel["clocks_per_iteration"], 1);
+    EXPECT_TRUE(parallel["feed_caps"].empty());
+    EXPECT_GT(serial["ideal_time_s"].get<double>(), parallel["ideal_time_s"].get<double>());
+    EXPECT_EQ(serial["steps"], parallel["steps"]);
+    // The lattice path (the steps without their clocks) is the same.
+    const auto moves = [](const std::string& text) {
+        std::string out;
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);) {
+            if (line.empty() || line[0] == '#') continue;
+            out += line.substr(line.find(' ') + 1) + "\n";
+        }
+        return out;
+    };
+    EXPECT_EQ(moves(slurp(dir_ / "serial.steps")), moves(slurp(dir_ / "parallel.steps")));
 }
 
 TEST_F(CliFeed, GcodeFeedWordsAreTheFeedWithOnlyAnAcceleration) {

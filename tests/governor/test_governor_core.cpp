@@ -103,7 +103,7 @@ TEST(NormOf, WithinTheDocumentedBoundOfTheEuclideanNorm) {
     }
     EXPECT_EQ(norm_of(std::vector<std::int64_t>{5}), 5);
     EXPECT_THROW(norm_of(std::vector<std::int64_t>{}), std::invalid_argument);
-    EXPECT_THROW(norm_of(std::vector<std::int64_t>{one + 1, 0}), std::invalid_argument);
+    EXPECT_THROW(norm_of(std::vector<std::int64_t>{2 * one, 0}), std::invalid_argument);  // wider than stage register 0
     EXPECT_THROW(norm_of(std::vector<std::int64_t>{-1}), std::invalid_argument);
 }
 
@@ -121,7 +121,9 @@ TEST(NormPipeline, OutputIsTheNormOfTheSamplePClocksAgo) {
             const std::int64_t expected = t - p >= 0 ? norm_of(samples[t - p]) : 0;
             ASSERT_EQ(pipeline.output(), expected) << "axes " << axes << " clock " << t;
             std::vector<std::int64_t> x(axes);
-            for (auto& v : x) v = uniform_int(rng, 0, one);
+            // From clock 200 on also samples above 2^CF (CF + 1 bits: a D_1 that breaks the velocity
+            // rule, as the serial core's half-rewritten copy can be), which the RTL takes as they are.
+            for (auto& v : x) v = uniform_int(rng, 0, t < 200 ? one : 2 * one - 1);
             samples.push_back(x);
             pipeline.clock(x.data());
         }

@@ -285,8 +285,8 @@ TEST(GovernedSerialCore, ABadHeaderFaultsTheCoreAndHoldsTheGovernor) {
 }
 
 // The soak (not in CTest): DECAS_GOVERNED_SERIAL_SOAK_SEED and _SEGMENTS, no trace, with the
-// gaps, holds, feed holds and resets of the case above, e.g.
-//   DECAS_GOVERNED_SERIAL_SOAK_SEED=5 DECAS_GOVERNED_SERIAL_SOAK_SEGMENTS=20000 \
+// gaps, holds, feed holds and resets of the case above, e.g. (one command line)
+//   DECAS_GOVERNED_SERIAL_SOAK_SEED=5 DECAS_GOVERNED_SERIAL_SOAK_SEGMENTS=20000
 //   build/tests/lockstep/decas_governed_serial_tests --gtest_also_run_disabled_tests --gtest_filter='*Soak*'
 TEST(GovernedSerialCore, DISABLED_Soak) {
     const char* seed = std::getenv("DECAS_GOVERNED_SERIAL_SOAK_SEED");

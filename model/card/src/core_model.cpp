@@ -165,21 +165,6 @@ void GovernedCoreModel::set_d1_copy_from_active() {
     for (int a = 0; a < core_.axes; ++a) d1_copy_[static_cast<std::size_t>(a)] = active_->exact_register(a, 1);
 }
 
-namespace {
-
-// `base` with its 32-bit word `chunk` taken from `source` (the serial core writes D_1 back one
-// word at a time).
-WideInt with_word_of(const WideInt& base, const WideInt& source, int chunk) {
-    WideInt::Limbs limbs = base.limbs();
-    const std::size_t limb = static_cast<std::size_t>(chunk / 2);
-    const int shift = 32 * (chunk % 2);
-    const std::uint64_t mask = std::uint64_t{0xFFFFFFFFU} << shift;
-    limbs[limb] = (limbs[limb] & ~mask) | (source.limbs()[limb] & mask);
-    return WideInt::from_words(limbs.data(), WideInt::kLimbs);
-}
-
-}  // namespace
-
 bool GovernedCoreModel::iter_ready() const {
     if (datapath_ == Datapath::Parallel) return true;
     return active_ && !in_flight_ && !out_.fault && !velocity_rule_broken();
@@ -215,7 +200,7 @@ void GovernedCoreModel::clock(const GovernedCoreInput& in) {
         const int regs = core_.degree + 1;
         const int slot = age_ - CoreConfig::kSerialStagesAfterRead;  // the slot written back at this edge
         if (core_.degree >= 2 && slot >= 0 && slot % regs == 2) {     // D_1 + D_2 into D_1
-            for (std::size_t a = 0; a < d1_copy_.size(); ++a) d1_copy_[a] = with_word_of(d1_copy_[a], d1_next_[a], slot / regs);
+            for (std::size_t a = 0; a < d1_copy_.size(); ++a) d1_copy_[a] = d1_copy_[a].with_word_from(d1_next_[a], slot / regs);
         }
         iterate = age_ == core_.serial_clocks_per_iteration() - 1;
         if (iterate) in_flight_ = false;

@@ -88,6 +88,8 @@ std::string report_to_json(const Report& report) {
         j["feed"] = f.feed;
         j["accel"] = f.accel;
         j["ideal_time_s"] = f.ideal_time_s;
+        j["datapath"] = f.datapath;
+        j["clocks_per_iteration"] = f.clocks_per_iteration;
         j["feed_window_length"] = f.window_length;
         j["feed_windows"] = f.windows;
         j["feed_windows_total"] = f.windows_total;

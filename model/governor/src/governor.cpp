@@ -90,8 +90,8 @@ std::int64_t normalize_d1(const WideInt& d1, int binary_point) {
 std::int64_t norm_of(const std::int64_t* x, int axes) {
     require_axes(axes);
     for (int a = 0; a < axes; ++a) {
-        if (x[a] < 0 || x[a] > (std::int64_t{1} << kNormFracBits)) {
-            throw std::invalid_argument("norm_of: input " + std::to_string(x[a]) + " outside 0 .. 2^CF");
+        if (x[a] < 0 || x[a] >= (std::int64_t{2} << kNormFracBits)) {
+            throw std::invalid_argument("norm_of: input " + std::to_string(x[a]) + " outside 0 .. 2^(CF+1)-1");
         }
     }
     std::int64_t r = x[0];

@@ -110,6 +110,15 @@ WideInt WideInt::wrapped(int bits) const {
     return result;
 }
 
+WideInt WideInt::with_word_from(const WideInt& source, int word) const {
+    if (word < 0 || word >= kLimbs * 2) throw std::out_of_range("WideInt::with_word_from");
+    WideInt result = *this;
+    const std::size_t limb = static_cast<std::size_t>(word / 2);
+    const std::uint64_t mask = std::uint64_t{0xFFFFFFFFU} << (32 * (word % 2));
+    result.limbs_[limb] = (limbs_[limb] & ~mask) | (source.limbs_[limb] & mask);
+    return result;
+}
+
 int WideInt::signed_bits() const {
     const bool sign = negative();
     for (int index = kLimbs * 64 - 1; index >= 0; --index) {

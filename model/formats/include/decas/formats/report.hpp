@@ -46,6 +46,8 @@ struct FeedReport {
     double feed = 0;                 // the commanded F, BLU/s
     double accel = 0;                // A, BLU/s^2
     double ideal_time_s = 0;         // the planned profile's time
+    std::string datapath = "parallel";  // the core behind the governor: parallel (decas_core) or serial
+    int clocks_per_iteration = 1;       // of that core (docs/governor.md 3.2)
     std::optional<double> window_max_deviation;  // null when no window qualifies
     std::optional<double> window_rms_deviation;
     std::optional<double> max_path_accel;        // null with fewer than two windows

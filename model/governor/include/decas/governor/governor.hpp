@@ -6,7 +6,7 @@
 // throw std::invalid_argument for axes outside 1 .. kMaxAxes; Governor::push_profile and
 // GovernorControl::push_profile throw std::logic_error when a profile is already pending (the
 // RTL's load port is not ready then); norm_of throws std::invalid_argument for a vector of
-// 0 or more than kMaxAxes entries or an entry outside 0 .. 2^CF; normalize_d1 throws
+// 0 or more than kMaxAxes entries or an entry outside 0 .. 2^(CF+1)-1; normalize_d1 throws
 // std::invalid_argument for a negative binary point. plan_governor throws decas::InputError for
 // bad options (below) and std::invalid_argument for `ms` not one per segment; run_governed throws
 // std::invalid_argument when `ms` or the plan does not match the path, and
@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "decas/kernel/core_config.hpp"
 #include "decas/kernel/defs.hpp"
 #include "decas/kernel/path.hpp"
 #include "decas/kernel/run.hpp"
@@ -72,7 +73,9 @@ std::vector<std::uint32_t> profile_words(const SegmentProfile& profile);
 // whenever |d1| <= 2^s (the velocity rule).
 std::int64_t normalize_d1(const WideInt& d1, int binary_point);
 // The pipeline's result for one sample (what c holds P clocks later): x has one entry per axis,
-// each in 0 .. 2^CF. Units of 2^-CF BLU times the gain G.
+// each in 0 .. 2^CF under the velocity rule, up to 2^(CF+1)-1 (stage register 0's CF + 1 bits)
+// for a D_1 that breaks it (the serial core's copy while it is rewritten). Units of 2^-CF BLU
+// times the gain G.
 std::int64_t norm_of(const std::vector<std::int64_t>& x);
 std::int64_t norm_of(const std::int64_t* x, int axes);
 
@@ -201,9 +204,10 @@ GovernorPlan plan_governor(const Path& path, const std::vector<int>& ms, const G
                            const FeedRequest& request);
 
 // A governed run: every step with the clock of the iteration that made it (tick = clock,
-// counted from 0 = the first clock with the first segment active), segment timings whose
-// first_tick is the clock of the segment's first iteration. The queue never runs dry (every
-// next segment is pending when the one before ends).
+// counted from 0 = the first clock with the first segment active; the clock whose edge
+// registers the iteration's steps: its fire's on decas_core, the last of its P_s clocks on the
+// serial core), segment timings whose first_tick is the clock of the segment's first
+// iteration. The queue never runs dry (every next segment is pending when the one before ends).
 struct GovernedRun {
     RunResult run;                  // run.steps[i].tick = clock; run.total_iterations as usual
     std::uint64_t clocks = 0;       // last fire clock + 1
@@ -214,6 +218,12 @@ struct GovernedRunOptions {
     // true: skip runs of clocks in which only B changes, in one go (same result). false: the
     // reference, Governor (with its norm pipeline) clocked one clock at a time.
     bool bulk_skip = true;
+    // The serial datapath (docs/governor.md 3.2): decas_serial_core of this configuration
+    // (exact mode; it must hold every segment) behind the governor, which fires only while the
+    // core is ready; the norm samples the core's D_1 copy, rewritten word by word. Null: decas_core.
+    // With bulk_skip false it throws std::invalid_argument (the clock-by-clock reference of the
+    // serial datapath is decas::card::GovernedCoreModel).
+    const CoreConfig* serial_core = nullptr;
 };
 GovernedRun run_governed(const Path& path, const std::vector<int>& ms, const GovernorPlan& plan,
                          const GovernedRunOptions& options = {});

@@ -36,6 +36,9 @@ public:
     bool bit(int index) const { return ((limbs_[index / 64] >> (index % 64)) & 1U) != 0; }
     // The value modulo 2^bits, sign-extended from bit (bits-1): what a `bits`-wide register holds.
     WideInt wrapped(int bits) const;
+    // This value with its 32-bit word `word` (bits 32 word .. 32 word + 31) taken from `source`:
+    // a register that the serial core rewrites one load word at a time.
+    WideInt with_word_from(const WideInt& source, int word) const;
     // Least significant 64 bits.
     std::uint64_t low64() const { return limbs_[0]; }
     // Number of bits of the two's complement representation, sign bit included.
