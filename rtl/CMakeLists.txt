@@ -319,7 +319,8 @@ if(DECAS_WITH_VERILATOR AND DECAS_VERILATOR)
   decas_card_module_checks(NAME card TOP decas_card SOURCES ${DECAS_RTL_SOURCES}
     LINT "DEGREE=1,AXES=1,M_MAX=2,QUEUE_DEPTH_LOG2=2,TIMING_BITS=2,MAX_PAYLOAD=5"
          "DEGREE=3,AXES=3,M_MAX=20,QUEUE_DEPTH_LOG2=9,TIMING_BITS=16,MAX_PAYLOAD=255"
-    REJECT MAX_PAYLOAD=4 MAX_PAYLOAD=65536 QUEUE_DEPTH_LOG2=15 TIMING_BITS=1 AXES=7)
+         "DEGREE=3,AXES=3,M_MAX=5,QUEUE_DEPTH_LOG2=9,TIMING_BITS=8,MAX_PAYLOAD=255,STOP_AHEAD=0"
+    REJECT MAX_PAYLOAD=4 MAX_PAYLOAD=65536 QUEUE_DEPTH_LOG2=15 TIMING_BITS=1 AXES=7 STOP_AHEAD=2)
   # the board top (docs/synthesis.md, "Card top"): Verilator has no iCE40 PLL primitive, so it
   # lints PLL=0 (the oscillator is the card clock); the PLL branches are elaborated by Yosys
   # against its cells_sim.v (rtl_synth_card_top_*, rtl_yosys_card_top_*). The rejects keep

@@ -26,6 +26,9 @@
 //   TIMING_BITS       bits of each step timing setting (2 .. 16)
 //   MAX_PAYLOAD       the link's largest request payload (DECAS_CARD_CONFIG_BYTES .. 65535, so
 //                     that WRITE_CONFIG and a PUSH of one entry fit)
+//   STOP_AHEAD        1 (default): the governor slows down ahead of the queue's end, from the
+//                     lengths of the whole segments queued (decas_ahead_length, docs/governor.md 3.3);
+//                     0: it stops where the queue runs dry, at the speed it has there
 // AXES must be 1 .. DECAS_MAX_AXES (the command unit's, stage's and counters' range).
 `default_nettype none
 `include "decas_defs.vh"
@@ -37,7 +40,8 @@ module decas_card #(
     parameter integer FRAC_BITS        = 0,
     parameter integer QUEUE_DEPTH_LOG2 = 9,
     parameter integer TIMING_BITS      = 16,
-    parameter integer MAX_PAYLOAD      = 255
+    parameter integer MAX_PAYLOAD      = 255,
+    parameter integer STOP_AHEAD       = 1
 ) (
     input  wire                   i_clk,
     input  wire                   i_reset,        // synchronous: everything, the e-stop latched
@@ -235,6 +239,21 @@ module decas_card #(
         .o_gv_last    (gv_last)
     );
 
+    // ---------------------------------------------------------------- lengths queued ahead
+    wire [M_MAX+`DECAS_GOV_NORM_FRAC_BITS+AXES+`DECAS_GOV_STOP_AHEAD_LOG2:0] ahead;
+    decas_ahead_length #(.AXES(AXES), .M_MAX(M_MAX)) u_ahead (
+        .i_clk      (i_clk),
+        .i_reset    (i_reset),
+        .i_flush    (latch_set),
+        .i_wr_valid (wr_valid),
+        .i_wr_port  (wr_port),
+        .i_wr_word  (wr_word),
+        .i_wr_last  (wr_last),
+        .i_commit   (cmd_commit),
+        .i_discard  (cmd_discard),
+        .o_ahead    (ahead)
+    );
+
     // ---------------------------------------------------------------- governed core
     wire            core_reset = i_reset | r_latched;
     wire            stage_ready;
@@ -270,7 +289,8 @@ module decas_card #(
         .o_effective (override_effective)
     );
 
-    decas_governed_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS)) u_core (
+    decas_governed_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS),
+                          .STOP_AHEAD(STOP_AHEAD)) u_core (
         .i_clk          (i_clk),
         .i_reset        (core_reset),
         .i_enable       (override_tick),
@@ -283,6 +303,7 @@ module decas_card #(
         .o_gv_ready     (gv_ready),
         .i_gv_data      (gv_data),
         .i_gv_last      (gv_last),
+        .i_ahead        (ahead),
         .o_tick         (core_tick),
         .o_step         (core_step),
         .o_dir          (core_dir),

@@ -25,14 +25,17 @@
 //     latched (the state byte's ESTOP_PIN and FAULT bits).
 //
 // Parameters:
-//   DEGREE, AXES, M_MAX, FRAC_BITS, QUEUE_DEPTH_LOG2, TIMING_BITS, MAX_PAYLOAD  decas_card's
-//                     (QUEUE_DEPTH_LOG2 9: 512 entries of 34 bits, five SB_RAM40_4K)
+//   DEGREE, AXES, M_MAX, FRAC_BITS, QUEUE_DEPTH_LOG2, TIMING_BITS, MAX_PAYLOAD, STOP_AHEAD
+//                     decas_card's (QUEUE_DEPTH_LOG2 9: 512 entries of 34 bits, five
+//                     SB_RAM40_4K; STOP_AHEAD 1 costs about 1400 LCs: the HX8K card fits
+//                     only with STOP_AHEAD 0)
 //   PLL               0 none, 1 SB_PLL40_PAD, 2 SB_PLL40_CORE
 //   DIVR, DIVF, DIVQ, FILTER_RANGE  the PLL's dividers and loop filter (icepll; default
 //                     `icepll -i 12 -o 24`: 24 MHz)
 //   ESTOP_ACTIVE_LOW, ENABLE_ACTIVE_LOW, LED_ACTIVE_LOW  pin polarities (0 or 1)
-// The defaults (M_MAX 20, TIMING_BITS 16) are decas_card's; they fit neither board at (3,3):
-// the HX8K takes M_MAX 8 with TIMING_BITS 8 (docs/synthesis.md, "Card top").
+// The defaults (M_MAX 20, TIMING_BITS 16, STOP_AHEAD 1) are decas_card's; they fit neither
+// board at (3,3): the HX8K takes M_MAX 5 with TIMING_BITS 8 and STOP_AHEAD 0 (docs/synthesis.md,
+// "Card top").
 `default_nettype none
 `include "decas_defs.vh"
 
@@ -44,6 +47,7 @@ module decas_card_top #(
     parameter integer QUEUE_DEPTH_LOG2  = 9,
     parameter integer TIMING_BITS       = 16,
     parameter integer MAX_PAYLOAD       = 255,
+    parameter integer STOP_AHEAD        = 1,
     parameter integer PLL               = 1,
     parameter integer DIVR              = 0,
     parameter integer DIVF              = 63,
@@ -196,7 +200,8 @@ module decas_card_top #(
         .FRAC_BITS       (FRAC_BITS),
         .QUEUE_DEPTH_LOG2(QUEUE_DEPTH_LOG2),
         .TIMING_BITS     (TIMING_BITS),
-        .MAX_PAYLOAD     (MAX_PAYLOAD)
+        .MAX_PAYLOAD     (MAX_PAYLOAD),
+        .STOP_AHEAD      (STOP_AHEAD)
     ) u_card (
         .i_clk        (clk),
         .i_reset      (reset),

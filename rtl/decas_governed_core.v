@@ -20,6 +20,10 @@
 // iteration's o_tick comes CLOCKS_PER_ITERATION - 1 edges after its fire, and the core
 // activates the next image at the end of its last iteration (docs/governor.md 3.2).
 //
+// STOP_AHEAD = 1 gives the governor its stop ahead of an underrun (docs/governor.md 3.3): i_ahead
+// is then the sum of the lengths L of the segments queued ahead of the profile port (the card's
+// queue); with 0 it is unused.
+//
 // Parameters: DEGREE, AXES, M_MAX, FRAC_BITS as decas_core; the governor's norm normalizes D_1
 // at the binary point s = DEGREE*m + FRAC_BITS. MODE must be DECAS_MODE_EXACT (the default, the
 // only mode with D_1 registers): the governor takes neither paper nor rational segments, and a
@@ -33,7 +37,8 @@ module decas_governed_core #(
     parameter integer M_MAX  = 20,  // see decas_core
     parameter integer FRAC_BITS = 0, // see decas_core
     parameter integer MODE   = `DECAS_MODE_EXACT, // must be DECAS_MODE_EXACT (see above)
-    parameter integer DATAPATH = `DECAS_DATAPATH_PARALLEL  // DECAS_DATAPATH_PARALLEL (decas_core) or _SERIAL
+    parameter integer DATAPATH = `DECAS_DATAPATH_PARALLEL,  // DECAS_DATAPATH_PARALLEL (decas_core) or _SERIAL
+    parameter integer STOP_AHEAD = 0  // see decas_governor
 ) (
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: core and governor
@@ -49,6 +54,8 @@ module decas_governed_core #(
     output wire              o_gv_ready,
     input  wire [`DECAS_LOAD_WORD_BITS-1:0] i_gv_data,
     input  wire              i_gv_last,
+    // STOP_AHEAD: the lengths of the segments queued ahead (docs/governor.md 3.3)
+    input  wire [M_MAX+`DECAS_GOV_NORM_FRAC_BITS+AXES+`DECAS_GOV_STOP_AHEAD_LOG2:0] i_ahead,
     // the core's outputs (docs/rtl.md)
     output wire              o_tick,
     output wire [AXES-1:0]   o_step,
@@ -142,7 +149,8 @@ module decas_governed_core #(
         end
     endgenerate
 
-    decas_governor #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS)) u_governor (
+    decas_governor #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .FRAC_BITS(FRAC_BITS),
+                     .STOP_AHEAD(STOP_AHEAD)) u_governor (
         .i_clk       (i_clk),
         .i_reset     (i_reset),
         .i_enable    (i_enable),
@@ -158,6 +166,7 @@ module decas_governed_core #(
         .i_iter_ready(iter_ready),
         .i_d1        (d1),
         .i_m_onehot  (m_onehot),
+        .i_ahead     (i_ahead),
         .o_ce        (ce),
         .o_fault     (o_gv_fault),
         .o_fault_code(o_gv_fault_code),

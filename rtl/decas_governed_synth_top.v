@@ -147,6 +147,7 @@ module decas_governed_synth_top #(
         .o_gv_ready     (gv_ready),
         .i_gv_data      (r_word),
         .i_gv_last      (r_word_last),
+        .i_ahead        ({(M_MAX+`DECAS_GOV_NORM_FRAC_BITS+AXES+`DECAS_GOV_STOP_AHEAD_LOG2+1){1'b0}}),  // no stop ahead (STOP_AHEAD = 0)
         .o_tick         (o_tick),
         .o_step         (o_step),
         .o_dir          (o_dir),

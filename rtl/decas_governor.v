@@ -11,7 +11,10 @@
 //     i_feed_hold is high: the feed hold of the card, a stop along the path at the ramp rate a);
 //   * the segment profiles (section 4) arrive through their own double-buffered load port
 //     (decas_load_buffer, DECAS_GOV_PROFILE_WORDS words) and become active with the image
-//     (i_activate); no profile pending at an activation is a sticky fault.
+//     (i_activate); no profile pending at an activation is a sticky fault;
+//   * with STOP_AHEAD (section 3.3, decas_gov_stop) the target is also 0 when the stopping
+//     distance reaches the length still queued (the card's queue, i_ahead, the pending and the
+//     active segments), so that the tool slows down to the floor before the queue runs dry.
 // Everything here is additions, comparisons, constant shifts and muxes: the one product,
 // (n+1) c, is a shift-add of c by the few bits of n+1, computed one clock ahead from the value
 // the norm register takes next (o_norm_next), so o_ce is a comparison of registers (see
@@ -30,6 +33,7 @@
 //   AXES    1 .. DECAS_MAX_AXES
 //   M_MAX   DECAS_MIN_M .. DECAS_CORE_MAX_M
 //   FRAC_BITS the core's FRAC_BITS (docs/algorithm.md 4.7; passed to decas_gov_norm)
+//   STOP_AHEAD 0: no stop ahead (i_ahead unused; section 3 exactly); 1: section 3.3
 // Derived (docs/governor.md 1): NW = CF+AXES+2, P = 1+(AXES-1)n, VW = CF+AXES+SH,
 // BW = VW + clog2(P+2) + 1, CAP = 2^(BW-1) - 1; k is M_MAX+2 bits.
 `default_nettype none
@@ -39,7 +43,8 @@ module decas_governor #(
     parameter integer DEGREE = 3,   // the core's DEGREE
     parameter integer AXES   = 3,   // the core's AXES
     parameter integer M_MAX  = 20,  // the core's M_MAX
-    parameter integer FRAC_BITS = 0 // the core's FRAC_BITS
+    parameter integer FRAC_BITS = 0, // the core's FRAC_BITS
+    parameter integer STOP_AHEAD = 0 // 1: slow down ahead of the queue's end (docs/governor.md 3.3)
 ) (
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: clears every register
@@ -58,6 +63,9 @@ module decas_governor #(
     input  wire              i_iter_ready, // the core can start an iteration (the serial core's o_iter_ready; 1 for decas_core)
     input  wire [AXES*(DEGREE*M_MAX+FRAC_BITS+2)-1:0] i_d1,  // the core's o_d1
     input  wire [M_MAX:0]    i_m_onehot,   // the core's o_m_onehot
+    // STOP_AHEAD: the running sum of the lengths L of the whole segments committed to the card's
+    // queue (decas_ahead_length; mod 2^RW)
+    input  wire [M_MAX+`DECAS_GOV_NORM_FRAC_BITS+AXES+`DECAS_GOV_STOP_AHEAD_LOG2:0] i_ahead,
     // decision and status
     output wire              o_ce,         // iterate at this edge (combinational from registers)
     output reg               o_fault,      // sticky: a segment was activated with no profile pending
@@ -84,6 +92,7 @@ module decas_governor #(
     localparam integer QW = NW - 1 + MB;           // (n+2) c < 2^QW (c < 2^(NW-1))
     localparam integer HW = BW - SH;               // floor(B / 2^SH), signed
     localparam integer KW = M_MAX + 2;             // k: at most 2^M_MAX + 1 fires per segment
+    localparam integer LW = M_MAX + CF + AXES + 1; // L, a segment's length (section 3.3)
     localparam integer FB = `DECAS_FAULT_CODE_BITS;
     localparam [31:0] P_32 = P;
     localparam [31:0] FAULT_NONE_32 = `DECAS_GOV_FAULT_NONE;
@@ -104,8 +113,12 @@ module decas_governor #(
             $error("decas_governor: M_MAX must be DECAS_MIN_M .. DECAS_CORE_MAX_M");
             decas_illegal_parameter_M_MAX u_illegal ();
         end
-        // the profile layout of section 4: V, a in two words each, kd in one, k fits kd's word
-        if (PW_WORDS != 7 || VW > 2 * WB || KW > WB) begin : g_bad_profile_layout
+        if (STOP_AHEAD != 0 && STOP_AHEAD != 1) begin : g_bad_stop_ahead
+            $error("decas_governor: STOP_AHEAD must be 0 or 1");
+            decas_illegal_parameter_STOP_AHEAD u_illegal ();
+        end
+        // the profile layout of section 4: V, a and L in two words each, kd in one, k fits kd's word
+        if (PW_WORDS != 9 || VW > 2 * WB || KW > WB || LW > 2 * WB) begin : g_bad_profile_layout
             $error("decas_governor: the profile layout of docs/governor.md 4 does not fit the constants");
             decas_illegal_governor_profile_layout u_illegal ();
         end
@@ -144,6 +157,7 @@ module decas_governor #(
     wire [VW-1:0] new_vx  = profile[2*WB +: VW];   // words 2-3
     wire [VW-1:0] new_acc = profile[4*WB +: VW];   // words 4-5
     wire [WB-1:0] new_kd  = profile[6*WB +: WB];   // word 6
+    wire [LW-1:0] new_len = profile[7*WB +: LW];   // words 7-8 (section 3.3)
 
     // ---------------------------------------------------------------- norm (section 2)
     wire [NW-1:0] c;
@@ -268,7 +282,9 @@ module decas_governor #(
     // without overshoot.
     // (k >= kd is the register r_kd_reached, kept equal to it at every edge below: the compare
     // is then off the path from V through the ramp back to V.)
-    wire [VW-1:0]  target = i_feed_hold ? {VW{1'b0}} : r_kd_reached ? r_vx : r_vc;
+    // With STOP_AHEAD: 0 also while the stop ahead ramps down (section 3.3).
+    wire           stop_down;
+    wire [VW-1:0]  target = (i_feed_hold | stop_down) ? {VW{1'b0}} : r_kd_reached ? r_vx : r_vc;
     // V <- V + clamp(T - V, -a, a): V + a when T > V + a, V - a when T < V - a, else T. V + a and
     // V - a do not depend on T, so the path from V back to V is one adder and one compare.
     wire [VW:0]    v_up   = {1'b0, r_v} + {1'b0, r_acc};   // V + a (no wrap)
@@ -277,6 +293,37 @@ module decas_governor #(
     wire           ramp_down = ~v_down[VW] & (target < v_down[VW-1:0]);
     // (the sum chosen lies between V and T: VW bits)
     wire [VW-1:0]  v_next = ramp_up ? v_up[VW-1:0] : ramp_down ? v_down[VW-1:0] : target;
+
+    // ---------------------------------------------------------------- stop ahead (section 3.3)
+    generate
+        if (STOP_AHEAD != 0) begin : g_stop
+            /* verilator lint_off UNUSEDSIGNAL */ // registered for the status; the target uses stop_down
+            wire stopping;
+            /* verilator lint_on UNUSEDSIGNAL */
+            decas_gov_stop #(.AXES(AXES), .M_MAX(M_MAX)) u_stop (
+                .i_clk        (i_clk),
+                .i_reset      (i_reset),
+                .i_hold       (hold),
+                .i_idle       (idle),
+                .i_running    (running),
+                .i_take       (take),
+                .i_pending_len(new_len),
+                .i_charge     (charge),
+                .i_v          (r_v),
+                .i_v_next     (v_next),
+                .i_ramp_down  (ramp_down),
+                .i_b_hi       (b_hi),
+                .i_ahead      (i_ahead),
+                .o_stop       (stopping),
+                .o_stop_down  (stop_down)
+            );
+        end else begin : g_no_stop
+            assign stop_down = 1'b0;
+            /* verilator lint_off UNUSEDSIGNAL */ // section 3 exactly: no stop ahead, L and the queue's lengths unused
+            wire unused_stop = &{1'b0, i_ahead, new_len};
+            /* verilator lint_on UNUSEDSIGNAL */
+        end
+    endgenerate
 
     // k >= kd after the edge: reset, activation and idle set k to 0 (and an activation kd to the
     // new profile's), a fire counts k up (not at saturation), and kd changes only at those.

@@ -24,5 +24,6 @@ target_sources(decas_card PRIVATE src/command_unit.cpp)
 target_sources(decas_card PRIVATE
   src/core_model.cpp
   src/feed_override.cpp
+  src/ahead_length.cpp
   src/card.cpp)
 target_link_libraries(decas_card PUBLIC decas_governor)

@@ -77,7 +77,7 @@ set(decas_card_rtl
     ${rtl}/decas_gov_norm.v ${rtl}/decas_gov_cordic.v ${rtl}/decas_load_buffer.v ${rtl}/decas_exact_axis.v
     ${rtl}/decas_paper_axis.v ${rtl}/decas_paper_integrator.v ${rtl}/decas_rational_axis.v
     ${rtl}/decas_rational_weight.v ${rtl}/decas_bit_select.v ${rtl}/decas_step_stage.v ${rtl}/decas_position_counters.v
-    ${rtl}/decas_feed_override.v)
+    ${rtl}/decas_feed_override.v ${rtl}/decas_gov_stop.v ${rtl}/decas_ahead_length.v)
 set(decas_card_params DEGREE=3 AXES=3 M_MAX=12 FRAC_BITS=0 QUEUE_DEPTH_LOG2=6 TIMING_BITS=8 MAX_PAYLOAD=255)
 decas_card_verilate(TARGET decas_card_lockstep_tests TOP decas_card SOURCES ${decas_card_rtl}
   PARAMS ${decas_card_params} DEFINE_PREFIX DECAS_CARD_TOP_)

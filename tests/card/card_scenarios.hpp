@@ -15,6 +15,7 @@
 // the RTL was verilated with).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <functional>
@@ -480,6 +481,7 @@ inline void scenario_underrun(CardBench& bench) {
     host.prepare();
     bool paused = false;
     bool flagged = false;
+    std::uint64_t fastest = 0, last_busy = 0;  // the governor's V while the queue runs dry
     host.stream([&] {
         if (paused || bench.steps() < 300) return;
         paused = true;
@@ -490,12 +492,21 @@ inline void scenario_underrun(CardBench& bench) {
                 flagged = true;
                 break;
             }
-            bench.idle(5000);
+            for (int clock = 0; clock < 5000; ++clock) {
+                const std::uint64_t v = bench.model().core().feed();
+                fastest = std::max(fastest, v);
+                if (bench.model().core().busy()) last_busy = v;
+                if (!bench.idle(1)) return;
+            }
         }
     });
     const CardStatus s = host.status();
-    report(bench, host, "underrun");
+    report(bench, host, "underrun", ", V " + std::to_string(fastest) + " when the host stopped sending, " +
+                                        std::to_string(last_busy) + " at the queue's end");
     EXPECT_TRUE(flagged);
+    // the stop ahead (docs/governor.md 3.3): the card slowed down before the queue ran dry
+    EXPECT_GT(fastest, 0U);
+    EXPECT_LT(static_cast<double>(last_busy), 0.25 * static_cast<double>(fastest));
     EXPECT_FALSE(bench.failed());
     expect_positions(bench, s, program.travel);
 }

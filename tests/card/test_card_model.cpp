@@ -1,6 +1,8 @@
 // test_card_model.cpp -- the card top's model on its own (docs/card.md, "Card top"): the load
 // framing, the image decoding, the profile words, and the whole card model driven at its pins
 // by the host library's link client (model only: these also run in the sanitizer tree).
+#include <algorithm>
+#include <cstdio>
 #include <random>
 #include <span>
 #include <vector>
@@ -168,6 +170,93 @@ TEST(CardModel, RunsTwoSegmentsToTheirEndUnderTheLinkClient) {
         EXPECT_EQ(card.counters().position(a), want[static_cast<std::size_t>(a)]);
     }
     EXPECT_GT(card.core().iterations(), 0U);
+}
+
+// What the governor's feed did while the queue ran dry (docs/governor.md 3.3).
+struct DryRun {
+    std::uint64_t cruise = 0;      // V before the host stopped sending
+    std::uint64_t last = 0;        // V in the last clock the core was busy
+    std::uint64_t largest_step = 0;  // the largest change of V from one clock to the next
+    std::uint64_t accel = 0;       // a of the profiles
+    std::vector<std::int64_t> end; // the positions where it stopped
+    std::vector<std::int64_t> final_positions;
+};
+
+// A straight line of 8 segments (smooth joins: each segment's exit feed is the cruise feed);
+// the host pushes 4, starts, lets the queue run dry, then pushes the rest.
+DryRun run_dry(bool stop_ahead) {
+    CardConfig config;
+    config.m_max = 12;
+    config.queue_depth_log2 = 8;
+    config.stop_ahead = stop_ahead;
+    Card card(config);
+    ModelTransport transport(card);
+    host::LinkClient client(transport);
+    const auto ok = static_cast<std::uint8_t>(Status::Ok);
+    EXPECT_EQ(client.exchange(Command::Rearm, {}).status, ok);
+    Path path;
+    path.axes = {"x", "y", "z"};
+    for (int i = 0; i < 8; ++i) {
+        Segment s;
+        s.points = {Point{150 * i, 50 * i, 0}, Point{150 * i + 100, 50 * i + 30, 0}, Point{150 * i + 150, 50 * i + 50, 0}};
+        path.segments.push_back(s);
+    }
+    std::vector<int> ms;
+    for (const Segment& s : path.segments) ms.push_back(velocity_m(s));
+    governor::FeedRequest request;
+    request.feed = 2e5;
+    request.accel = 2e9;
+    request.clock_hz = 48e6;
+    const auto plan = governor::plan_governor(path, ms, governor::GovernorConfig{3}, request);
+    const auto push = [&](std::size_t s) {
+        std::vector<QueueWrite> entries;
+        const auto profile = governor::profile_words(plan.profiles[s]);
+        for (std::size_t i = 0; i < profile.size(); ++i) entries.push_back({profile[i], true, i + 1 == profile.size()});
+        const auto image = make_load_image(path.segments[s], ms[s], static_cast<std::uint32_t>(s), config.core());
+        for (std::size_t i = 0; i < image.size(); ++i) entries.push_back({image[i], false, i + 1 == image.size()});
+        EXPECT_EQ(client.exchange(Command::Push, push_payload(entries)).status, ok);
+    };
+    for (std::size_t s = 0; s < 4; ++s) push(s);
+    EXPECT_EQ(client.exchange(Command::Start, {}).status, ok);
+    DryRun run;
+    run.accel = plan.profiles[0].accel;
+    std::uint64_t previous = card.core().feed();  // the governor has been running since START's edge
+    for (int clock = 0; clock < 2'000'000; ++clock) {
+        const bool busy = card.core().busy();
+        const std::uint64_t v = card.core().feed();
+        run.largest_step = std::max(run.largest_step, v > previous ? v - previous : previous - v);
+        previous = v;
+        if (card.core().governor().control().segment_iterations() > 0 && card.outputs().tag == 1) run.cruise = std::max(run.cruise, v);
+        if (busy) run.last = v;
+        if (!busy && clock > 1000) break;
+        transport.idle_clocks(1);
+    }
+    for (int a = 0; a < 3; ++a) run.end.push_back(card.counters().position(a));
+    for (std::size_t s = 4; s < 8; ++s) push(s);
+    for (int i = 0; i < 400 && (card.core().busy() || card.queue().outputs().level > 0); ++i) transport.idle_clocks(5000);
+    for (int a = 0; a < 3; ++a) run.final_positions.push_back(card.counters().position(a));
+    return run;
+}
+
+TEST(CardModel, TheQueueRunningDryIsMetAtTheFloorSpeedNotAtTheCruise) {
+    const DryRun with = run_dry(true);
+    const DryRun without = run_dry(false);
+    std::printf("V at cruise %llu, in the last busy clock %llu with the stop ahead, %llu without; largest step %llu, a %llu\n",
+                static_cast<unsigned long long>(with.cruise), static_cast<unsigned long long>(with.last),
+                static_cast<unsigned long long>(without.last), static_cast<unsigned long long>(with.largest_step),
+                static_cast<unsigned long long>(with.accel));
+    ASSERT_GT(with.cruise, 0U);
+    // The stop ahead slows to the floor (a stopping distance of half a BLU over G) before the
+    // queue's end; without it the tool is still at the segment's exit feed, the cruise.
+    EXPECT_LT(static_cast<double>(with.last), 0.25 * static_cast<double>(with.cruise));
+    EXPECT_GT(static_cast<double>(without.last), 0.9 * static_cast<double>(without.cruise));
+    // never more than the acceleration per clock, and both stop at the end of the 4th segment
+    EXPECT_LE(with.largest_step, with.accel);
+    EXPECT_EQ(with.end, (std::vector<std::int64_t>{600, 200, 0}));
+    EXPECT_EQ(without.end, with.end);
+    // and go on when segments arrive, to the path's end
+    EXPECT_EQ(with.final_positions, (std::vector<std::int64_t>{1200, 400, 0}));
+    EXPECT_EQ(without.final_positions, with.final_positions);
 }
 
 TEST(CardModel, ReadInfoNamesTheCardAndASessionPlannedForAnotherIsRefusedBeforeItMoves) {

@@ -84,8 +84,8 @@ TEST_F(CliCard, TheCardModelRunsThePathToItsEndAndCheckAcceptsTheSteps) {
     EXPECT_EQ(report["final_positions"], (std::vector<std::int64_t>{40, -30}));  // the path's end
     EXPECT_EQ(report["closure_error"], 0.0);
     EXPECT_GT(report["link"]["frames"].get<int>(), 0);
-    // each piece is 7 profile words and its image, 5 bytes an entry, in PUSH frames of 13 + 5 n bytes
-    EXPECT_GT(report["link"]["push_bytes"].get<int>(), 3 * 7 * 5);
+    // each piece is 9 profile words and its image, 5 bytes an entry, in PUSH frames of 13 + 5 n bytes
+    EXPECT_GT(report["link"]["push_bytes"].get<int>(), 3 * 9 * 5);
     EXPECT_LT(report["link"]["push_bytes"].get<int>(), report["link"]["bytes"].get<int>());
     EXPECT_EQ(report["link"]["crc_errors"], 0);
     EXPECT_GT(report["card_clocks"].get<std::uint64_t>(), 0U);

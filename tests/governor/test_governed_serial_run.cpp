@@ -97,7 +97,8 @@ SerialRun reference_run(const Path& path, const std::vector<int>& ms, const Gove
     for (std::uint64_t clock = 0; clock < limit && run.iteration_clocks.size() < iterations; ++clock) {
         card::GovernedCoreInput in;
         in.enable = true;
-        if (image < images.size() && model.ld_ready(in)) {
+        // a segment's image after its profile (an idle core activates a complete image at once)
+        if (image < images.size() && profile > image && model.ld_ready(in)) {
             in.ld_valid = true;
             in.ld_data = images[image][image_word];
             in.ld_last = image_word + 1 == images[image].size();
@@ -115,8 +116,11 @@ SerialRun reference_run(const Path& path, const std::vector<int>& ms, const Gove
             activated = clock;
         }
         const card::GovernedCoreOutputs& out = model.outputs();
-        EXPECT_FALSE(out.fault) << "clock " << clock;
-        EXPECT_FALSE(model.governor_fault()) << "clock " << clock;
+        if (out.fault || model.governor_fault()) {
+            ADD_FAILURE() << "clock " << clock << ": core fault " << out.fault_code << ", governor fault "
+                          << model.governor_fault_code();
+            break;
+        }
         if (!out.tick) continue;
         const std::uint64_t tick = clock - activated - 1;
         run.iteration_clocks.push_back(tick);

@@ -45,8 +45,8 @@ TEST(GovernorConstants, DerivedWidths) {
 }
 
 TEST(GovernorConstants, ProfileWords) {
-    const SegmentProfile p{0x123456789ULL, 0xABCDEF0123ULL, 77, 0xFFFFFFFFU};
-    const std::vector<std::uint32_t> expected = {0x23456789U, 0x1U, 0xCDEF0123U, 0xABU, 77U, 0U, 0xFFFFFFFFU};
+    const SegmentProfile p{0x123456789ULL, 0xABCDEF0123ULL, 77, 0xFFFFFFFFU, 0x2000000005ULL};
+    const std::vector<std::uint32_t> expected = {0x23456789U, 0x1U, 0xCDEF0123U, 0xABU, 77U, 0U, 0xFFFFFFFFU, 5U, 0x20U};
     EXPECT_EQ(profile_words(p), expected);
     EXPECT_EQ(static_cast<int>(expected.size()), kProfileWords);
 }

@@ -37,7 +37,8 @@ const CardConfig& validated(const CardConfig& config) {
 
 Card::Card(const CardConfig& config)
     : config_(validated(config)), link_(config.max_payload), cmd_(config.info()),
-      queue_(config.queue_depth_log2), core_(config.core()),
+      queue_(config.queue_depth_log2), core_(config.core(), Datapath::Parallel, config.stop_ahead),
+      ahead_(config.axes, config.m_max),
       stage_(config.axes, config.timing_bits, std::vector<AxisTiming>(static_cast<std::size_t>(config.axes))),
       counters_(config.axes, 32) {
     reset();
@@ -48,6 +49,7 @@ void Card::reset() {
     cmd_.reset();
     queue_.reset();
     core_.reset();
+    ahead_.reset();
     applied_.clear();
     apply_settings();
     stage_.reset();
@@ -128,6 +130,7 @@ void Card::clock(const CardPins& pins) {
     cin.gv_valid = queue.gv_valid;
     cin.gv_data = queue.gv_data;
     cin.gv_last = queue.gv_last;
+    cin.ahead = ahead_.ahead();
 
     QueueInput qin;
     qin.wr_valid = cmd.wr_valid;
@@ -139,6 +142,14 @@ void Card::clock(const CardPins& pins) {
     qin.flush = latch_set;
     qin.ld_ready = core_.ld_ready(cin);
     qin.gv_ready = core_.gv_ready(cin);
+    AheadInput ain;
+    ain.flush = latch_set;
+    ain.wr_valid = cmd.wr_valid;
+    ain.wr_port = cmd.wr_port;
+    ain.wr_word = cmd.wr_word;
+    ain.wr_last = cmd.wr_last;
+    ain.commit = cmd.commit;
+    ain.discard = cmd.discard;
 
     const LinkInput lin = link_input(pins.sclk, pins.cs_n, pins.mosi, cmd);
 
@@ -178,6 +189,7 @@ void Card::clock(const CardPins& pins) {
     cmd_.clock(kin);
     queue_.clock(qin);
     core_.clock(cin);
+    ahead_.clock(ain);
     stage_.clock(sin);
     counters_.clock(pin);
     estop_sync_ = estop_meta_;

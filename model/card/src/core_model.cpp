@@ -107,14 +107,25 @@ governor::SegmentProfile profile_from_words(const std::vector<std::uint32_t>& wo
     p.exit = pair(2);
     p.accel = pair(4);
     p.decel_iteration = words[6];
+    p.length = words[7] | (static_cast<std::uint64_t>(words[8]) << 32);  // the governor takes its LW bits
     return p;
 }
 
 // ---------------------------------------------------------------- GovernedCoreModel
 
-GovernedCoreModel::GovernedCoreModel(const CoreConfig& core, Datapath datapath)
-    : core_(core), datapath_(datapath), image_(2), profile_(governor::kProfileWords),
-      governor_(governor::GovernorConfig{core.axes}) {
+namespace {
+governor::GovernorConfig governor_config(const CoreConfig& core, bool stop_ahead) {
+    governor::GovernorConfig config;
+    config.axes = core.axes;
+    config.stop_ahead = stop_ahead;
+    config.m_max = core.m_max;
+    return config;
+}
+}  // namespace
+
+GovernedCoreModel::GovernedCoreModel(const CoreConfig& core, Datapath datapath, bool stop_ahead)
+    : core_(core), datapath_(datapath), stop_ahead_(stop_ahead), image_(2), profile_(governor::kProfileWords),
+      governor_(governor_config(core, stop_ahead)) {
     core_.validate();
     if (core_.mode != Mode::Exact) throw std::invalid_argument("GovernedCoreModel: the governed core is exact mode only");
     image_ = FrameBuffer(core_.words_per_segment());
@@ -124,7 +135,7 @@ GovernedCoreModel::GovernedCoreModel(const CoreConfig& core, Datapath datapath)
 void GovernedCoreModel::reset() {
     image_.reset();
     profile_.reset();
-    governor_ = governor::Governor(governor::GovernorConfig{core_.axes});
+    governor_ = governor::Governor(governor_config(core_, stop_ahead_));
     active_.reset();
     finished_.reset();
     active_tag_ = 0;
@@ -265,7 +276,7 @@ void GovernedCoreModel::clock(const GovernedCoreInput& in) {
     }
 
     // The governor (its hold: a low i_enable or the core's registered fault) and the profile port.
-    governor_.clock(was_busy, activate, x, !in.enable || out_.fault, in.feed_hold, ready);
+    governor_.clock(was_busy, activate, x, !in.enable || out_.fault, in.feed_hold, ready, in.ahead);
     const bool gv_take = activate && profile_.pending();
     if (profile_.clock(false, in.gv_valid, in.gv_data, in.gv_last, gv_take)) {
         governor_.push_profile(profile_from_words(profile_.frame(), core_.axes));

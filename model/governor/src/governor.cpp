@@ -65,13 +65,23 @@ int GovernorConfig::feed_width() const { return kNormFracBits + axes + kBudgetSh
 int GovernorConfig::budget_width() const { return budget_width_of(axes); }
 std::int64_t GovernorConfig::budget_cap() const { return (std::int64_t{1} << (budget_width() - 1)) - 1; }
 double GovernorConfig::gain() const { return std::pow(cordic_gain(), axes - 1); }
-void GovernorConfig::validate() const { require_axes(axes); }
+void GovernorConfig::validate() const {
+    require_axes(axes);
+    if (stop_ahead && (m_max < kMinM || m_max > kCoreMaxM)) {
+        throw std::invalid_argument("governor: m_max " + std::to_string(m_max) + " outside " + std::to_string(kMinM) +
+                                    " .. " + std::to_string(kCoreMaxM));
+    }
+}
+int GovernorConfig::length_width() const { return m_max + kNormFracBits + axes + 1; }
+int GovernorConfig::ahead_width() const { return length_width() + kStopAheadLog2; }
+int GovernorConfig::stop_distance_width() const { return ahead_width() + kStopShift + 1; }
 
 std::vector<std::uint32_t> profile_words(const SegmentProfile& profile) {
     const auto low = [](std::uint64_t v) { return static_cast<std::uint32_t>(v); };
     const auto high = [](std::uint64_t v) { return static_cast<std::uint32_t>(v >> 32); };
     return {low(profile.cruise), high(profile.cruise), low(profile.exit),  high(profile.exit),
-            low(profile.accel),  high(profile.accel),  profile.decel_iteration};
+            low(profile.accel),  high(profile.accel),  profile.decel_iteration,
+            low(profile.length), high(profile.length)};
 }
 
 std::int64_t normalize_d1(const WideInt& d1, int binary_point) {
@@ -160,11 +170,21 @@ std::int64_t NormPipeline::sample(int axis) const { return x0_.at(static_cast<st
 
 // ------------------------------------------------------------------ GovernorControl
 
+namespace {
+uint128 mask_of(int bits) { return bits >= 128 ? ~uint128{0} : (uint128{1} << bits) - 1; }
+}  // namespace
+
 GovernorControl::GovernorControl(const GovernorConfig& config)
     : latency_(config.latency()),
       history_mask_((std::uint64_t{1} << config.latency()) - 1),
       cap_(config.budget_cap()) {
     config.validate();
+    stop_ahead_ = config.stop_ahead;
+    if (stop_ahead_) {
+        length_mask_ = mask_of(config.length_width());
+        ahead_mask_ = mask_of(config.ahead_width());
+        dist_max_ = mask_of(config.stop_distance_width());
+    }
     reset();
 }
 
@@ -178,11 +198,15 @@ void GovernorControl::reset() {
     active_ = pending_ = SegmentProfile{};
     active_valid_ = pending_valid_ = false;
     fault_code_ = 0;
+    ra_ = sa_ = dist_ = 0;
+    stop_ = false;
 }
 
 void GovernorControl::push_profile(const SegmentProfile& profile) {
     if (pending_valid_) throw std::logic_error("governor: a profile is already pending");
     pending_ = profile;
+    // the RTL takes L's LW bits of words 7-8 (without the stop ahead they are not used)
+    if (stop_ahead_) pending_.length = static_cast<std::uint64_t>(profile.length & length_mask_);
     pending_valid_ = true;
 }
 
@@ -191,8 +215,12 @@ std::optional<SegmentProfile> GovernorControl::active_profile() const {
     return active_;
 }
 
+bool GovernorControl::stop_down() const {
+    return stop_ && dist_ > (uint128{1} << (kStopFloorLog2 + kStopShift));
+}
+
 std::uint64_t GovernorControl::target_feed(bool feed_hold) const {
-    if (feed_hold) return 0;
+    if (feed_hold || stop_down()) return 0;
     return k_ >= active_.decel_iteration ? active_.exit : active_.cruise;
 }
 
@@ -202,7 +230,17 @@ bool GovernorControl::fire(bool busy, std::int64_t c, bool core_fault, bool iter
 }
 
 void GovernorControl::clock(bool busy, bool activate, std::int64_t c, bool core_fault, bool feed_hold,
-                            bool iter_ready) {
+                            bool iter_ready, uint128 ahead) {
+    // The stop ahead (section 3.3) from this clock's registers and inputs: D + floor(B / 2^SH)
+    // 2^DS >= (ahead - Sa + Ra) 2^DS, or D saturated.
+    bool stop_next = false;
+    if (stop_ahead_) {
+        const uint128 queued = (ahead - sa_) & ahead_mask_;  // L of the whole segments queued, not activated
+        const uint128 need = (queued + ra_) << kStopShift;
+        const int128 have = static_cast<int128>(dist_) + static_cast<int128>(budget_ >> kBudgetShift) * (int128{1} << kStopShift);
+        stop_next = dist_ == dist_max_ || have >= static_cast<int128>(need);
+    }
+    const bool take = activate && pending_valid_;
     if (core_fault || fault_code_ != 0) {
         // hold: a fault (the core's or the governor's own) freezes the registers.
     } else if (!busy) {
@@ -212,6 +250,8 @@ void GovernorControl::clock(bool busy, bool activate, std::int64_t c, bool core_
         in_flight_ = 0;
         k_ = 0;
         warm_ = latency_;
+        ra_ = 0;     // the charges still in flight go with F
+        dist_ = 0;
     } else if (warm_ > 0) {
         --warm_;
     } else if (active_valid_) {
@@ -224,15 +264,36 @@ void GovernorControl::clock(bool busy, bool activate, std::int64_t c, bool core_
         in_flight_ += (fired ? 1 : 0) - (charged ? 1 : 0);
         const std::uint64_t target = target_feed(feed_hold);
         const std::uint64_t a = active_.accel;
+        const std::uint64_t old_feed = feed_;
+        bool ramp_down = false;
         if (feed_ < target) {
             feed_ = target - feed_ <= a ? target : feed_ + a;
         } else if (feed_ > target) {
-            feed_ = feed_ - target <= a ? target : feed_ - a;
+            ramp_down = feed_ - target > a;
+            feed_ = ramp_down ? feed_ - a : target;
         }
         k_ += fired ? 1 : 0;
+        if (stop_ahead_) {
+            ra_ = ra_ >= static_cast<uint128>(charge) ? ra_ - static_cast<uint128>(charge) : 0;
+            constexpr int kDown = kBudgetShift - kStopShift;  // V in D's units
+            if (feed_ == 0) {
+                dist_ = 0;
+            } else if (feed_ > old_feed) {
+                const uint128 up = (feed_ >> kDown) + ((feed_ & ((std::uint64_t{1} << kDown) - 1)) != 0 ? 1 : 0);
+                dist_ = dist_ + up > dist_max_ ? dist_max_ : dist_ + up;
+            } else if (ramp_down) {
+                const uint128 down = old_feed >> kDown;
+                dist_ = dist_ >= down ? dist_ - down : 0;
+            }
+        }
     }
     // (busy and warmed up without a valid profile cannot happen: the activation that made the
     // core busy took a profile or faulted.)
+    if (take && stop_ahead_) {
+        ra_ = (ra_ + pending_.length) & ahead_mask_;
+        sa_ = (sa_ + pending_.length) & ahead_mask_;
+    }
+    stop_ = stop_next;
     if (activate) {
         k_ = 0;
         if (pending_valid_) {
@@ -269,7 +330,7 @@ std::uint64_t GovernorControl::ramp_clocks() const {
 
 std::uint64_t GovernorControl::quiet_clocks(std::int64_t c) const {
     constexpr std::uint64_t kForever = std::numeric_limits<std::uint64_t>::max();
-    if (warm_ != 0 || !active_valid_ || fault_code_ != 0) return 0;
+    if (warm_ != 0 || !active_valid_ || fault_code_ != 0 || stop_ahead_) return 0;
     if (active_.accel == 0 && feed_ != target_feed()) return 0;  // a = 0: V never moves; step it
     // Clocks until F[P] is set: the oldest fire in flight reaches position P.
     std::uint64_t limit = kForever;
@@ -346,12 +407,12 @@ bool Governor::fire(bool busy, bool core_fault, bool iter_ready) const {
     return control_.fire(busy, pipeline_.output(), core_fault, iter_ready);
 }
 void Governor::clock(bool busy, bool activate, const std::vector<std::int64_t>& x, bool core_fault, bool feed_hold,
-                     bool iter_ready) {
+                     bool iter_ready, uint128 ahead) {
     if (x.size() != static_cast<std::size_t>(config_.axes)) {
         throw std::invalid_argument("Governor::clock: " + std::to_string(x.size()) + " inputs for " +
                                     std::to_string(config_.axes) + " axes");
     }
-    control_.clock(busy, activate, pipeline_.output(), core_fault, feed_hold, iter_ready);
+    control_.clock(busy, activate, pipeline_.output(), core_fault, feed_hold, iter_ready, ahead);
     pipeline_.clock(x.data());
 }
 std::uint64_t Governor::feed() const { return control_.feed(); }

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "decas/governor/governor.hpp"
+#include "decas/kernel/cascade.hpp"
 #include "decas/kernel/errors.hpp"
 
 namespace decas::governor {
@@ -109,6 +111,21 @@ double clock_feed_cap(const Segment& segment, int m, double clock_hz) {
     return clock_hz * (1 - kClockCapMargin) * std::ldexp(slowest, -m);
 }
 
+std::uint64_t segment_length(const Segment& segment, int m, int axes) {
+    GovernorConfig{axes}.validate();
+    const std::unique_ptr<Cascade> cascade = make_cascade(segment, Mode::Exact, m, 0);
+    if (cascade->axes() > axes) throw std::invalid_argument("segment_length: more segment axes than governor axes");
+    const int s = m * segment.degree() + segment.fraction_bits;
+    std::array<std::int64_t, kMaxAxes> x{};
+    std::uint64_t length = 0;
+    while (!cascade->done()) {
+        for (int a = 0; a < cascade->axes(); ++a) x[static_cast<std::size_t>(a)] = normalize_d1(cascade->exact_register(a, 1), s);
+        length += static_cast<std::uint64_t>(norm_of(x.data(), axes));
+        cascade->step();
+    }
+    return length;
+}
+
 GovernorPlan plan_governor(const Path& path, const std::vector<int>& ms, const GovernorConfig& config,
                            const FeedRequest& request) {
     config.validate();
@@ -176,6 +193,7 @@ GovernorPlan plan_governor(const Path& path, const std::vector<int>& ms, const G
         const double u = result.plan.arc_lengths[i].u_at(std::min(sp.decel_start, sp.length));
         const double kd = std::floor(std::ldexp(u, ms[i]));
         profile.decel_iteration = static_cast<std::uint32_t>(std::min(kd, 4294967295.0));
+        profile.length = segment_length(path.segments[i], ms[i], config.axes);
         result.profiles.push_back(profile);
     }
     return result;

@@ -253,6 +253,7 @@ struct Bench {
         i_gv_valid{"i_gv_valid", false}, i_gv_last{"i_gv_last", false}, i_enable{"i_enable", true},
         i_feed_hold{"i_feed_hold", false};  // the card's feed hold: covered by the C++ governed bench
     sc_signal<uint32_t> i_ld_data{"i_ld_data", 0}, i_gv_data{"i_gv_data", 0};
+    sc_signal<uint64_t> i_ahead{"i_ahead", 0};  // STOP_AHEAD = 0: unused
     sc_signal<bool> o_ld_ready, o_gv_ready, o_tick, o_seg_last, o_busy, o_pending, o_fault, o_ce, o_gv_fault, o_activate,
         o_gv_pending;
     sc_signal<uint32_t> o_step, o_dir, o_tag, o_fault_code, o_ld_errors, o_gv_fault_code, o_gv_ld_errors;
@@ -276,6 +277,7 @@ struct Bench {
         dut.o_gv_ready(o_gv_ready);
         dut.i_gv_data(i_gv_data);
         dut.i_gv_last(i_gv_last);
+        dut.i_ahead(i_ahead);
         dut.i_enable(i_enable);
         dut.i_feed_hold(i_feed_hold);
         dut.o_tick(o_tick);

@@ -45,6 +45,7 @@ struct InputSignals {
         i_ld_valid{"i_ld_valid", false}, i_ld_last{"i_ld_last", false}, i_gv_valid{"i_gv_valid", false},
         i_gv_last{"i_gv_last", false};
     sc_signal<uint32_t> i_ld_data{"i_ld_data", 0}, i_gv_data{"i_gv_data", 0};
+    sc_signal<uint64_t> i_ahead{"i_ahead", 0};  // STOP_AHEAD = 0: unused
     GovernedCoreInput read() const {
         GovernedCoreInput in;
         in.reset = i_reset.read();
@@ -238,6 +239,7 @@ struct Bench {
         dut.i_gv_valid(in.i_gv_valid);
         dut.i_gv_data(in.i_gv_data);
         dut.i_gv_last(in.i_gv_last);
+        dut.i_ahead(in.i_ahead);
         dut.o_ld_ready(o_ld_ready);
         dut.o_gv_ready(o_gv_ready);
         dut.o_tick(o_tick);

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "decas/card/ahead_length.hpp"
 #include "decas/card/command_unit.hpp"
 #include "decas/card/core_model.hpp"
 #include "decas/card/feed_override.hpp"
@@ -27,6 +28,9 @@ namespace decas::card {
 // decas_card's parameters: exactly what its READ_INFO reports (CardInfo), with what follows
 // from them.
 struct CardConfig : CardInfo {
+    // decas_card's STOP_AHEAD: the governor slows down ahead of the queue's end (docs/governor.md
+    // 3.3). Not in READ_INFO; the host plans the same either way.
+    bool stop_ahead = true;
     CoreConfig core() const;   // the governed core's (exact mode)
     CardInfo info() const { return *this; }  // what its READ_INFO reports
     static CardConfig from_info(const CardInfo& info) { return CardConfig{info}; }  // the card a READ_INFO reply describes
@@ -106,6 +110,7 @@ private:
     CommandUnit cmd_;
     SegmentQueue queue_;
     GovernedCoreModel core_;
+    AheadLength ahead_;
     StepStage stage_;
     PositionCounters counters_;
     bool estop_meta_ = false, estop_sync_ = false;  // decas_sync

@@ -67,6 +67,7 @@ struct GovernedCoreInput {
     bool gv_valid = false;    // i_gv_*
     std::uint32_t gv_data = 0;
     bool gv_last = false;
+    governor::uint128 ahead = 0;  // i_ahead: the lengths queued ahead (with the stop ahead)
 };
 
 // The registered outputs of decas_governed_core (after an edge).
@@ -87,7 +88,8 @@ enum class Datapath { Parallel = DECAS_DATAPATH_PARALLEL, Serial = DECAS_DATAPAT
 
 class GovernedCoreModel {
 public:
-    explicit GovernedCoreModel(const CoreConfig& core, Datapath datapath = Datapath::Parallel);
+    // stop_ahead: decas_governed_core's STOP_AHEAD (docs/governor.md 3.3), as the card has it.
+    explicit GovernedCoreModel(const CoreConfig& core, Datapath datapath = Datapath::Parallel, bool stop_ahead = false);
     void reset();
 
     // Before the edge (combinational, as decas_governed_core's ports).
@@ -118,6 +120,7 @@ private:
 
     CoreConfig core_;
     Datapath datapath_;
+    bool stop_ahead_;
     FrameBuffer image_, profile_;
     governor::Governor governor_;
     std::unique_ptr<Cascade> active_, finished_;

@@ -29,12 +29,16 @@
 namespace decas::governor {
 
 __extension__ typedef __int128 int128;  // GCC/Clang's 128-bit integer (an extension), for the bulk skip
+__extension__ typedef unsigned __int128 uint128;  // and unsigned, for the stop ahead's wide registers
 
 // Constants of rtl/decas_defs.vh (docs/governor.md section 1).
 inline constexpr int kNormFracBits = DECAS_GOV_NORM_FRAC_BITS;   // CF
 inline constexpr int kCordicStages = DECAS_GOV_CORDIC_STAGES;    // n
 inline constexpr int kBudgetShift = DECAS_GOV_BUDGET_SHIFT;      // SH
 inline constexpr int kProfileWords = DECAS_GOV_PROFILE_WORDS;
+inline constexpr int kStopShift = DECAS_GOV_STOP_SHIFT;            // D's units: 2^-14 norm units
+inline constexpr int kStopAheadLog2 = DECAS_GOV_STOP_AHEAD_LOG2;   // R's bits above L's
+inline constexpr int kStopFloorLog2 = DECAS_GOV_STOP_FLOOR_LOG2;   // the floor of D, norm units (log2)
 // GAIN_Q16_j = round(K^j 2^16), j = 1 .. 4: kGainQ16[j - 1].
 inline constexpr std::array<std::int64_t, 4> kGainQ16 = {DECAS_GOV_GAIN_Q16_1, DECAS_GOV_GAIN_Q16_2,
                                                          DECAS_GOV_GAIN_Q16_3, DECAS_GOV_GAIN_Q16_4};
@@ -48,6 +52,13 @@ double cordic_gain(int stages = kCordicStages);
 // the norm is floor(|displacement| 2^CF) per axis, independent of the scale degree.
 struct GovernorConfig {
     int axes = 3;
+    // The stop ahead of an underrun (docs/governor.md 3.3, the card's governor: decas_governor
+    // STOP_AHEAD = 1), with the core's M_MAX for its widths. Off: section 3 exactly.
+    bool stop_ahead = false;
+    int m_max = 20;
+    int length_width() const;          // LW = M_MAX + CF + A + 1: a segment's length L
+    int ahead_width() const;           // RW = LW + kStopAheadLog2: the lengths still to go
+    int stop_distance_width() const;   // DW = RW + kStopShift + 1: D
     int norm_width() const;     // NW = CF + A + 2
     int latency() const;        // P = 1 + (axes - 1) * n
     int feed_width() const;     // VW = CF + A + SH
@@ -63,9 +74,12 @@ struct SegmentProfile {
     std::uint64_t exit = 0;            // Vx
     std::uint64_t accel = 0;           // a
     std::uint32_t decel_iteration = 0; // kd
+    // L: the segment's length, the sum of its iterations' norms (what the governor charges
+    // them), norm units; the stop ahead of an underrun adds it up (section 3.3).
+    std::uint64_t length = 0;
     bool operator==(const SegmentProfile&) const = default;
 };
-// The 7 load words of a profile (docs/governor.md section 4): Vc, Vx, a low word first, kd.
+// The 9 load words of a profile (docs/governor.md section 4): Vc, Vx, a low word first, kd, L.
 std::vector<std::uint32_t> profile_words(const SegmentProfile& profile);
 
 // Normalized norm input of one axis: floor(|d1| 2^CF / 2^s), s = binary point of the segment;
@@ -117,8 +131,15 @@ public:
     bool fire(bool busy, std::int64_t c, bool core_fault = false, bool iter_ready = true) const;
     // One clock edge. core_fault: the core's o_fault (a fault of either freezes the registers);
     // feed_hold: i_feed_hold (the target T is 0, V ramps down by a); iter_ready as for fire().
+    // ahead: with stop_ahead, the running sum (mod 2^RW) of the lengths L of the whole segments
+    // committed to the card's queue (decas_ahead_length); the governor subtracts those it activates.
     void clock(bool busy, bool activate, std::int64_t c, bool core_fault = false, bool feed_hold = false,
-               bool iter_ready = true);
+               bool iter_ready = true, uint128 ahead = 0);
+    // The stop ahead (section 3.3): Ra, D, the registered stop and whether it ramps down now.
+    uint128 active_length() const { return ra_; }
+    uint128 stop_distance() const { return dist_; }
+    bool stopping() const { return stop_; }
+    bool stop_down() const;
 
     std::uint64_t feed() const { return feed_; }                // V
     std::int64_t budget() const { return budget_; }             // B
@@ -137,7 +158,7 @@ public:
     // V at its target or on a ramp that does not reach it before the last of them), assuming c
     // stays as it is; 2^64-1 for ever. skip_quiet_clocks(count) performs them: exactly `count`
     // clock() calls with busy high, activate low, no feed hold and this c. Precondition (std::logic_error):
-    // count <= quiet_clocks(c).
+    // count <= quiet_clocks(c). With stop_ahead no clock is quiet (quiet_clocks is 0).
     std::uint64_t quiet_clocks(std::int64_t c) const;
     void skip_quiet_clocks(std::uint64_t count, std::int64_t c);
 
@@ -156,6 +177,11 @@ private:
     SegmentProfile active_{}, pending_{};
     bool active_valid_ = false, pending_valid_ = false;
     int fault_code_ = 0;
+    // the stop ahead (section 3.3)
+    bool stop_ahead_ = false;
+    uint128 length_mask_ = 0, ahead_mask_ = 0, dist_max_ = 0;
+    uint128 ra_ = 0, sa_ = 0, dist_ = 0;
+    bool stop_ = false;
 };
 
 // What the host asks for (decas run --feed --accel --clock-hz --rapid-feed).
@@ -196,7 +222,13 @@ struct GovernorPlan {
     std::vector<FeedCap> caps;
 };
 
-// Plans the feed of `path` (m of every segment in `ms`) and rounds it to registers.
+// The length L of `segment` run with 2^m iterations (docs/governor.md 3.3): the sum over its
+// iterations of norm_of the normalized D_1 they start from, on a governor of `axes` axes (the
+// path's missing axes 0): exactly what the governor charges them. Throws std::invalid_argument
+// for axes outside 1 .. kMaxAxes or fewer than the segment's. Takes one cascade run (2^m steps).
+std::uint64_t segment_length(const Segment& segment, int m, int axes);
+// Plans the feed of `path` (m of every segment in `ms`) and rounds it to registers (and the
+// segments' lengths L).
 // Throws decas::InputError (exit status 2) for a feed, acceleration or clock that is not a
 // positive finite number, clocks_per_iteration below 1, a feed above clock_hz BLU/s (one BLU per
 // clock), a register that does not fit; the message names the option.
@@ -246,7 +278,7 @@ public:
     // registers); core_fault: the core's o_fault or a low i_enable (both freeze the registers);
     // feed_hold: i_feed_hold; iter_ready: the serial core's o_iter_ready.
     void clock(bool busy, bool activate, const std::vector<std::int64_t>& x, bool core_fault = false,
-               bool feed_hold = false, bool iter_ready = true);
+               bool feed_hold = false, bool iter_ready = true, uint128 ahead = 0);
     // Registers, for debugging and comparison.
     std::uint64_t feed() const;          // V
     std::int64_t budget() const;         // B
