@@ -83,6 +83,16 @@ private:
     CommandUnit unit_;
 };
 
+// The queue entries of one segment: its profile words on the governor's port, then its image
+// on the core's, each frame's last word marked.
+inline std::vector<QueueWrite> segment_entries(const std::vector<std::uint32_t>& profile,
+                                               const std::vector<std::uint32_t>& image) {
+    std::vector<QueueWrite> entries;
+    for (std::size_t i = 0; i < profile.size(); ++i) entries.push_back({profile[i], true, i + 1 == profile.size()});
+    for (std::size_t i = 0; i < image.size(); ++i) entries.push_back({image[i], false, i + 1 == image.size()});
+    return entries;
+}
+
 // PUSH payload bytes of these entries.
 inline std::vector<std::uint8_t> push_payload(const std::vector<QueueWrite>& entries) {
     std::vector<std::uint8_t> out;

@@ -178,14 +178,9 @@ inline Program make_program(int segments, std::uint64_t seed) {
     const governor::GovernorPlan plan = governor::plan_governor(p.path, p.ms, gov, request);
     const CoreConfig core = card_config().core();
     for (int s = 0; s < segments; ++s) {
-        std::vector<QueueWrite> e;
-        const std::vector<std::uint32_t> profile = governor::profile_words(plan.profiles[static_cast<std::size_t>(s)]);
-        for (std::size_t i = 0; i < profile.size(); ++i) e.push_back({profile[i], true, i + 1 == profile.size()});
-        const std::vector<std::uint32_t> image =
-            make_load_image(p.path.segments[static_cast<std::size_t>(s)], p.ms[static_cast<std::size_t>(s)],
-                            static_cast<std::uint32_t>(s), core);
-        for (std::size_t i = 0; i < image.size(); ++i) e.push_back({image[i], false, i + 1 == image.size()});
-        p.entries.push_back(std::move(e));
+        const auto i = static_cast<std::size_t>(s);
+        p.entries.push_back(segment_entries(governor::profile_words(plan.profiles[i]),
+                                            make_load_image(p.path.segments[i], p.ms[i], static_cast<std::uint32_t>(s), core)));
     }
     for (int a = 0; a < kCardAxes; ++a) p.travel.push_back(at[static_cast<std::size_t>(a)]);
     return p;

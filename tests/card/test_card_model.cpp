@@ -144,10 +144,9 @@ TEST(CardModel, RunsTwoSegmentsToTheirEndUnderTheLinkClient) {
     const auto plan = governor::plan_governor(path, ms, governor::GovernorConfig{3}, request);
     std::vector<QueueWrite> entries;
     for (std::size_t s = 0; s < path.segments.size(); ++s) {
-        const auto profile = governor::profile_words(plan.profiles[s]);
-        for (std::size_t i = 0; i < profile.size(); ++i) entries.push_back({profile[i], true, i + 1 == profile.size()});
-        const auto image = make_load_image(path.segments[s], ms[s], static_cast<std::uint32_t>(s), config.core());
-        for (std::size_t i = 0; i < image.size(); ++i) entries.push_back({image[i], false, i + 1 == image.size()});
+        const auto segment = segment_entries(governor::profile_words(plan.profiles[s]),
+                                             make_load_image(path.segments[s], ms[s], static_cast<std::uint32_t>(s), config.core()));
+        entries.insert(entries.end(), segment.begin(), segment.end());
     }
     for (std::size_t i = 0; i < entries.size(); i += 40) {
         const std::vector<QueueWrite> chunk(entries.begin() + static_cast<std::ptrdiff_t>(i),
@@ -209,11 +208,8 @@ DryRun run_dry(bool stop_ahead) {
     request.clock_hz = 48e6;
     const auto plan = governor::plan_governor(path, ms, governor::GovernorConfig{3}, request);
     const auto push = [&](std::size_t s) {
-        std::vector<QueueWrite> entries;
-        const auto profile = governor::profile_words(plan.profiles[s]);
-        for (std::size_t i = 0; i < profile.size(); ++i) entries.push_back({profile[i], true, i + 1 == profile.size()});
-        const auto image = make_load_image(path.segments[s], ms[s], static_cast<std::uint32_t>(s), config.core());
-        for (std::size_t i = 0; i < image.size(); ++i) entries.push_back({image[i], false, i + 1 == image.size()});
+        const auto entries = segment_entries(governor::profile_words(plan.profiles[s]),
+                                             make_load_image(path.segments[s], ms[s], static_cast<std::uint32_t>(s), config.core()));
         EXPECT_EQ(client.exchange(Command::Push, push_payload(entries)).status, ok);
     };
     for (std::size_t s = 0; s < 4; ++s) push(s);

@@ -15,23 +15,13 @@
 #include "decas/kernel/errors.hpp"
 #include "decas/kernel/plan.hpp"
 #include "decas/test/random_segments.hpp"
+#include "governed_paths.hpp"
 
 namespace decas::governor {
 namespace {
 
-Segment bezier(std::vector<Point> points, bool rapid = false) {
-    Segment segment;
-    segment.points = std::move(points);
-    segment.rapid = rapid;
-    return segment;
-}
-
-Path make_path(std::vector<std::string> axes, std::vector<Segment> segments) {
-    Path path;
-    path.axes = std::move(axes);
-    path.segments = std::move(segments);
-    return path;
-}
+using test::bezier;
+using test::make_path;
 
 // A cubic whose parametric speed goes from 600 to 48 000 BLU per unit u (80x).
 Path uneven_cubic(std::int64_t scale = 1) {
@@ -243,30 +233,7 @@ TEST(GovernedRun, SlowFeedOfATenThousandthBluPerClock) {
 }
 
 // Paths for the skip test: corners, a reversal, a point segment, a rapid move, 1 to 6 axes.
-std::vector<Path> skip_test_paths() {
-    std::vector<Path> paths;
-    paths.push_back(uneven_cubic());
-    paths.push_back(make_path({"x", "y", "z"}, {bezier({{0, 0, 0}, {300, 0, 0}}),
-                                                bezier({{300, 0, 0}, {300, 0, 0}}),
-                                                bezier({{300, 0, 0}, {300, 200, 40}, {0, 200, 80}}),
-                                                bezier({{0, 200, 80}, {600, 200, 80}}, true),
-                                                bezier({{600, 200, 80}, {100, 200, 80}})}));
-    paths.push_back(make_path({"x"}, {bezier({{0}, {500}, {-200}, {900}})}));
-    std::mt19937_64 rng(5);
-    std::vector<Segment> chain;
-    Point at(6, 0);
-    for (int i = 0; i < 4; ++i) {
-        Segment s = random_segment(rng, 1 + i, 6, 300);
-        const Point offset = s.points[0];
-        for (auto& p : s.points) {
-            for (int a = 0; a < 6; ++a) p[a] = p[a] - offset[a] + at[a];
-        }
-        at = s.points.back();
-        chain.push_back(s);
-    }
-    paths.push_back(make_path({"a", "b", "c", "d", "e", "f"}, chain));
-    return paths;
-}
+std::vector<Path> skip_test_paths() { return test::corner_paths(uneven_cubic(), 5); }
 
 TEST(GovernedRun, BulkSkipEqualsClockByClock) {
     int compared = 0;

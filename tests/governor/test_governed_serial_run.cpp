@@ -15,49 +15,17 @@
 #include "decas/governor/governor.hpp"
 #include "decas/kernel/core_config.hpp"
 #include "decas/kernel/plan.hpp"
-#include "decas/test/random_segments.hpp"
+#include "governed_paths.hpp"
 
 namespace decas::governor {
 namespace {
 
-Segment bezier(std::vector<Point> points, bool rapid = false) {
-    Segment segment;
-    segment.points = std::move(points);
-    segment.rapid = rapid;
-    return segment;
-}
-
-Path make_path(std::vector<std::string> axes, std::vector<Segment> segments) {
-    Path path;
-    path.axes = std::move(axes);
-    path.segments = std::move(segments);
-    return path;
-}
+using test::bezier;
+using test::make_path;
 
 // Corners, a reversal, a point segment, a rapid move; 1, 3 and 6 axes, degrees 1 to 4.
 std::vector<Path> serial_test_paths() {
-    std::vector<Path> paths;
-    paths.push_back(make_path({"x", "y"}, {bezier({{0, 0}, {300, 0}, {2000, 3000}, {6000, 3000}})}));
-    paths.push_back(make_path({"x", "y", "z"}, {bezier({{0, 0, 0}, {300, 0, 0}}),
-                                                bezier({{300, 0, 0}, {300, 0, 0}}),
-                                                bezier({{300, 0, 0}, {300, 200, 40}, {0, 200, 80}}),
-                                                bezier({{0, 200, 80}, {600, 200, 80}}, true),
-                                                bezier({{600, 200, 80}, {100, 200, 80}})}));
-    paths.push_back(make_path({"x"}, {bezier({{0}, {500}, {-200}, {900}})}));
-    std::mt19937_64 rng(11);
-    std::vector<Segment> chain;
-    Point at(6, 0);
-    for (int i = 0; i < 4; ++i) {
-        Segment s = random_segment(rng, 1 + i, 6, 300);
-        const Point offset = s.points[0];
-        for (auto& p : s.points) {
-            for (int a = 0; a < 6; ++a) p[a] = p[a] - offset[a] + at[a];
-        }
-        at = s.points.back();
-        chain.push_back(s);
-    }
-    paths.push_back(make_path({"a", "b", "c", "d", "e", "f"}, chain));
-    return paths;
+    return test::corner_paths(make_path({"x", "y"}, {bezier({{0, 0}, {300, 0}, {2000, 3000}, {6000, 3000}})}), 11);
 }
 
 // The smallest serial core (M_MAX 20) that holds the path, on `axes` axes.
