@@ -397,12 +397,12 @@ void check_feed_args(const RunArgs& args) {
         throw decas::InputError(feed.first_given() + " needs --mode exact: the governor measures every iteration by exact "
                                 "mode's first differences");
     }
-    check_backend(args.backend, args.card.card);
-    check_feed_values(feed);
-    if (args.datapath == "serial" && args.backend != "model") {
+    if (args.datapath == "serial" && args.backend != "model") {  // first: the same message in every build
         throw decas::InputError("--datapath serial needs --backend model: the verilator backend's governed cores are "
                                 "decas_core (the serial one is compared with the model in lockstep.governed_serial)");
     }
+    check_backend(args.backend, args.card.card);
+    check_feed_values(feed);
 }
 
 // The serial core a `--datapath serial` run goes through: DEGREE, AXES and FRAC_BITS the path's
