@@ -31,9 +31,8 @@ module decas_ahead_length #(
     input  wire        i_discard,
     output wire [M_MAX+`DECAS_GOV_NORM_FRAC_BITS+AXES+`DECAS_GOV_STOP_AHEAD_LOG2:0] o_ahead
 );
-    localparam integer LW = M_MAX + `DECAS_GOV_NORM_FRAC_BITS + AXES + 1;
-    localparam integer RW = LW + `DECAS_GOV_STOP_AHEAD_LOG2;
-    localparam [3:0] LOW_WORD = 4'd7;   // L in profile words 7 (low) and 8 (high)
+`include "decas_gov_widths.vh"   // LW, RW
+    localparam [3:0] LOW_WORD = `DECAS_GOV_PROFILE_LEN_WORD;   // L in profile words LOW_WORD (low) and LOW_WORD + 1 (high)
 
     generate
         if (`DECAS_GOV_PROFILE_WORDS != 9 || LW > 64) begin : g_bad_layout

@@ -77,6 +77,7 @@
 `define DECAS_GOV_GAIN_Q16_3 292656  // round(K^3 2^16)
 `define DECAS_GOV_GAIN_Q16_4 481930  // round(K^4 2^16)
 `define DECAS_GOV_PROFILE_WORDS 9  // load words of one segment's governor profile (Vc, Vx, a, kd, L)
+`define DECAS_GOV_PROFILE_LEN_WORD 7  // L, the segment's length: profile words 7 (low) and 8 (high)
 `define DECAS_GOV_STOP_SHIFT 14  // the stop's distance D counts in units of 2^-14 norm units (2^(SH-14) budget units)
 `define DECAS_GOV_STOP_AHEAD_LOG2 16  // the stop's remaining length has 16 bits more than a segment's length L (up to 2^16 - 2 queued segments)
 `define DECAS_GOV_STOP_FLOOR_LOG2 19  // the stop ahead of an underrun ramps down only while its stopping distance is above 2^19 norm units (half a BLU over G)

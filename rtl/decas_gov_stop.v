@@ -20,7 +20,7 @@
 // Parameters:
 //   AXES   the governor's AXES (widths of V, B and c)
 //   M_MAX  the core's M_MAX (the width of a segment's length L)
-// Derived: LW = M_MAX + CF + AXES + 1 (L < 2^M_MAX c_max), RW = LW + STOP_AHEAD_LOG2,
+// Derived (decas_gov_widths.vh): LW = M_MAX + CF + AXES + 1 (L < 2^M_MAX c_max), RW = LW + STOP_AHEAD_LOG2,
 // DW = RW + STOP_SHIFT + 1 (saturating; a saturated D stops at once).
 `default_nettype none
 `include "decas_defs.vh"
@@ -52,8 +52,7 @@ module decas_gov_stop #(
     localparam integer VW = CF + AXES + SH;
     localparam integer NW = CF + AXES + 2;
     localparam integer HW = VW + $clog2(1 + (AXES - 1) * `DECAS_GOV_CORDIC_STAGES + 2) + 1 - SH;
-    localparam integer LW = M_MAX + CF + AXES + 1;
-    localparam integer RW /*verilator public*/ = LW + `DECAS_GOV_STOP_AHEAD_LOG2;
+`include "decas_gov_widths.vh"   // LW, RW
     localparam integer DW /*verilator public*/ = RW + DS + 1;
     localparam integer UW = VW - (SH - DS);    // V in D's units
     localparam integer XW = DW + 3;            // the stop compare, signed

@@ -92,7 +92,7 @@ module decas_governor #(
     localparam integer QW = NW - 1 + MB;           // (n+2) c < 2^QW (c < 2^(NW-1))
     localparam integer HW = BW - SH;               // floor(B / 2^SH), signed
     localparam integer KW = M_MAX + 2;             // k: at most 2^M_MAX + 1 fires per segment
-    localparam integer LW = M_MAX + CF + AXES + 1; // L, a segment's length (section 3.3)
+`include "decas_gov_widths.vh"                  // LW: L, a segment's length; RW: i_ahead (section 3.3)
     localparam integer FB = `DECAS_FAULT_CODE_BITS;
     localparam [31:0] P_32 = P;
     localparam [31:0] FAULT_NONE_32 = `DECAS_GOV_FAULT_NONE;
@@ -157,7 +157,8 @@ module decas_governor #(
     wire [VW-1:0] new_vx  = profile[2*WB +: VW];   // words 2-3
     wire [VW-1:0] new_acc = profile[4*WB +: VW];   // words 4-5
     wire [WB-1:0] new_kd  = profile[6*WB +: WB];   // word 6
-    wire [LW-1:0] new_len = profile[7*WB +: LW];   // words 7-8 (section 3.3)
+    wire [LW-1:0] new_len = profile[`DECAS_GOV_PROFILE_LEN_WORD*WB +: LW];   // words 7-8 (section 3.3)
+    wire [RW-1:0] ahead   = i_ahead;
 
     // ---------------------------------------------------------------- norm (section 2)
     wire [NW-1:0] c;
@@ -313,14 +314,14 @@ module decas_governor #(
                 .i_v_next     (v_next),
                 .i_ramp_down  (ramp_down),
                 .i_b_hi       (b_hi),
-                .i_ahead      (i_ahead),
+                .i_ahead      (ahead),
                 .o_stop       (stopping),
                 .o_stop_down  (stop_down)
             );
         end else begin : g_no_stop
             assign stop_down = 1'b0;
             /* verilator lint_off UNUSEDSIGNAL */ // section 3 exactly: no stop ahead, L and the queue's lengths unused
-            wire unused_stop = &{1'b0, i_ahead, new_len};
+            wire unused_stop = &{1'b0, ahead, new_len};
             /* verilator lint_on UNUSEDSIGNAL */
         end
     endgenerate

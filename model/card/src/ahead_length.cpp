@@ -5,7 +5,7 @@
 namespace decas::card {
 
 namespace {
-constexpr int kLowWord = 7;    // L: profile words 7 (low) and 8 (high)
+constexpr int kLowWord = governor::kProfileLenWord;   // L: profile words kLowWord (low) and + 1 (high)
 constexpr int kCountMax = 15;  // the RTL's 4-bit word count saturates
 governor::uint128 mask_of(int bits) { return (governor::uint128{1} << bits) - 1; }
 }  // namespace

@@ -107,7 +107,8 @@ governor::SegmentProfile profile_from_words(const std::vector<std::uint32_t>& wo
     p.exit = pair(2);
     p.accel = pair(4);
     p.decel_iteration = words[6];
-    p.length = words[7] | (static_cast<std::uint64_t>(words[8]) << 32);  // the governor takes its LW bits
+    p.length = words[governor::kProfileLenWord] |
+               (static_cast<std::uint64_t>(words[governor::kProfileLenWord + 1]) << 32);  // the governor takes its LW bits
     return p;
 }
 

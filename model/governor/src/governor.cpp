@@ -77,6 +77,7 @@ int GovernorConfig::ahead_width() const { return length_width() + kStopAheadLog2
 int GovernorConfig::stop_distance_width() const { return ahead_width() + kStopShift + 1; }
 
 std::vector<std::uint32_t> profile_words(const SegmentProfile& profile) {
+    static_assert(kProfileWords == 9 && kProfileLenWord == 7, "profile_words: the layout of docs/governor.md 4");
     const auto low = [](std::uint64_t v) { return static_cast<std::uint32_t>(v); };
     const auto high = [](std::uint64_t v) { return static_cast<std::uint32_t>(v >> 32); };
     return {low(profile.cruise), high(profile.cruise), low(profile.exit),  high(profile.exit),

@@ -36,6 +36,7 @@ inline constexpr int kNormFracBits = DECAS_GOV_NORM_FRAC_BITS;   // CF
 inline constexpr int kCordicStages = DECAS_GOV_CORDIC_STAGES;    // n
 inline constexpr int kBudgetShift = DECAS_GOV_BUDGET_SHIFT;      // SH
 inline constexpr int kProfileWords = DECAS_GOV_PROFILE_WORDS;
+inline constexpr int kProfileLenWord = DECAS_GOV_PROFILE_LEN_WORD;  // L: words kProfileLenWord (low) and + 1 (high)
 inline constexpr int kStopShift = DECAS_GOV_STOP_SHIFT;            // D's units: 2^-14 norm units
 inline constexpr int kStopAheadLog2 = DECAS_GOV_STOP_AHEAD_LOG2;   // R's bits above L's
 inline constexpr int kStopFloorLog2 = DECAS_GOV_STOP_FLOOR_LOG2;   // the floor of D, norm units (log2)
