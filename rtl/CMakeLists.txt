@@ -185,7 +185,7 @@ if(DECAS_WITH_SYNTH)
     # The sources joined with spaces: inside the quoted Yosys script a CMake list would be
     # joined with ';' and read as one (missing) file name.
     list(JOIN DECAS_RTL_SOURCES " " decas_rtl_sources_spaced)
-    foreach(bad DEGREE=16 AXES=7 M_MAX=31 MODE=3 FRAC_BITS=17 WEIGHT_BITS=33)
+    foreach(bad DEGREE=16 AXES=7 M_MAX=31 MODE=3 FRAC_BITS=17 WEIGHT_BITS=33 FAST_VEL_CHECK=2)
       string(REPLACE "=" "_" bad_name "${bad}")
       string(REPLACE "=" ";" bad_kv "${bad}")
       list(GET bad_kv 0 bad_param)

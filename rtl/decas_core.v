@@ -42,7 +42,8 @@ module decas_core #(
     parameter integer M_MAX  = 20,  // largest m of a segment (1..30)
     parameter integer MODE   = 0,   // `DECAS_MODE_EXACT (0), `DECAS_MODE_PAPER (1) or `DECAS_MODE_RATIONAL (2)
     parameter integer FRAC_BITS = 0, // fraction bits F of the control points (0..16; 0 in paper mode)
-    parameter integer WEIGHT_BITS = `DECAS_DEFAULT_WEIGHT_BITS // rational mode: weights below 2^WEIGHT_BITS (1..32)
+    parameter integer WEIGHT_BITS = `DECAS_DEFAULT_WEIGHT_BITS, // rational mode: weights below 2^WEIGHT_BITS (1..32)
+    parameter integer FAST_VEL_CHECK = 1  // exact mode: 1 the velocity check registered with D_1 (faster, 2 x (S+3) LCs more per axis), 0 combinational (the other modes ignore it)
 ) (
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: clears everything
@@ -134,6 +135,10 @@ module decas_core #(
         if (MODE != `DECAS_MODE_EXACT && MODE != `DECAS_MODE_PAPER && MODE != `DECAS_MODE_RATIONAL) begin : g_bad_mode
             $error("decas_core: MODE must be DECAS_MODE_EXACT, DECAS_MODE_PAPER or DECAS_MODE_RATIONAL");
             decas_illegal_parameter_MODE u_illegal ();
+        end
+        if (FAST_VEL_CHECK != 0 && FAST_VEL_CHECK != 1) begin : g_bad_fast_vel_check
+            $error("decas_core: FAST_VEL_CHECK must be 0 or 1");
+            decas_illegal_parameter_FAST_VEL_CHECK u_illegal ();
         end
         if (WEIGHT_BITS < 1 || WEIGHT_BITS > `DECAS_MAX_WEIGHT_BITS) begin : g_bad_weight_bits
             $error("decas_core: WEIGHT_BITS must be 1 .. DECAS_MAX_WEIGHT_BITS");
@@ -419,7 +424,7 @@ module decas_core #(
                     assign init[INIT_LSB +: WIDTH] = image[IMAGE_LSB +: WIDTH];
                 end
                 decas_exact_axis #(.N(DEGREE), .M_MAX(M_MAX), .F(FRAC_BITS), .XW(X_WIDTH), .DW(DIFF_WIDTH),
-                                   .DWS(EXACT_DIFF_WIDTHS), .IW(EXACT_INIT_WIDTH)) u_axis (
+                                   .DWS(EXACT_DIFF_WIDTHS), .IW(EXACT_INIT_WIDTH), .FAST_VEL_CHECK(FAST_VEL_CHECK)) u_axis (
                     .i_clk     (i_clk),
                     .i_reset   (i_reset),
                     .i_load    (activate),
@@ -428,6 +433,8 @@ module decas_core #(
                     .i_m_onehot(r_m_onehot),
                     .i_hi_mask (r_hi_mask),
                     .i_unit    (r_unit),
+                    .i_ld_hi_mask(new_hi_mask),
+                    .i_ld_unit (new_unit),
                     .o_step    (step[a]),
                     .o_dir     (dir[a]),
                     .o_vel_bad (axis_vel_bad[a]),

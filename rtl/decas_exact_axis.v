@@ -13,7 +13,14 @@
 // o_vel_bad says that D_1, read as a signed DW-bit number, is outside [-2^s, 2^s] (the velocity
 // rule of docs/algorithm.md 4.3 broken by the image): the next iteration could move the axis by
 // more than one step, which bit s alone would not see. It uses two per-segment constants of the
-// core, i_hi_mask (bits s .. DW-2 set) and i_unit (2^s), so no shifter is needed here.
+// core, i_hi_mask (bits s .. DW-2 set) and i_unit (2^s), so no shifter is needed here. It is a
+// register that holds the check of the D_1 register as held: it is computed with every value
+// D_1 takes, at a load from i_init and the load's constants (i_ld_hi_mask, i_ld_unit, those
+// the core's i_hi_mask and i_unit take at the same edge), at an iteration from the sum that
+// becomes D_1. So the core's halt, and the enable of every register behind it, wait for no
+// compare of D_1 (docs/rtl.md "Timing").
+// With FAST_VEL_CHECK = 0 the check is combinational from the D_1 register instead (fewer
+// LCs: no chains; the halt then waits for the compare).
 // o_d1 is the D_1 register as held (the feed governor's norm samples it, docs/governor.md 2).
 //
 // Parameters (the core derives the widths, docs/algorithm.md sections 4.5, 4.5.1):
@@ -25,6 +32,8 @@
 //   DW      width of D_1, N*M_MAX + F + 2
 //   DWS     W_t of D_t at [16*(t-1) +: 16], t = 1 .. N (W_1 = DW, W_t <= W_{t-1}, W_t >= 2)
 //   IW      width of i_init, XW + W_1 + .. + W_N
+//   FAST_VEL_CHECK  1: o_vel_bad is a register computed with D_1 (two carry chains of DW+1
+//           bits); 0: combinational from D_1 (docs/rtl.md "Exact mode: the velocity check")
 `default_nettype none
 
 module decas_exact_axis #(
@@ -34,7 +43,8 @@ module decas_exact_axis #(
     parameter integer      XW    = 61,   // X width = N*M_MAX + F + 1
     parameter integer      DW    = 62,   // D_1 width = N*M_MAX + F + 2
     parameter [16*N-1:0]   DWS   = 48'h0019_002C_003E,  // W_3, W_2, W_1 of (3, 20)
-    parameter integer      IW    = 192   // width of i_init, XW + W_1 + .. + W_N
+    parameter integer      IW    = 192,  // width of i_init, XW + W_1 + .. + W_N
+    parameter integer      FAST_VEL_CHECK = 1  // 1: registered velocity check, 0: combinational
 ) (
     input  wire                  i_clk,
     input  wire                  i_reset,     // synchronous: clears the registers
@@ -44,9 +54,11 @@ module decas_exact_axis #(
     input  wire [M_MAX:0]        i_m_onehot,  // bit m set: m of the active segment
     input  wire [DW-2:0]         i_hi_mask,   // bits s .. DW-2 set (s = N*m + F of the active segment)
     input  wire [DW-1:0]         i_unit,      // 2^s
+    input  wire [DW-2:0]         i_ld_hi_mask, // i_hi_mask of the segment loaded at i_load
+    input  wire [DW-1:0]         i_ld_unit,    // i_unit of the segment loaded at i_load
     output wire                  o_step,      // this iteration steps the axis
     output wire                  o_dir,       // 1 = negative direction (only meaningful with o_step)
-    output wire                  o_vel_bad,   // D_1 outside [-2^s, 2^s] (combinational)
+    output wire                  o_vel_bad,   // D_1 outside [-2^s, 2^s] (registered with D_1)
     output wire [DW-1:0]         o_d1         // the D_1 register (for the feed governor's norm)
 );
     function integer width_of;  // W_t of D_t, t = reg_index
@@ -73,6 +85,10 @@ module decas_exact_axis #(
         end
     endfunction
     generate
+        if (FAST_VEL_CHECK != 0 && FAST_VEL_CHECK != 1) begin : g_bad_fast_vel_check
+            $error("decas_exact_axis: FAST_VEL_CHECK must be 0 or 1");
+            decas_illegal_parameter_exact_axis_fast_vel_check u_illegal ();
+        end
         if (F < 0 || XW != N * M_MAX + F + 1 || DW != N * M_MAX + F + 2 || widths_ok(N) == 0 || IW != init_lsb(N + 1)) begin : g_bad_widths
             $error("decas_exact_axis: widths inconsistent with N, M_MAX and F");
             decas_illegal_parameter_exact_axis_widths u_illegal ();
@@ -82,6 +98,7 @@ module decas_exact_axis #(
     // D_1 .. D_N, laid out like i_init: D_t at [init_lsb(t) +: W_t].
     wire [IW-1:XW] regs;
     wire [DW-1:0] d1 = regs[XW +: DW];
+    wire [DW-1:0] d1_iter;   // the D_1 an iteration writes (D_1 itself when N = 1)
     reg  [XW-1:0] r_x;
     wire [XW-1:0] x_next = r_x + d1[XW-1:0];
 
@@ -111,15 +128,22 @@ module decas_exact_axis #(
                 end else begin : g_ext
                     assign next_ext = {{(W-WN){next_d[WN-1]}}, next_d};
                 end
+                wire [W-1:0] sum = r + next_ext;
                 always @(posedge i_clk) begin
                     if (i_reset)     r <= {W{1'b0}};
                     else if (i_load) r <= i_init[LSB +: W];
-                    else if (i_iter) r <= r + next_ext;
+                    else if (i_iter) r <= sum;
+                end
+                if (t == 1) begin : g_d1_iter
+                    assign d1_iter = sum;
                 end
             end else begin : g_const
                 always @(posedge i_clk) begin
                     if (i_reset)     r <= {W{1'b0}};
                     else if (i_load) r <= i_init[LSB +: W];
+                end
+                if (t == 1) begin : g_d1_iter
+                    assign d1_iter = d1;
                 end
             end
         end
@@ -145,10 +169,52 @@ module decas_exact_axis #(
 
     // D_1 in [-2^s, 2^s - 1] <=> bits s .. DW-1 all equal (a sign extension): no two adjacent
     // bits at or above s differ. D_1 = 2^s (a full-speed move up) is the one value above.
-    wire [DW-2:0] d1_bit_change = d1[DW-1:1] ^ d1[DW-2:0];  // bit i: D_1[i+1] != D_1[i]
-    wire d1_sign_extended = ~|(d1_bit_change & i_hi_mask);
-    wire d1_is_unit       = (d1 == i_unit);
-    assign o_vel_bad = ~(d1_sign_extended | d1_is_unit);
+    // r_vel_bad keeps this check of the D_1 register as held (vel_bad_of, under FORMAL, is the
+    // check in one piece). At a load it reads the image's D_1 with the load's constants.
+    function load_vel_bad;
+        input [DW-1:0] value;
+        input [DW-2:0] hi_mask;
+        input [DW-1:0] unit;
+        begin
+            load_vel_bad = (|((value[DW-1:1] ^ value[DW-2:0]) & hi_mask)) & (value != unit);
+        end
+    endfunction
+    // At an iteration it reads D_1 + D_2 with no compare after the adder: an iteration comes
+    // only while D_1 obeys the rule (|D_1| <= 2^s, the core halts otherwise) and |D_2| <
+    // 2^(W_2-1) <= 2^(DW-2) when W_2 < DW, so the sum does not wrap in DW bits and the rule
+    // for it is -2^s <= D_1 + D_2 <= 2^s: the signs of D_1' + 2^s and D_1' - 2^s - 1 in DW+1
+    // bits (D_1' = the adder's sum, sign-extended), two carry chains that follow the adder's
+    // bit by bit (docs/rtl.md "Timing").
+    generate
+        if (FAST_VEL_CHECK == 1) begin : g_vel_reg
+            wire iter_vel_bad;
+            if (N >= 2 && width_of(2) < DW) begin : g_vel_fast
+                wire [DW:0] sum_e = {d1_iter[DW-1], d1_iter};
+                wire [DW:0] u_e   = {1'b0, i_unit};
+                wire [DW:0] below = sum_e + u_e;    // negative: D_1' < -2^s
+                wire [DW:0] above = sum_e + ~u_e;   // not negative: D_1' > 2^s
+                assign iter_vel_bad = below[DW] | ~above[DW];
+                /* verilator lint_off UNUSEDSIGNAL */ // the load's check reads the mask; this one needs only the unit
+                wire unused_hi_mask = &{1'b0, i_hi_mask};
+                /* verilator lint_on UNUSEDSIGNAL */
+            end else begin : g_vel_reduce
+                // N = 1 (D_1 constant: the check stays) or W_2 = DW (the sum may wrap)
+                assign iter_vel_bad = load_vel_bad(d1_iter, i_hi_mask, i_unit);
+            end
+            reg r_vel_bad;   // the check of D_1 as held (0 after a reset: D_1 = 0)
+            always @(posedge i_clk) begin
+                if (i_reset)     r_vel_bad <= 1'b0;
+                else if (i_load) r_vel_bad <= load_vel_bad(i_init[XW +: DW], i_ld_hi_mask, i_ld_unit);
+                else if (i_iter) r_vel_bad <= iter_vel_bad;
+            end
+            assign o_vel_bad = r_vel_bad;
+        end else begin : g_vel_comb
+            assign o_vel_bad = load_vel_bad(d1, i_hi_mask, i_unit);
+            /* verilator lint_off UNUSEDSIGNAL */ // the load's constants and the sum serve the registered check only
+            wire unused_ld = &{1'b0, i_ld_hi_mask, i_ld_unit, d1_iter};
+            /* verilator lint_on UNUSEDSIGNAL */
+        end
+    endgenerate
 
 `ifdef FORMAL
     // ------------------------------------------------------------------------------------------
@@ -165,11 +231,54 @@ module decas_exact_axis #(
 `endif
     reg f_past_valid = 1'b0;
     always @(posedge i_clk) f_past_valid <= 1'b1;
+    function vel_bad_of;
+        input [DW-1:0] value;
+        input [DW-2:0] hi_mask;
+        input [DW-1:0] unit;
+        reg   [DW-2:0] bit_change;  // bit i: value[i+1] != value[i]
+        begin
+            bit_change = value[DW-1:1] ^ value[DW-2:0];
+            vel_bad_of = ~(~|(bit_change & hi_mask) | (value == unit));
+        end
+    endfunction
 
-    // m is one-hot (or nothing) and changes only with a load (it is the active segment's m).
+    // m is one-hot (or nothing) and changes only with a load (it is the active segment's m),
+    // and so do the velocity check's constants, to those given with the load.
     always @(*) if (f_past_valid) `DECAS_XA_ASSUME($onehot0(i_m_onehot));
     always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && !$past(i_load))
         `DECAS_XA_ASSUME(i_m_onehot == $past(i_m_onehot));
+    // (immediate, with registered copies: they constrain the clock the check below looks at)
+    reg          f_prev_reset = 1'b1, f_prev_load = 1'b0;
+    reg [DW-2:0] f_prev_hi_mask, f_prev_ld_hi_mask;
+    reg [DW-1:0] f_prev_unit, f_prev_ld_unit;
+    always @(posedge i_clk) begin
+        f_prev_reset <= i_reset;
+        f_prev_load  <= i_load;
+        f_prev_hi_mask <= i_hi_mask;
+        f_prev_unit    <= i_unit;
+        f_prev_ld_hi_mask <= i_ld_hi_mask;
+        f_prev_ld_unit    <= i_ld_unit;
+    end
+    always @(*) if (f_past_valid && !f_prev_reset) begin
+        if (f_prev_load) `DECAS_XA_ASSUME(i_hi_mask == f_prev_ld_hi_mask && i_unit == f_prev_ld_unit);
+        else             `DECAS_XA_ASSUME(i_hi_mask == f_prev_hi_mask && i_unit == f_prev_unit);
+    end
+    // The registered check is the check of D_1 as held, from the first load on (after a reset
+    // it is 0 with D_1 = 0, whatever the constants).
+    wire f_consts_ok = $onehot(i_unit) && !i_unit[DW-1] && i_hi_mask == ~(i_unit[DW-2:0] - 1'b1);
+    reg f_checked = 1'b0;
+    always @(posedge i_clk) begin
+        if (i_reset) f_checked <= 1'b0;
+        else if (i_load) f_checked <= 1'b1;
+    end
+    always @(*) if (f_past_valid && !i_reset) begin
+        if (f_checked) assert(o_vel_bad == vel_bad_of(d1, i_hi_mask, i_unit));
+        else assert(!o_vel_bad && regs == {(IW-XW){1'b0}});   // D_1 .. D_N as reset
+        // an iteration only while D_1 obeys the rule (the core halts otherwise) and with the
+        // constants of an s <= DW-2 (those of the active segment): what the check at an
+        // iteration builds on
+        if (i_iter && !i_load) `DECAS_XA_ASSUME(!o_vel_bad && f_consts_ok);
+    end
 
     // The velocity check is |D_1| > 2^s of the register as held, whatever its value, when the
     // per-segment constants match i_m_onehot (the core asserts that they do).

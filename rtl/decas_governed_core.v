@@ -123,7 +123,10 @@ module decas_governed_core #(
                 .o_m_onehot  (m_onehot)
             );
         end else begin : g_parallel
-            decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(`DECAS_MODE_EXACT), .FRAC_BITS(FRAC_BITS)) u_core (
+            // The combinational velocity check: the governed core's Fmax is set by the governor
+            // (docs/synthesis.md), and the registered one's chains would cost it its fit.
+            decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(`DECAS_MODE_EXACT), .FRAC_BITS(FRAC_BITS),
+                         .FAST_VEL_CHECK(0)) u_core (
                 .i_clk       (i_clk),
                 .i_reset     (i_reset),
                 .i_ld_valid  (i_ld_valid),

@@ -188,10 +188,13 @@ module decas_serial_core #(
     reg  [WB-1:0] r_sh_hdr;          // header word of the shadow image
     /* verilator lint_on UNUSEDSIGNAL */
     reg  [LW-1:0] r_ld_count;        // words of the frame received so far
+    reg           r_ld_first;        // r_ld_count == 0 (registered: the decodes below wait on no compare)
+    reg           r_ld_final;        // r_ld_count == WORDS_PER_SEGMENT - 1
     reg           r_ld_skip;         // discarding the rest of a rejected frame (up to its marker)
     reg           r_pending;
     reg           r_ld_error;        // registered pulse: a frame was rejected
-    reg  [2:0]    r_ld_axis;         // target of the next axis word: axis, register, word
+    reg  [AXES-1:0] r_ld_axis_oh;    // target of the next axis word: axis (one-hot), register, word
+    reg           r_ld_t1;           // r_ld_t == 1: the next axis word is one of D_1's
     reg  [TW-1:0] r_ld_t;
     reg  [CW-1:0] r_ld_w;
     reg  [AW-1:0] r_ld_addr;         // = r_ld_w * REGS + r_ld_t
@@ -201,12 +204,13 @@ module decas_serial_core #(
     assign o_ld_ready = ~r_pending & ~i_reset;
     assign o_pending  = r_pending;
     wire ld_accept   = i_ld_valid & o_ld_ready;
-    wire ld_last_word = ({{(IB-LW){1'b0}}, r_ld_count} == WORDS_PER_SEGMENT - 1);
+    wire ld_last_word = r_ld_final;
     wire ld_take     = ld_accept & ~r_ld_skip & ~i_ld_last & ~ld_last_word;
     wire ld_complete = ld_accept & ~r_ld_skip &  i_ld_last &  ld_last_word;
     wire ld_bad      = ld_accept & ~r_ld_skip & (i_ld_last ^ ld_last_word);
-    wire ld_header   = ld_accept & ~r_ld_skip & (r_ld_count == {LW{1'b0}});
-    wire ld_axis_word = (ld_take | ld_complete) & (r_ld_count != {LW{1'b0}});
+    wire ld_header   = ld_accept & ~r_ld_skip & r_ld_first;
+    wire ld_axis_word = (ld_take | ld_complete) & ~r_ld_first;
+    wire ld_count_final_next = ({{(IB-LW){1'b0}}, r_ld_count} == WORDS_PER_SEGMENT - 2);
     // The next word's register and word, and their decodes, registered with them (so that a
     // word's sign extension and write do not wait for a decode of r_ld_t, r_ld_w).
     reg           r_ld_in_reg;       // X has one image word more than its width needs when W_1 has one more word than W_0
@@ -233,6 +237,7 @@ module decas_serial_core #(
     always @(posedge i_clk) begin
         if (ld_to_x) begin
             r_ld_t        <= {TW{1'b0}};
+            r_ld_t1       <= 1'b0;
             r_ld_w        <= {CW{1'b0}};
             r_ld_in_reg   <= 1'b1;
             r_ld_reg_done <= (last_word[0] == {CW{1'b0}});
@@ -240,6 +245,7 @@ module decas_serial_core #(
             r_ld_sign     <= ld_top_x ? top_sign[0] : {WB{1'b0}};
         end else if (ld_to_t) begin
             r_ld_t        <= ld_t_up;
+            r_ld_t1       <= ({{(IB-TW){1'b0}}, ld_t_up} == 1);
             r_ld_w        <= {CW{1'b0}};
             r_ld_in_reg   <= 1'b1;
             r_ld_reg_done <= (last_word[ld_t_up] == {CW{1'b0}});
@@ -258,16 +264,26 @@ module decas_serial_core #(
         if (i_reset) begin
             r_sh_hdr   <= {WB{1'b0}};
             r_ld_count <= {LW{1'b0}};
+            r_ld_first <= 1'b1;
+            r_ld_final <= 1'b0;
             r_ld_skip  <= 1'b0;
             r_ld_error <= 1'b0;
-            r_ld_axis  <= 3'd0;
+            r_ld_axis_oh <= {{(AXES-1){1'b0}}, 1'b1};
             r_ld_addr  <= {AW{1'b0}};
             r_ld_above_s <= 1'b0;
         end else begin
             r_ld_error <= ld_bad;
             if (ld_header) r_sh_hdr <= i_ld_data;
-            if (ld_take) r_ld_count <= r_ld_count + 1'b1;
-            if (ld_complete | ld_bad) r_ld_count <= {LW{1'b0}};
+            if (ld_take) begin
+                r_ld_count <= r_ld_count + 1'b1;
+                r_ld_first <= 1'b0;
+                r_ld_final <= ld_count_final_next;
+            end
+            if (ld_complete | ld_bad) begin
+                r_ld_count <= {LW{1'b0}};
+                r_ld_first <= 1'b1;
+                r_ld_final <= 1'b0;
+            end
             if (ld_bad & ~i_ld_last) r_ld_skip <= 1'b1;            // marker missing: skip up to it
             if (ld_accept & r_ld_skip & i_ld_last) r_ld_skip <= 1'b0;
             if (ld_axis_word) begin
@@ -278,13 +294,13 @@ module decas_serial_core #(
                 end else if (!ld_axis_done) begin
                     r_ld_addr <= {{(AW-TW){1'b0}}, r_ld_t + 1'b1};
                 end else begin
-                    r_ld_axis <= r_ld_axis + 3'd1;
+                    r_ld_axis_oh <= r_ld_axis_oh << 1;   // after the last axis the frame ends (reset below)
                     r_ld_addr <= {AW{1'b0}};
                 end
             end
             if (ld_complete | ld_bad) begin
                 r_ld_above_s <= 1'b0;
-                r_ld_axis <= 3'd0;
+                r_ld_axis_oh <= {{(AXES-1){1'b0}}, 1'b1};
                 r_ld_addr <= {AW{1'b0}};
             end
         end
@@ -330,7 +346,7 @@ module decas_serial_core #(
     assign ld_at_s = (ld_w_wide == sh_s_chunk);
     wire [WB-1:0] ld_hi   = r_ld_above_s ? {WB{1'b1}} : ld_at_s ? sh_s_therm : {WB{1'b0}};
     wire [WB-1:0] ld_unit = ld_at_s ? sh_s_onehot : {WB{1'b0}};
-    wire ld_d1_word = ld_we & ({{(IB-TW){1'b0}}, r_ld_t} == 1);
+    wire ld_d1_word = ld_we & r_ld_t1;
 
     // ---------------------------------------------------------------- control
     reg              r_active;
@@ -574,8 +590,7 @@ module decas_serial_core #(
     wire [AXES-1:0] dir_now;
     generate
         for (g = 0; g < AXES; g = g + 1) begin : g_axis
-            localparam [2:0] AXIS = g;
-            wire ld_we_axis = ld_we & (r_ld_axis == AXIS);
+            wire ld_we_axis = ld_we & r_ld_axis_oh[g];
             wire it_we      = r_c_valid & r_c_write;
             wire [WB-1:0] rd0;
             wire [WB-1:0] rd1;
@@ -824,6 +839,12 @@ module decas_serial_core #(
         if (activate && r_active) assert(finish && last);
         // the load takes words only into the shadow, never while an image is pending
         if (ld_we) assert(!r_pending);
+        // the load's registered count decodes (and the count in range, which makes them inductive)
+        assert({{(IB-LW){1'b0}}, r_ld_count} <= WORDS_PER_SEGMENT - 1);
+        assert(r_ld_first == (r_ld_count == {LW{1'b0}}));
+        assert(r_ld_final == ({{(IB-LW){1'b0}}, r_ld_count} == WORDS_PER_SEGMENT - 1));
+        assert(r_ld_t1 == ({{(IB-TW){1'b0}}, r_ld_t} == 1));
+        assert($onehot0(r_ld_axis_oh));
         // no iteration starts while halted, none while one is in flight
         if (o_iter_ready) assert(!halted && !f_inflight && r_active);
         // the step outputs come with a tick only
