@@ -15,6 +15,20 @@
 
 namespace decas::tb {
 
+void append_iterations(const SegmentSpec& spec, int scale_degree, int frac_bits, std::uint64_t segment,
+                       std::uint32_t tag, std::deque<IterationExpectation>& out) {
+    auto cascade = make_cascade(with_fraction_bits(spec.segment, frac_bits), Mode::Exact, spec.m, scale_degree);
+    while (!cascade->done()) {
+        IterationExpectation e;
+        e.segment = segment;
+        e.iteration = cascade->iteration();
+        e.step = cascade->step();
+        e.seg_last = cascade->done();
+        e.tag = tag;
+        out.push_back(e);
+    }
+}
+
 std::string describe_segment(const SegmentSpec& spec) {
     std::ostringstream out;
     out << "degree " << spec.segment.degree() << ", "

@@ -270,4 +270,19 @@ SegmentSource list_source(std::vector<SegmentSpec> specs);
 
 std::string describe_segment(const SegmentSpec& spec);
 
+// One iteration an exact-mode core must report (the serial datapath's benches compare them
+// iteration by iteration).
+struct IterationExpectation {
+    std::uint64_t segment = 0;    // running number of the frame
+    std::uint64_t iteration = 0;  // within its segment
+    StepVector step{};
+    bool step_known = true;       // false: only count the tick (an edited image)
+    bool seg_last = false;
+    std::uint32_t tag = 0;
+};
+// Appends the exact-mode iterations of `spec` on a core of scale degree `scale_degree` and
+// `frac_bits` fraction bits (decas::Cascade), as the `segment`-th frame with header tag `tag`.
+void append_iterations(const SegmentSpec& spec, int scale_degree, int frac_bits, std::uint64_t segment,
+                       std::uint32_t tag, std::deque<IterationExpectation>& out);
+
 }  // namespace decas::tb

@@ -33,14 +33,7 @@ constexpr int kAxes = DECAS_SERIAL_AXES;
 constexpr int kMMax = DECAS_SERIAL_M_MAX;
 constexpr int kFrac = DECAS_SERIAL_FRAC_BITS;
 
-struct Expectation {
-    std::uint64_t segment = 0;    // running number of the frame
-    std::uint64_t iteration = 0;  // within its segment
-    StepVector step{};
-    bool step_known = true;       // false: only count the tick (an edited image)
-    bool seg_last = false;
-    std::uint32_t tag = 0;
-};
+using Expectation = IterationExpectation;
 
 struct Frame {
     std::vector<std::uint32_t> words;
@@ -81,16 +74,7 @@ protected:
     // The model's iterations of `spec` (scale degree DEGREE, the core's fraction bits).
     static void expect_segment(const SegmentSpec& spec, std::uint64_t segment, std::uint32_t tag,
                                std::deque<Expectation>& out) {
-        auto cascade = make_cascade(with_fraction_bits(spec.segment, kFrac), Mode::Exact, spec.m, kDegree);
-        while (!cascade->done()) {
-            Expectation e;
-            e.segment = segment;
-            e.iteration = cascade->iteration();
-            e.step = cascade->step();
-            e.seg_last = cascade->done();
-            e.tag = tag & kTagMask;
-            out.push_back(e);
-        }
+        append_iterations(spec, kDegree, kFrac, segment, tag & kTagMask, out);
     }
 
     RunFigures run(const std::vector<Frame>& frames, std::deque<Expectation> expected, const RunOptions& options) {

@@ -64,3 +64,22 @@ target_compile_definitions(decas_sc_governed_serial PRIVATE DECAS_SC_GOV_SERIAL_
                            SC_CPLUSPLUS=${DECAS_SYSTEMC_CPLUSPLUS})
 add_test(NAME lockstep.systemc_governed_serial COMMAND decas_sc_governed_serial --seed 1 --segments 120)
 set_tests_properties(lockstep.systemc_governed_serial PROPERTIES TIMEOUT 300 LABELS verilator)
+
+# SystemC lockstep of the bare serial datapath (decas_serial_core, docs/rtl.md "Serial
+# datapath"), (3,3) at M_MAX 12 (two words per register): every iteration's steps, o_seg_last
+# and o_tag against decas::Cascade, and its o_tick exactly serial_clocks_per_iteration() - 1
+# edges after its start.
+set(DECAS_SC_SERIAL_M_MAX 12)
+add_executable(decas_sc_serial sc_serial.cpp)
+verilate(decas_sc_serial SYSTEMC
+  PREFIX Vsc_decas_serial_core
+  SOURCES ${DECAS_RTL_DIR}/decas_serial_core.v
+  VERILATOR_ARGS -Wall -O3 --x-assign fast --x-initial fast -I${DECAS_RTL_DIR} -y ${DECAS_RTL_DIR}
+                 --top-module decas_serial_core -GDEGREE=3 -GAXES=3 -GM_MAX=${DECAS_SC_SERIAL_M_MAX}
+  OPT_SLOW -O0)
+verilator_link_systemc(decas_sc_serial)
+target_link_libraries(decas_sc_serial PRIVATE decas_lockstep decas_kernel)
+target_compile_definitions(decas_sc_serial PRIVATE DECAS_SC_SERIAL_M_MAX=${DECAS_SC_SERIAL_M_MAX}
+                           SC_CPLUSPLUS=${DECAS_SYSTEMC_CPLUSPLUS})
+add_test(NAME lockstep.systemc_serial COMMAND decas_sc_serial --seed 1 --segments 600)
+set_tests_properties(lockstep.systemc_serial PROPERTIES TIMEOUT 300 LABELS verilator)
