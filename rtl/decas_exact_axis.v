@@ -18,7 +18,7 @@
 // D_1 takes, at a load from i_init and the load's constants (i_ld_hi_mask, i_ld_unit, those
 // the core's i_hi_mask and i_unit take at the same edge), at an iteration from the sum that
 // becomes D_1. So the core's halt, and the enable of every register behind it, wait for no
-// compare of D_1 (docs/rtl.md "Timing").
+// compare of D_1 (docs/rtl.md "Exact mode: the velocity check").
 // With FAST_VEL_CHECK = 0 the check is combinational from the D_1 register instead (fewer
 // LCs: no chains; the halt then waits for the compare).
 // o_d1 is the D_1 register as held (the feed governor's norm samples it, docs/governor.md 2).
@@ -169,14 +169,14 @@ module decas_exact_axis #(
 
     // D_1 in [-2^s, 2^s - 1] <=> bits s .. DW-1 all equal (a sign extension): no two adjacent
     // bits at or above s differ. D_1 = 2^s (a full-speed move up) is the one value above.
-    // r_vel_bad keeps this check of the D_1 register as held (vel_bad_of, under FORMAL, is the
-    // check in one piece). At a load it reads the image's D_1 with the load's constants.
-    function load_vel_bad;
+    // vel_bad_of is this check; r_vel_bad keeps it for the D_1 register as held. At a load it
+    // reads the image's D_1 with the load's constants.
+    function vel_bad_of;
         input [DW-1:0] value;
         input [DW-2:0] hi_mask;
         input [DW-1:0] unit;
         begin
-            load_vel_bad = (|((value[DW-1:1] ^ value[DW-2:0]) & hi_mask)) & (value != unit);
+            vel_bad_of = (|((value[DW-1:1] ^ value[DW-2:0]) & hi_mask)) & (value != unit);
         end
     endfunction
     // At an iteration it reads D_1 + D_2 with no compare after the adder: an iteration comes
@@ -184,7 +184,7 @@ module decas_exact_axis #(
     // 2^(W_2-1) <= 2^(DW-2) when W_2 < DW, so the sum does not wrap in DW bits and the rule
     // for it is -2^s <= D_1 + D_2 <= 2^s: the signs of D_1' + 2^s and D_1' - 2^s - 1 in DW+1
     // bits (D_1' = the adder's sum, sign-extended), two carry chains that follow the adder's
-    // bit by bit (docs/rtl.md "Timing").
+    // bit by bit (docs/rtl.md "Exact mode: the velocity check").
     generate
         if (FAST_VEL_CHECK == 1) begin : g_vel_reg
             wire iter_vel_bad;
@@ -199,17 +199,17 @@ module decas_exact_axis #(
                 /* verilator lint_on UNUSEDSIGNAL */
             end else begin : g_vel_reduce
                 // N = 1 (D_1 constant: the check stays) or W_2 = DW (the sum may wrap)
-                assign iter_vel_bad = load_vel_bad(d1_iter, i_hi_mask, i_unit);
+                assign iter_vel_bad = vel_bad_of(d1_iter, i_hi_mask, i_unit);
             end
             reg r_vel_bad;   // the check of D_1 as held (0 after a reset: D_1 = 0)
             always @(posedge i_clk) begin
                 if (i_reset)     r_vel_bad <= 1'b0;
-                else if (i_load) r_vel_bad <= load_vel_bad(i_init[XW +: DW], i_ld_hi_mask, i_ld_unit);
+                else if (i_load) r_vel_bad <= vel_bad_of(i_init[XW +: DW], i_ld_hi_mask, i_ld_unit);
                 else if (i_iter) r_vel_bad <= iter_vel_bad;
             end
             assign o_vel_bad = r_vel_bad;
         end else begin : g_vel_comb
-            assign o_vel_bad = load_vel_bad(d1, i_hi_mask, i_unit);
+            assign o_vel_bad = vel_bad_of(d1, i_hi_mask, i_unit);
             /* verilator lint_off UNUSEDSIGNAL */ // the load's constants and the sum serve the registered check only
             wire unused_ld = &{1'b0, i_ld_hi_mask, i_ld_unit, d1_iter};
             /* verilator lint_on UNUSEDSIGNAL */
@@ -231,16 +231,6 @@ module decas_exact_axis #(
 `endif
     reg f_past_valid = 1'b0;
     always @(posedge i_clk) f_past_valid <= 1'b1;
-    function vel_bad_of;
-        input [DW-1:0] value;
-        input [DW-2:0] hi_mask;
-        input [DW-1:0] unit;
-        reg   [DW-2:0] bit_change;  // bit i: value[i+1] != value[i]
-        begin
-            bit_change = value[DW-1:1] ^ value[DW-2:0];
-            vel_bad_of = ~(~|(bit_change & hi_mask) | (value == unit));
-        end
-    endfunction
 
     // m is one-hot (or nothing) and changes only with a load (it is the active segment's m),
     // and so do the velocity check's constants, to those given with the load.
