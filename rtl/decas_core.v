@@ -43,7 +43,7 @@ module decas_core #(
     parameter integer MODE   = 0,   // `DECAS_MODE_EXACT (0), `DECAS_MODE_PAPER (1) or `DECAS_MODE_RATIONAL (2)
     parameter integer FRAC_BITS = 0, // fraction bits F of the control points (0..16; 0 in paper mode)
     parameter integer WEIGHT_BITS = `DECAS_DEFAULT_WEIGHT_BITS, // rational mode: weights below 2^WEIGHT_BITS (1..32)
-    parameter integer FAST_VEL_CHECK = 1  // exact mode: 1 the velocity check registered with D_1 (faster, 2 x (S+3) LCs more per axis), 0 combinational (the other modes ignore it)
+    parameter integer FAST_VEL_CHECK = 1  // exact mode: 1 the halt's velocity term registered (faster, about 5 x (S+3) LCs more per axis), 0 combinational (the other modes ignore it)
 ) (
     input  wire              i_clk,
     input  wire              i_reset,      // synchronous, active high: clears everything
@@ -164,6 +164,7 @@ module decas_core #(
     wire                       activate;
     wire                       pending;
     wire                       ld_error;   // a load frame was rejected at the last edge
+    wire                       ld_shift;   // the shadow image moves down one word at this edge
     /* verilator lint_off UNUSEDSIGNAL */ // header spare bits and the words' bits above each register width are ignored
     wire [WB*WORDS_PER_SEGMENT-1:0] image;
     /* verilator lint_on UNUSEDSIGNAL */
@@ -178,7 +179,8 @@ module decas_core #(
         .i_take   (activate),
         .o_pending(pending),
         .o_image  (image),
-        .o_error  (ld_error)
+        .o_error  (ld_error),
+        .o_shift  (ld_shift)
 `ifdef FORMAL
         ,
         .f_count  (f_ld_count),
@@ -325,6 +327,9 @@ module decas_core #(
             assign rat_axis_fault = {AXES{1'b0}};
             assign o_d1 = {(AXES*DIFF_WIDTH){1'b0}};  // no D_1 registers in paper mode
             assign rational_state = 1'b0;
+            /* verilator lint_off UNUSEDSIGNAL */ // the shift serves the exact mode's registered decodes
+            wire unused_shift = ld_shift;
+            /* verilator lint_on UNUSEDSIGNAL */
         end
         // Separate ifs, not an else-if chain: Yosys names a block of an else-if chain one level
         // deeper, and the formal properties below name g_exact.* by its path.
@@ -374,30 +379,87 @@ module decas_core #(
             assign vel_bad = 1'b0;
             assign o_d1 = {(AXES*DIFF_WIDTH){1'b0}};  // no D_1 registers in rational mode
             /* verilator lint_off UNUSEDSIGNAL */ // the decodes of the other modes
-            wire unused_other = &{1'b0, r_mask, new_half, r_deg_onehot, r_deg_therm};
+            wire unused_other = &{1'b0, r_mask, new_half, r_deg_onehot, r_deg_therm, ld_shift};
             /* verilator lint_on UNUSEDSIGNAL */
         end
         if (MODE == `DECAS_MODE_EXACT) begin : g_exact
             // Per-segment constants of the velocity check (s = DEGREE*m + FRAC_BITS), decoded
             // from the header like the one-hot m: bit i of the mask is set for i >= s, the unit
-            // is 2^s.
+            // is 2^s (0 for an m above M_MAX).
+            function [DIFF_WIDTH-1:0] unit_of;
+                input [IB-1:0] m32;
+                integer k;
+                begin
+                    unit_of = {DIFF_WIDTH{1'b0}};
+                    for (k = FRAC_BITS; k < DIFF_WIDTH; k = k + 1)
+                        if ((k - FRAC_BITS) % DEGREE == 0 && m32 == (k - FRAC_BITS) / DEGREE) unit_of[k] = 1'b1;
+                end
+            endfunction
+            function [DIFF_WIDTH-2:0] hi_mask_of;
+                input [IB-1:0] m32;
+                integer k;
+                begin
+                    hi_mask_of = {(DIFF_WIDTH-1){1'b0}};
+                    for (k = FRAC_BITS; k < DIFF_WIDTH - 1; k = k + 1)   // bits below FRAC_BITS: 0 (s >= FRAC_BITS + DEGREE)
+                        if (m32 <= (k - FRAC_BITS) / DEGREE) hi_mask_of[k] = 1'b1;
+                end
+            endfunction
             reg  [DIFF_WIDTH-2:0] r_hi_mask;
             reg  [DIFF_WIDTH-1:0] r_unit;
-            wire [DIFF_WIDTH-2:0] new_hi_mask;
-            wire [DIFF_WIDTH-1:0] new_unit;
-            for (i = 0; i < DIFF_WIDTH; i = i + 1) begin : g_vdec
-                if (i < DIFF_WIDTH - 1) begin : g_mask
-                    if (i < FRAC_BITS) begin : g_below_f
-                        assign new_hi_mask[i] = 1'b0;  // s >= FRAC_BITS + DEGREE > i
-                    end else begin : g_at_f
-                        assign new_hi_mask[i] = (hdr_m32 <= (i - FRAC_BITS) / DEGREE);
+            wire [DIFF_WIDTH-2:0] new_hi_mask = hi_mask_of(hdr_m32);
+            wire [DIFF_WIDTH-1:0] new_unit;     // the pending header's unit
+            wire [DIFF_WIDTH-1:0] new_unit_n;   // and its complement
+            wire [AXES-1:0] axis_vel_bad;
+            wire [AXES-1:0] axis_vel_bad_ld;
+            wire [AXES-1:0] axis_vel_bad_it;
+            if (FAST_VEL_CHECK == 1) begin : g_vel_fast
+                // The load's constants are registers, kept with the header word 1 of the shadow
+                // buffer holds (word 0 after the next shift; zeros at a reset, as the buffer's):
+                // the load's check needs no decode after the header's registers.
+                wire [IB-1:0] next_m32 = i_reset ? {IB{1'b0}}
+                                       : {{(IB-`DECAS_HDR_M_BITS){1'b0}}, image[WB + `DECAS_HDR_M_LSB +: `DECAS_HDR_M_BITS]};
+                reg [DIFF_WIDTH-1:0] r_ld_unit, r_ld_unit_n;
+                always @(posedge i_clk) begin
+                    if (i_reset | ld_shift) begin
+                        r_ld_unit   <= unit_of(next_m32);
+                        r_ld_unit_n <= ~unit_of(next_m32);
                     end
                 end
-                if (i < FRAC_BITS) begin : g_unit_below_f
-                    assign new_unit[i] = 1'b0;
-                end else begin : g_unit_at_f
-                    assign new_unit[i] = ((i - FRAC_BITS) % DEGREE == 0) && (hdr_m32 == (i - FRAC_BITS) / DEGREE);
+                assign new_unit   = r_ld_unit;
+                assign new_unit_n = r_ld_unit_n;
+                // The halt's velocity term is a register per axis: the check an axis would have
+                // after the edge, taken at each load and iteration (0 after a segment's last
+                // iteration: the term is that of the active segment). So the halt, and the
+                // enable of every register behind it, wait for no adder.
+                reg [AXES-1:0] r_vel_halt;
+                always @(posedge i_clk) begin
+                    if (i_reset) r_vel_halt <= {AXES{1'b0}};
+                    else if (activate) r_vel_halt <= axis_vel_bad_ld;
+                    else if (iterate) r_vel_halt <= axis_vel_bad_it & {AXES{~last}};
                 end
+                assign vel_bad = |r_vel_halt;
+`ifdef FORMAL
+                // the registered decodes are those of the pending header; the halt's term is the
+                // combinational one of the checks as held (docs/formal.md)
+                reg f_fast_past = 1'b0;
+                always @(posedge i_clk) f_fast_past <= 1'b1;
+                always @(*) if (f_fast_past) begin
+                    assert(r_ld_unit == unit_of(hdr_m32) && r_ld_unit_n == ~r_ld_unit);
+                    assert(o_fault || r_vel_halt == (axis_vel_bad & {AXES{r_active}}));
+                end
+`endif
+                /* verilator lint_off UNUSEDSIGNAL */ // the check as held: the formal properties read it
+                wire unused_held = &{1'b0, axis_vel_bad};
+                /* verilator lint_on UNUSEDSIGNAL */
+            end else begin : g_vel_comb
+                assign new_unit   = unit_of(hdr_m32);
+                assign new_unit_n = ~new_unit;
+                // Checked while a segment is active, before each iteration: the iteration that
+                // would lose steps is not performed (halted), and the fault says why.
+                assign vel_bad = r_active & (|axis_vel_bad);
+                /* verilator lint_off UNUSEDSIGNAL */ // the fast form's checks and the shift
+                wire unused_fast = &{1'b0, axis_vel_bad_ld, axis_vel_bad_it, ld_shift};
+                /* verilator lint_on UNUSEDSIGNAL */
             end
             always @(posedge i_clk) begin
                 if (i_reset) begin
@@ -408,10 +470,6 @@ module decas_core #(
                     r_unit    <= new_unit;
                 end
             end
-            wire [AXES-1:0] axis_vel_bad;
-            // Checked while a segment is active, before each iteration: the iteration that
-            // would lose steps is not performed (halted), and the fault says why.
-            assign vel_bad = r_active & (|axis_vel_bad);
             for (a = 0; a < AXES; a = a + 1) begin : g_axis
                 wire [EXACT_INIT_WIDTH-1:0] init;
                 assign init[X_WIDTH-1:0] = image[WB * (1 + a * EXACT_WORDS_PER_AXIS) +: X_WIDTH];
@@ -433,11 +491,13 @@ module decas_core #(
                     .i_m_onehot(r_m_onehot),
                     .i_hi_mask (r_hi_mask),
                     .i_unit    (r_unit),
-                    .i_ld_hi_mask(new_hi_mask),
                     .i_ld_unit (new_unit),
+                    .i_ld_unit_n(new_unit_n),
                     .o_step    (step[a]),
                     .o_dir     (dir[a]),
                     .o_vel_bad (axis_vel_bad[a]),
+                    .o_vel_bad_ld(axis_vel_bad_ld[a]),
+                    .o_vel_bad_it(axis_vel_bad_it[a]),
                     .o_d1      (o_d1[a*DIFF_WIDTH +: DIFF_WIDTH])
                 );
                 assign over[a] = 1'b0;

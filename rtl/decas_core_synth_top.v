@@ -20,8 +20,9 @@
 //   * i_uart_rx / o_uart_tx: the host link pins of a motion card, reserved (not used yet;
 //     o_uart_tx idles high).
 //
-// Parameters: DEGREE, AXES, M_MAX, MODE, FRAC_BITS, WEIGHT_BITS as decas_core (passed through;
-// FRAC_BITS default 0, the synthesised core; WEIGHT_BITS matters in rational mode only); CE_DIV >= 1;
+// Parameters: DEGREE, AXES, M_MAX, MODE, FRAC_BITS, WEIGHT_BITS, FAST_VEL_CHECK as decas_core
+// (passed through; FRAC_BITS default 0, the synthesised core; WEIGHT_BITS matters in rational mode
+// only; FAST_VEL_CHECK to the parallel core only); CE_DIV >= 1;
 // DATAPATH: DECAS_DATAPATH_PARALLEL (0, default: decas_core, one iteration per clock) or
 // DECAS_DATAPATH_SERIAL (1: decas_serial_core, exact mode only, its registers in block RAM and
 // one iteration every CLOCKS_PER_ITERATION clocks; the run pin then starts an iteration whenever
@@ -36,6 +37,7 @@ module decas_core_synth_top #(
     parameter integer MODE   = 0,   // see decas_core
     parameter integer FRAC_BITS = 0, // see decas_core
     parameter integer WEIGHT_BITS = `DECAS_DEFAULT_WEIGHT_BITS, // see decas_core
+    parameter integer FAST_VEL_CHECK = 1, // see decas_core (the parallel datapath; the serial core ignores it)
     parameter integer CE_DIV = 1,   // iterations at most every CE_DIV clocks (1 .. 2^16)
     parameter integer DATAPATH = `DECAS_DATAPATH_PARALLEL  // decas_core or decas_serial_core
 ) (
@@ -192,7 +194,7 @@ module decas_core_synth_top #(
             );
         end else begin : g_parallel
             decas_core #(.DEGREE(DEGREE), .AXES(AXES), .M_MAX(M_MAX), .MODE(MODE), .FRAC_BITS(FRAC_BITS),
-                         .WEIGHT_BITS(WEIGHT_BITS)) u_core (
+                         .WEIGHT_BITS(WEIGHT_BITS), .FAST_VEL_CHECK(FAST_VEL_CHECK)) u_core (
                 .i_clk     (i_clk),
                 .i_reset   (reset),
                 .i_ld_valid(r_word_valid),

@@ -14,13 +14,15 @@
 // rule of docs/algorithm.md 4.3 broken by the image): the next iteration could move the axis by
 // more than one step, which bit s alone would not see. It uses two per-segment constants of the
 // core, i_hi_mask (bits s .. DW-2 set) and i_unit (2^s), so no shifter is needed here. It is a
-// register that holds the check of the D_1 register as held: it is computed with every value
-// D_1 takes, at a load from i_init and the load's constants (i_ld_hi_mask, i_ld_unit, those
-// the core's i_hi_mask and i_unit take at the same edge), at an iteration from the sum that
-// becomes D_1. So the core's halt, and the enable of every register behind it, wait for no
-// compare of D_1 (docs/rtl.md "Exact mode: the velocity check").
-// With FAST_VEL_CHECK = 0 the check is combinational from the D_1 register instead (fewer
-// LCs: no chains; the halt then waits for the compare).
+// fast form (FAST_VEL_CHECK = 1) that keeps the core's halt off the adders: the axis gives the
+// check of the D_1 that a load (o_vel_bad_ld: the image's D_1 with the load's constant
+// i_ld_unit and its complement i_ld_unit_n) and an iteration (o_vel_bad_it) would leave, and
+// the core registers them. Where W_2 < DW two offset registers E_lo = D_1 + 2^s and
+// E_hi = D_1 - 2^s - 1 are kept with D_1, so that the check of D_1 + D_2 is the signs of
+// E_lo + D_2 and E_hi + D_2: one carry chain from registers each, beside D_1's own adder (docs/rtl.md
+// "Exact mode: the velocity check").
+// With FAST_VEL_CHECK = 0 the check is combinational from the D_1 register only (fewer LCs;
+// o_vel_bad_ld and o_vel_bad_it are 0, the core does not read them).
 // o_d1 is the D_1 register as held (the feed governor's norm samples it, docs/governor.md 2).
 //
 // Parameters (the core derives the widths, docs/algorithm.md sections 4.5, 4.5.1):
@@ -32,8 +34,9 @@
 //   DW      width of D_1, N*M_MAX + F + 2
 //   DWS     W_t of D_t at [16*(t-1) +: 16], t = 1 .. N (W_1 = DW, W_t <= W_{t-1}, W_t >= 2)
 //   IW      width of i_init, XW + W_1 + .. + W_N
-//   FAST_VEL_CHECK  1: o_vel_bad is a register computed with D_1 (two carry chains of DW+1
-//           bits); 0: combinational from D_1 (docs/rtl.md "Exact mode: the velocity check")
+//   FAST_VEL_CHECK  1: o_vel_bad_ld and o_vel_bad_it from carry chains of DW+1 bits (two for the
+//           load; two offset registers E_lo, E_hi of DW+1 bits with their adders where W_2 < DW);
+//           0: only the combinational o_vel_bad (docs/rtl.md "Exact mode: the velocity check")
 `default_nettype none
 
 module decas_exact_axis #(
@@ -44,7 +47,7 @@ module decas_exact_axis #(
     parameter integer      DW    = 62,   // D_1 width = N*M_MAX + F + 2
     parameter [16*N-1:0]   DWS   = 48'h0019_002C_003E,  // W_3, W_2, W_1 of (3, 20)
     parameter integer      IW    = 192,  // width of i_init, XW + W_1 + .. + W_N
-    parameter integer      FAST_VEL_CHECK = 1  // 1: registered velocity check, 0: combinational
+    parameter integer      FAST_VEL_CHECK = 1  // 1: the check of the next D_1 for the core's register, 0: combinational only
 ) (
     input  wire                  i_clk,
     input  wire                  i_reset,     // synchronous: clears the registers
@@ -54,11 +57,13 @@ module decas_exact_axis #(
     input  wire [M_MAX:0]        i_m_onehot,  // bit m set: m of the active segment
     input  wire [DW-2:0]         i_hi_mask,   // bits s .. DW-2 set (s = N*m + F of the active segment)
     input  wire [DW-1:0]         i_unit,      // 2^s
-    input  wire [DW-2:0]         i_ld_hi_mask, // i_hi_mask of the segment loaded at i_load
     input  wire [DW-1:0]         i_ld_unit,    // i_unit of the segment loaded at i_load
+    input  wire [DW-1:0]         i_ld_unit_n,  // ~i_ld_unit (a register of the core: no inverter before the chain)
     output wire                  o_step,      // this iteration steps the axis
     output wire                  o_dir,       // 1 = negative direction (only meaningful with o_step)
-    output wire                  o_vel_bad,   // D_1 outside [-2^s, 2^s] (registered with D_1)
+    output wire                  o_vel_bad,   // D_1 outside [-2^s, 2^s]
+    output wire                  o_vel_bad_ld, // FAST_VEL_CHECK = 1: o_vel_bad after a load at this edge
+    output wire                  o_vel_bad_it, // FAST_VEL_CHECK = 1: o_vel_bad after an iteration at this edge
     output wire [DW-1:0]         o_d1         // the D_1 register (for the feed governor's norm)
 );
     function integer width_of;  // W_t of D_t, t = reg_index
@@ -169,8 +174,7 @@ module decas_exact_axis #(
 
     // D_1 in [-2^s, 2^s - 1] <=> bits s .. DW-1 all equal (a sign extension): no two adjacent
     // bits at or above s differ. D_1 = 2^s (a full-speed move up) is the one value above.
-    // vel_bad_of is this check; r_vel_bad keeps it for the D_1 register as held. At a load it
-    // reads the image's D_1 with the load's constants.
+    // vel_bad_of is this check.
     function vel_bad_of;
         input [DW-1:0] value;
         input [DW-2:0] hi_mask;
@@ -179,39 +183,55 @@ module decas_exact_axis #(
             vel_bad_of = (|((value[DW-1:1] ^ value[DW-2:0]) & hi_mask)) & (value != unit);
         end
     endfunction
-    // At an iteration it reads D_1 + D_2 with no compare after the adder: an iteration comes
-    // only while D_1 obeys the rule (|D_1| <= 2^s, the core halts otherwise) and |D_2| <
-    // 2^(W_2-1) <= 2^(DW-2) when W_2 < DW, so the sum does not wrap in DW bits and the rule
-    // for it is -2^s <= D_1 + D_2 <= 2^s: the signs of D_1' + 2^s and D_1' - 2^s - 1 in DW+1
-    // bits (D_1' = the adder's sum, sign-extended), two carry chains that follow the adder's
-    // bit by bit (docs/rtl.md "Exact mode: the velocity check").
+    // The fast form: -2^s <= v <= 2^s <=> v + 2^s >= 0 and v - 2^s - 1 < 0, the signs of two
+    // sums in DW+1 bits, which do not wrap for any DW-bit v (s <= DW-2).
     generate
-        if (FAST_VEL_CHECK == 1) begin : g_vel_reg
-            wire iter_vel_bad;
-            if (N >= 2 && width_of(2) < DW) begin : g_vel_fast
-                wire [DW:0] sum_e = {d1_iter[DW-1], d1_iter};
-                wire [DW:0] u_e   = {1'b0, i_unit};
-                wire [DW:0] below = sum_e + u_e;    // negative: D_1' < -2^s
-                wire [DW:0] above = sum_e + ~u_e;   // not negative: D_1' > 2^s
-                assign iter_vel_bad = below[DW] | ~above[DW];
-                /* verilator lint_off UNUSEDSIGNAL */ // the load's check reads the mask; this one needs only the unit
-                wire unused_hi_mask = &{1'b0, i_hi_mask};
+        if (FAST_VEL_CHECK == 1) begin : g_vel_fast
+            wire [DW:0] ld_d1 = {i_init[XW+DW-1], i_init[XW +: DW]};
+            wire [DW:0] ld_lo = ld_d1 + {1'b0, i_ld_unit};     // D_1 + 2^s
+            wire [DW:0] ld_hi = ld_d1 + {1'b1, i_ld_unit_n};   // D_1 - 2^s - 1
+            assign o_vel_bad_ld = ld_lo[DW] | ~ld_hi[DW];
+            if (N >= 2 && width_of(2) < DW) begin : g_offsets
+                // E_lo = D_1 + 2^s and E_hi = D_1 - 2^s - 1, updated with D_1: an iteration comes
+                // only while D_1 obeys the rule (the core halts otherwise) and |D_2| < 2^(W_2-1)
+                // <= 2^(DW-2), so D_1 + D_2 does not wrap in DW bits nor E + D_2 in DW+1 bits,
+                // and E + D_2 are the offsets of the new D_1.
+                localparam integer W2 = width_of(2);
+                localparam integer LSB_2 = init_lsb(2);
+                wire [W2-1:0] d2 = regs[LSB_2 +: W2];
+                wire [DW:0] d2_ext = {{(DW+1-W2){d2[W2-1]}}, d2};
+                reg  [DW:0] r_lo, r_hi;
+                wire [DW:0] it_lo = r_lo + d2_ext;
+                wire [DW:0] it_hi = r_hi + d2_ext;
+                always @(posedge i_clk) begin
+                    if (i_reset) begin         // those of D_1 = 0: inside
+                        r_lo <= {(DW+1){1'b0}};
+                        r_hi <= {(DW+1){1'b1}};
+                    end else if (i_load) begin
+                        r_lo <= ld_lo;
+                        r_hi <= ld_hi;
+                    end else if (i_iter) begin
+                        r_lo <= it_lo;
+                        r_hi <= it_hi;
+                    end
+                end
+                assign o_vel_bad_it = it_lo[DW] | ~it_hi[DW];
+                assign o_vel_bad    = r_lo[DW] | ~r_hi[DW];
+                /* verilator lint_off UNUSEDSIGNAL */ // the offsets carry the constants (the formal properties read them)
+                wire unused_consts = &{1'b0, i_hi_mask, i_unit, d1_iter};
                 /* verilator lint_on UNUSEDSIGNAL */
-            end else begin : g_vel_reduce
-                // N = 1 (D_1 constant: the check stays) or W_2 = DW (the sum may wrap)
-                assign iter_vel_bad = vel_bad_of(d1_iter, i_hi_mask, i_unit);
+            end else begin : g_reduce
+                // N = 1 (D_1 constant) or W_2 = DW (the sum may wrap: its check is that of the
+                // wrapped sum, as the model's)
+                assign o_vel_bad_it = vel_bad_of(d1_iter, i_hi_mask, i_unit);
+                assign o_vel_bad    = vel_bad_of(d1, i_hi_mask, i_unit);
             end
-            reg r_vel_bad;   // the check of D_1 as held (0 after a reset: D_1 = 0)
-            always @(posedge i_clk) begin
-                if (i_reset)     r_vel_bad <= 1'b0;
-                else if (i_load) r_vel_bad <= vel_bad_of(i_init[XW +: DW], i_ld_hi_mask, i_ld_unit);
-                else if (i_iter) r_vel_bad <= iter_vel_bad;
-            end
-            assign o_vel_bad = r_vel_bad;
         end else begin : g_vel_comb
-            assign o_vel_bad = vel_bad_of(d1, i_hi_mask, i_unit);
-            /* verilator lint_off UNUSEDSIGNAL */ // the load's constants and the sum serve the registered check only
-            wire unused_ld = &{1'b0, i_ld_hi_mask, i_ld_unit, d1_iter};
+            assign o_vel_bad    = vel_bad_of(d1, i_hi_mask, i_unit);
+            assign o_vel_bad_ld = 1'b0;
+            assign o_vel_bad_it = 1'b0;
+            /* verilator lint_off UNUSEDSIGNAL */ // the load's constants and the sum serve the fast form only
+            wire unused_ld = &{1'b0, i_ld_unit, i_ld_unit_n, d1_iter};
             /* verilator lint_on UNUSEDSIGNAL */
         end
     endgenerate
@@ -238,37 +258,68 @@ module decas_exact_axis #(
     always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && !$past(i_load))
         `DECAS_XA_ASSUME(i_m_onehot == $past(i_m_onehot));
     // (immediate, with registered copies: they constrain the clock the check below looks at)
+    // The unit changes only at a load, to the load's; the mask is always the unit's (bits s ..
+    // DW-2 set, none for a unit of 0 or 2^(DW-1)); the load's complement is its complement.
     reg          f_prev_reset = 1'b1, f_prev_load = 1'b0;
-    reg [DW-2:0] f_prev_hi_mask, f_prev_ld_hi_mask;
     reg [DW-1:0] f_prev_unit, f_prev_ld_unit;
     always @(posedge i_clk) begin
         f_prev_reset <= i_reset;
         f_prev_load  <= i_load;
-        f_prev_hi_mask <= i_hi_mask;
         f_prev_unit    <= i_unit;
-        f_prev_ld_hi_mask <= i_ld_hi_mask;
-        f_prev_ld_unit    <= i_ld_unit;
+        f_prev_ld_unit <= i_ld_unit;
     end
     always @(*) if (f_past_valid && !f_prev_reset) begin
-        if (f_prev_load) `DECAS_XA_ASSUME(i_hi_mask == f_prev_ld_hi_mask && i_unit == f_prev_ld_unit);
-        else             `DECAS_XA_ASSUME(i_hi_mask == f_prev_hi_mask && i_unit == f_prev_unit);
+        if (f_prev_load) `DECAS_XA_ASSUME(i_unit == f_prev_ld_unit);
+        else             `DECAS_XA_ASSUME(i_unit == f_prev_unit);
     end
-    // The registered check is the check of D_1 as held, from the first load on (after a reset
-    // it is 0 with D_1 = 0, whatever the constants).
-    wire f_consts_ok = $onehot(i_unit) && !i_unit[DW-1] && i_hi_mask == ~(i_unit[DW-2:0] - 1'b1);
-    reg f_checked = 1'b0;
+    always @(*) if (f_past_valid) begin
+        `DECAS_XA_ASSUME(i_hi_mask == ~(i_unit[DW-2:0] - 1'b1));
+        `DECAS_XA_ASSUME(i_ld_unit_n == ~i_ld_unit);
+    end
+    // The check is the check of D_1 as held, from the first load on (after a reset it is 0 with
+    // D_1 = 0, whatever the constants), when the load's unit was one of an s <= DW-2 (a legal
+    // m gives one; a bad header faults the core at that load, which never iterates again).
+    wire f_consts_ok    = $onehot(i_unit) && !i_unit[DW-1];
+    wire f_ld_consts_ok = $onehot(i_ld_unit) && !i_ld_unit[DW-1];
+    reg f_checked = 1'b0, f_unit_ok = 1'b0;
     always @(posedge i_clk) begin
         if (i_reset) f_checked <= 1'b0;
-        else if (i_load) f_checked <= 1'b1;
+        else if (i_load) begin
+            f_checked <= 1'b1;
+            f_unit_ok <= f_ld_consts_ok;
+        end
     end
     always @(*) if (f_past_valid && !i_reset) begin
-        if (f_checked) assert(o_vel_bad == vel_bad_of(d1, i_hi_mask, i_unit));
-        else assert(!o_vel_bad && regs == {(IW-XW){1'b0}});   // D_1 .. D_N as reset
+        if (f_checked) begin
+            assert(f_unit_ok == f_consts_ok);   // the unit is still the load's
+            if (f_unit_ok || FAST_VEL_CHECK == 0) assert(o_vel_bad == vel_bad_of(d1, i_hi_mask, i_unit));
+        end else assert(!o_vel_bad && regs == {(IW-XW){1'b0}});   // D_1 .. D_N as reset
         // an iteration only while D_1 obeys the rule (the core halts otherwise) and with the
-        // constants of an s <= DW-2 (those of the active segment): what the check at an
-        // iteration builds on
-        if (i_iter && !i_load) `DECAS_XA_ASSUME(!o_vel_bad && f_consts_ok);
+        // constants of an s <= DW-2 (those of the active segment): what the fast form builds on
+        if (i_iter && !i_load) `DECAS_XA_ASSUME(!o_vel_bad && f_consts_ok && (!f_checked || f_unit_ok));
     end
+    generate
+        if (FAST_VEL_CHECK == 1) begin : g_formal_fast
+            // the load's and the iteration's checks are the check that follows them
+            always @(posedge i_clk) if (f_past_valid && !$past(i_reset) && !i_reset) begin
+                if ($past(i_load) && $past(f_ld_consts_ok)) assert(o_vel_bad == $past(o_vel_bad_ld));
+                if ($past(i_iter && !i_load) && $past(f_checked)) assert(o_vel_bad == $past(o_vel_bad_it));
+            end
+            if (N >= 2 && width_of(2) < DW) begin : g_formal_offsets
+                // the offsets are those of D_1 (an invariant for the induction)
+                wire [DW:0] f_d1_ext = {d1[DW-1], d1};
+                always @(*) if (f_past_valid && !i_reset) begin
+                    if (f_checked && f_unit_ok) begin
+                        assert(g_vel_fast.g_offsets.r_lo == f_d1_ext + {1'b0, i_unit});
+                        assert(g_vel_fast.g_offsets.r_hi == f_d1_ext + {1'b1, ~i_unit});
+                    end else if (!f_checked) begin
+                        assert(g_vel_fast.g_offsets.r_lo == {(DW+1){1'b0}});
+                        assert(g_vel_fast.g_offsets.r_hi == {(DW+1){1'b1}});
+                    end
+                end
+            end
+        end
+    endgenerate
 
     // The velocity check is |D_1| > 2^s of the register as held, whatever its value, when the
     // per-segment constants match i_m_onehot (the core asserts that they do).

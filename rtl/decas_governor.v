@@ -145,7 +145,10 @@ module decas_governor #(
         .i_take   (take),
         .o_pending(gv_pending),
         .o_image  (profile),
-        .o_error  (gv_error)
+        .o_error  (gv_error),
+        /* verilator lint_off PINCONNECTEMPTY */ // the profile has no decodes kept as it arrives
+        .o_shift  ()
+        /* verilator lint_on PINCONNECTEMPTY */
 `ifdef FORMAL
         ,
         .f_count  (f_gv_count),

@@ -32,7 +32,8 @@ module decas_load_buffer #(
     input  wire                       i_take,     // the pending image is taken at this edge
     output reg                        o_pending,  // a complete image is held
     output wire [WORD_BITS*WORDS-1:0] o_image,    // the image, word i at [WORD_BITS*i +: WORD_BITS]
-    output reg                        o_error     // registered pulse: a frame was rejected at the last edge
+    output reg                        o_error,    // registered pulse: a frame was rejected at the last edge
+    output wire                       o_shift     // the image moves down one word at this edge (an accepted word of a frame)
 `ifdef FORMAL
     ,
     output wire [$clog2(WORDS)-1:0]   f_count,    // formal only: words of the image received so far
@@ -69,6 +70,9 @@ module decas_load_buffer #(
     wire take_word = accept & ~r_skip & ~i_last & ~last_word;  // a word inside the image
     wire complete  = accept & ~r_skip &  i_last &  last_word;  // the image's last word, marked
     wire bad_frame = accept & ~r_skip & (i_last ^ last_word);  // marker early or missing
+    // The image moves exactly then: word i+1 becomes word i (the core keeps decodes of the
+    // header that word 1 holds, docs/rtl.md "Exact mode: the velocity check").
+    assign o_shift = accept & ~r_skip;
 
     integer w;
     always @(posedge i_clk) begin
@@ -82,7 +86,7 @@ module decas_load_buffer #(
             o_error <= bad_frame;
             // Words of a rejected frame need not be cleared: the next WORDS accepted words
             // replace the whole shift register before the next image is pending.
-            if (accept & ~r_skip) r_image <= {i_data, r_image[WB*WORDS-1:WB]};
+            if (o_shift) r_image <= {i_data, r_image[WB*WORDS-1:WB]};
             if (take_word) r_count <= r_count + 1'b1;
             if (complete | bad_frame) r_count <= {CW{1'b0}};
             if (bad_frame & ~i_last) r_skip <= 1'b1;        // marker missing: skip up to it
